@@ -1,0 +1,68 @@
+cmake_minimum_required(VERSION 3.22)
+project(boidloop VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BOIDLOOP_OPENMP "Threads inside a step (OpenMP)" ON)
+option(BOIDLOOP_APPS "The boidloop command and its io/render layers" ON)
+option(BOIDLOOP_TESTS "Unit and integration tests" ON)
+option(BOIDLOOP_BENCH "Google Benchmark targets" ON)
+option(BOIDLOOP_WERROR "Warnings are errors" ON)
+
+# Portable bits: no fused multiply-add, no fast-math, anywhere in the project.
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+if(BOIDLOOP_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+if(BOIDLOOP_OPENMP)
+  find_package(OpenMP REQUIRED)
+endif()
+
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(boidloop_core STATIC ${CORE_SOURCES})
+target_include_directories(boidloop_core PUBLIC src)
+target_compile_definitions(boidloop_core PUBLIC BOIDLOOP_VERSION="${PROJECT_VERSION}")
+if(BOIDLOOP_OPENMP)
+  target_link_libraries(boidloop_core PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
+file(GLOB ANALYSIS_SOURCES CONFIGURE_DEPENDS src/analysis/*.cpp)
+add_library(boidloop_analysis STATIC ${ANALYSIS_SOURCES})
+target_link_libraries(boidloop_analysis PUBLIC boidloop_core)
+
+if(BOIDLOOP_APPS)
+  find_package(tomlplusplus REQUIRED)
+  find_package(CLI11 REQUIRED)
+  find_package(nlohmann_json REQUIRED)
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
+
+  file(GLOB IO_SOURCES CONFIGURE_DEPENDS src/io/*.cpp)
+  add_library(boidloop_io STATIC ${IO_SOURCES})
+  target_link_libraries(boidloop_io PUBLIC boidloop_analysis tomlplusplus::tomlplusplus
+                                           nlohmann_json::nlohmann_json)
+
+  file(GLOB RENDER_SOURCES CONFIGURE_DEPENDS src/render/*.cpp)
+  add_library(boidloop_render STATIC ${RENDER_SOURCES})
+  target_link_libraries(boidloop_render PUBLIC boidloop_io PkgConfig::CAIRO)
+
+  file(GLOB CLI_SOURCES CONFIGURE_DEPENDS src/cli/*.cpp)
+  list(FILTER CLI_SOURCES EXCLUDE REGEX "main\\.cpp$")
+  add_library(boidloop_cli STATIC ${CLI_SOURCES})
+  target_link_libraries(boidloop_cli PUBLIC boidloop_io boidloop_render CLI11::CLI11)
+  add_executable(boidloop src/cli/main.cpp)
+  target_link_libraries(boidloop PRIVATE boidloop_cli)
+endif()
+
+if(BOIDLOOP_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(BOIDLOOP_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,62 @@
+#include "core/energy.hpp"
+
+#include <cmath>
+
+#include "core/portable_math.hpp"
+
+namespace boidloop {
+
+double repel_energy(const Model& m, const State& s) {
+  const double cut = m.cut_repel();
+  double e = 0;
+  for (int i = 0; i < s.n_boids(); ++i)
+    for (int j = i + 1; j < s.n_boids(); ++j) {
+      const double r = std::hypot(s.x[i] - s.x[j], s.y[i] - s.y[j]);
+      if (r > 0 && r < cut) e += m.m_boid * m.u_repel * pmath::exp(-r / m.d_repel);
+    }
+  return e;
+}
+
+double spring_energy(const Model& m, const State& s) {
+  const int n = s.n_nodes();
+  double e = 0;
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + n - 1) % n;
+    const double r = std::hypot(s.nx[i] - s.nx[j], s.ny[i] - s.ny[j]);
+    e += 0.5 * m.k_s * (r - m.delta_s) * (r - m.delta_s);
+  }
+  return e;
+}
+
+double bend_energy(const Model& m, const State& s) {
+  const int n = s.n_nodes();
+  const double c = m.alpha_bend / (m.delta_s * m.delta_s * m.delta_s);
+  double e = 0;
+  for (int i = 0; i < n; ++i) {
+    const int i1 = (i + 1) % n, i2 = (i + 2) % n;
+    const double xi = s.nx[i], yi = s.ny[i];
+    e += c * (3.0 * (xi * xi + yi * yi) + (xi * s.nx[i2] + yi * s.ny[i2]) -
+              4.0 * (xi * s.nx[i1] + yi * s.ny[i1]));
+  }
+  return e;
+}
+
+double interact_energy(const Model& m, const State& s) {
+  const double cut = m.cut_interact();
+  double e = 0;
+  for (int i = 0; i < s.n_boids(); ++i)
+    for (int j = 0; j < s.n_nodes(); ++j) {
+      const double r = std::hypot(s.x[i] - s.nx[j], s.y[i] - s.ny[j]);
+      if (r > 0 && r < cut) e += m.f_interact * m.d_interact * pmath::exp(-r / m.d_interact);
+    }
+  return e;
+}
+
+double kinetic_energy(const Model& m, const State& s) {
+  double eb = 0, en = 0;
+  for (int i = 0; i < s.n_boids(); ++i) eb += s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
+  for (int i = 0; i < s.n_nodes(); ++i) en += s.ux[i] * s.ux[i] + s.uy[i] * s.uy[i];
+  return 0.5 * (m.m_boid * eb + m.m_node * en);
+}
+
+}  // namespace boidloop

@@ -1,0 +1,123 @@
+#include "core/model.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace boidloop {
+
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+// The highest boundary frequencies: the zig-zag mode k = pi/Delta s, where a spring chain has
+// omega^2 = 4 k_s/m_node and the five-point stencil of Eq. (15) has eigenvalue 16/Delta s^4.
+double omega2_springs(const Model& m) { return 4.0 * m.k_s / m.m_node; }
+double omega2_bending(const Model& m) {
+  return 16.0 * m.alpha_bend / (m.m_node * m.delta_s * m.delta_s * m.delta_s);
+}
+
+// Node-boid stiffness is largest at contact: d/dr of F e^{-r/d} is F/d at r = 0, acting on the
+// reduced mass of the pair.
+double omega2_interact(const Model& m) {
+  const double reduced = m.m_boid * m.m_node / (m.m_boid + m.m_node);
+  return m.f_interact / m.d_interact / reduced;
+}
+
+// The largest dt at which an oscillator of frequency^2 `w2` and damping rate `gamma` does not grow.
+// Semi-implicit Euler: omega dt < 2. Explicit Euler: |1 + lambda dt| < 1 with
+// lambda = -gamma/2 +- i omega, i.e. dt < gamma / (omega^2 + gamma^2/4); zero when undamped.
+double stable_dt(Integrator integ, double w2, double gamma) {
+  if (w2 <= 0) return kInf;
+  if (integ == Integrator::semi_implicit) return 2.0 / std::sqrt(w2);
+  return gamma / (w2 + 0.25 * gamma * gamma);
+}
+
+Constraint make(std::string id, std::string description, double value, double limit, bool upper,
+                Severity severity) {
+  const bool ok = upper ? value < limit : value >= limit;
+  return {std::move(id), std::move(description), value, limit, upper, severity, ok};
+}
+
+}  // namespace
+
+Model derive(const Params& p) {
+  Model m;
+  m.n_boids = p.n_boids;
+  m.n_nodes = p.n_nodes;
+  m.m_boid = 1.0 / p.n_boids;
+  m.m_node = p.mass_ratio / p.n_nodes;
+  m.delta_s = kTwoPi / p.n_nodes;
+  m.k_s = p.k_spring * m.m_node;
+  m.alpha_align = p.alpha_align;
+  m.d_align = p.d_align;
+  m.u_repel = p.u_repel;
+  m.d_repel = p.d_repel;
+  m.alpha_bend = p.alpha_bend;
+  m.gamma_damp = p.gamma_damp;
+  m.f_interact = p.f_interact;
+  m.d_interact = p.d_interact;
+  m.dt = p.dt;
+  m.integrator = p.integrator;
+  return m;
+}
+
+double tension(const Params&) { return 1.0 / kTwoPi; }
+double line_density(const Params& p) { return p.mass_ratio / kTwoPi; }
+double compression_speed(const Params& p) { return std::sqrt(p.k_spring) * kTwoPi / p.n_nodes; }
+
+std::vector<Constraint> check(const Params& p) {
+  const Model m = derive(p);
+  const double dt = p.dt;
+  const Integrator integ = p.integrator;
+  const std::string scheme =
+      integ == Integrator::semi_implicit ? "semi-implicit Euler" : "explicit Euler";
+  std::vector<Constraint> c;
+
+  c.push_back(make("A3", "dt < sqrt(m_node/k_s): compression wave crosses a spring", dt,
+                   std::sqrt(m.m_node / m.k_s), true, Severity::soft));
+  const double a5 = m.alpha_bend > 0
+                        ? std::sqrt(m.m_node / (m.alpha_bend * m.delta_s)) * m.delta_s * m.delta_s
+                        : kInf;
+  c.push_back(make("A5", "dt < sqrt(m_node/(alpha_bend Ds)) Ds^2: bending wave at k = 1/Ds", dt,
+                   a5, true, Severity::soft));
+  const double a6 = std::min({m.delta_s, std::sqrt(std::numbers::pi / p.n_boids), m.d_repel,
+                              m.d_align, m.d_interact});
+  c.push_back(make("A6", "dt v0 < min(Ds, sqrt(pi R^2/N_boids), d_repel, d_align, d_interact)", dt,
+                   a6, true, Severity::soft));
+  const double eps_ks = p.n_nodes / (kTwoPi * kTwoPi * m.k_s);
+  c.push_back(make("A8", "eps_ks = M_boids v0^2 N_nodes/((2 pi R)^2 k_s) < 1: springs near rest",
+                   eps_ks, 1.0, true, Severity::soft));
+  const double a9 = m.d_repel > 0 ? p.u_repel / m.d_repel : 0.0;
+  c.push_back(make("A9", "(F_interact/m_boid)(d_interact/Ds) >= U_repel/d_repel: boundary wins",
+                   m.f_interact / m.m_boid * m.d_interact / m.delta_s, a9, false, Severity::soft));
+  c.push_back(make("A10", "(F_interact/m_boid) dt/v0 <~ 1: a boid moves little per step at the wall",
+                   m.f_interact / m.m_boid * dt, 1.0, true, Severity::soft));
+
+  const Model& mm = m;
+  c.push_back(make("stab-springs", scheme + ": springs, zig-zag mode omega = 2 sqrt(k_s/m_node)",
+                   dt, stable_dt(integ, omega2_springs(mm), m.gamma_damp), true, Severity::hard));
+  c.push_back(make("stab-bending", scheme + ": bending, zig-zag mode omega = 4 sqrt(alpha_bend/(m_node Ds^3))",
+                   dt, stable_dt(integ, omega2_bending(mm), m.gamma_damp), true, Severity::hard));
+  c.push_back(make("stab-boundary", scheme + ": springs and bending together",
+                   dt, stable_dt(integ, omega2_springs(mm) + omega2_bending(mm), m.gamma_damp),
+                   true, Severity::hard));
+  // A bounce off the wall is transient, so its limit is the oscillator bound of either scheme.
+  c.push_back(make("stab-interact", "node-boid contact stiffness F_interact/d_interact on the reduced mass",
+                   dt, stable_dt(Integrator::semi_implicit, omega2_interact(mm), 0.0), true,
+                   Severity::hard));
+  c.push_back(make("stab-align", "velocity relaxation alpha_align dt < 2", dt,
+                   m.alpha_align > 0 ? 2.0 / m.alpha_align : kInf, true, Severity::hard));
+  return c;
+}
+
+double max_stable_dt(const Params& p) {
+  double limit = kInf;
+  for (const auto& c : check(p))
+    if (c.severity == Severity::hard) limit = std::min(limit, c.limit);
+  return limit;
+}
+
+}  // namespace boidloop

@@ -1,0 +1,66 @@
+#pragma once
+// Model: the constants a step needs, derived once from Params (MODEL.md, "Units").
+
+#include <string>
+#include <vector>
+
+#include "core/params.hpp"
+
+namespace boidloop {
+
+struct Model {
+  int n_boids = 0;
+  int n_nodes = 0;
+  double m_boid = 0;      // M_boids / N_boids = 1 / N_boids
+  double m_node = 0;      // M_nodes / N_nodes = mass_ratio / N_nodes
+  double delta_s = 0;     // 2 pi R / N_nodes: spring rest length and the Delta s of Eq. (15)
+  double k_s = 0;         // k_spring * m_node: the spring constant scales with node mass
+  double alpha_align = 0; // 1/t_R
+  double d_align = 0;
+  double u_repel = 0;
+  double d_repel = 0;
+  double alpha_bend = 0;
+  double gamma_damp = 0;
+  double f_interact = 0;
+  double d_interact = 0;
+  double dt = 0;
+  Integrator integrator = Integrator::semi_implicit;
+
+  // Cutoffs, all strict (r < cutoff).
+  double cut_repel() const { return 2.0 * d_repel; }         // Eq. (4)
+  double cut_interact() const { return 3.0 * d_interact; }   // Eq. (20)
+  double cut_boid() const { return d_align > cut_repel() ? d_align : cut_repel(); }
+};
+
+/// The derived constants of `p`. `p` must be valid (validate(p) empty).
+Model derive(const Params& p);
+
+enum class Severity {
+  hard,  // breaking it makes the integrator unstable: `run` refuses
+  soft,  // a constraint of the paper (Appendix A3-A5): `run` warns
+};
+
+/// One constraint: the quantity, the limit it must stay under (or over), and the verdict.
+struct Constraint {
+  std::string id;           // "A3", "A5", ..., "stab-boundary", ...
+  std::string description;  // what it says, with the symbols
+  double value;             // the quantity compared (left-hand side)
+  double limit;             // the bound
+  bool upper;               // true: value must be < limit; false: value must be >= limit
+  Severity severity;
+  bool ok;
+};
+
+/// Every constraint of the Appendix (A3, A5, A6, A8, A9, A10) and the stability limits of the
+/// chosen integrator (boundary springs and bending, node-boid stiffness).
+std::vector<Constraint> check(const Params& p);
+
+/// The largest stable dt of the chosen integrator (the minimum of its hard limits).
+double max_stable_dt(const Params& p);
+
+/// Boundary quantities of Appendix A2, A4 and A7.
+double tension(const Params& p);           // T = M_boids v0^2 / (2 pi R), Eq. (A7)
+double line_density(const Params& p);      // mu = M_nodes / (2 pi R)
+double compression_speed(const Params& p); // v_c = sqrt(k_s/m_node) Delta s, Eq. (A2)
+
+}  // namespace boidloop

@@ -1,0 +1,103 @@
+#include "core/portable_math.hpp"
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
+namespace boidloop::pmath {
+
+namespace {
+
+// 2^k for a normal result, built from its bits.
+double pow2(int k) {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
+}
+
+// p * 2^k for k in [-1100, 1100], in two exact steps where 2^k alone is not a normal number.
+double scale(double p, int k) {
+  if (k > 1023) return p * pow2(1023) * pow2(k - 1023);
+  if (k < -1022) return p * pow2(k + 1000) * pow2(-1000);
+  return p * pow2(k);
+}
+
+}  // namespace
+
+double exp(double x) {
+  if (x != x) return x;
+  if (x > 709.782712893384) return std::numeric_limits<double>::infinity();
+  if (x < -745.1332191019412) return 0.0;
+  // x = k ln2 + r with |r| <= ln2/2. ln2_hi has 32 trailing zero bits, so k * ln2_hi is exact.
+  constexpr double inv_ln2 = 1.44269504088896338700e+00;
+  constexpr double ln2_hi = 6.93147180369123816490e-01;
+  constexpr double ln2_lo = 1.90821492927058770002e-10;
+  const double k = std::floor(x * inv_ln2 + 0.5);
+  const double r = (x - k * ln2_hi) - k * ln2_lo;
+  // Taylor series to r^13: truncation below 4e-18 relative for |r| <= 0.347.
+  double p = 1.0 / 6227020800.0;
+  p = p * r + 1.0 / 479001600.0;
+  p = p * r + 1.0 / 39916800.0;
+  p = p * r + 1.0 / 3628800.0;
+  p = p * r + 1.0 / 362880.0;
+  p = p * r + 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  // Sum the last term as 1 + r p so the leading 1 carries no rounding of r p.
+  const double e = 1.0 + r * p;
+  return scale(e, static_cast<int>(k));
+}
+
+namespace {
+
+// Taylor kernels on |r| <= pi/4: truncation below 1e-17.
+double sin_kernel(double r) {
+  const double r2 = r * r;
+  double p = -1.0 / 1307674368000.0;
+  p = p * r2 + 1.0 / 6227020800.0;
+  p = p * r2 - 1.0 / 39916800.0;
+  p = p * r2 + 1.0 / 362880.0;
+  p = p * r2 - 1.0 / 5040.0;
+  p = p * r2 + 1.0 / 120.0;
+  p = p * r2 - 1.0 / 6.0;
+  return r + r * (r2 * p);
+}
+
+double cos_kernel(double r) {
+  const double r2 = r * r;
+  double p = 1.0 / 20922789888000.0;
+  p = p * r2 - 1.0 / 87178291200.0;
+  p = p * r2 + 1.0 / 479001600.0;
+  p = p * r2 - 1.0 / 3628800.0;
+  p = p * r2 + 1.0 / 40320.0;
+  p = p * r2 - 1.0 / 720.0;
+  p = p * r2 + 1.0 / 24.0;
+  return 1.0 - 0.5 * r2 + r2 * r2 * p;
+}
+
+}  // namespace
+
+void sincos(double x, double& s, double& c) {
+  // x = q pi/2 + r. pi/2 in three parts of 33 bits each (fdlibm), so q * part is exact for
+  // |q| < 2^20.
+  constexpr double two_over_pi = 6.36619772367581382433e-01;
+  constexpr double pio2_1 = 1.57079632673412561417e+00;
+  constexpr double pio2_2 = 6.07710050630396597660e-11;
+  constexpr double pio2_3 = 2.02226624871116645580e-21;
+  const double q = std::floor(x * two_over_pi + 0.5);
+  const double r = ((x - q * pio2_1) - q * pio2_2) - q * pio2_3;
+  const double sr = sin_kernel(r);
+  const double cr = cos_kernel(r);
+  switch (static_cast<long long>(q) & 3) {
+    case 0: s = sr; c = cr; break;
+    case 1: s = cr; c = -sr; break;
+    case 2: s = -sr; c = -cr; break;
+    default: s = -cr; c = sr; break;
+  }
+}
+
+}  // namespace boidloop::pmath

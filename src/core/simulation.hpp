@@ -1,0 +1,54 @@
+#pragma once
+// Simulation: Params -> Model, a State, and the step that advances it.
+
+#include <cstdint>
+
+#include "core/cell_grid.hpp"
+#include "core/forces.hpp"
+#include "core/model.hpp"
+#include "core/params.hpp"
+#include "core/profile.hpp"
+#include "core/state.hpp"
+
+namespace boidloop {
+
+/// The number of steps of a run of duration t_max: round(t_max/dt), counted as an integer.
+std::int64_t steps_for(double t_max, double dt);
+
+class Simulation {
+ public:
+  /// Starts from the initial conditions of Appendix A1 (initial_state). Throws
+  /// std::invalid_argument naming the key when `p` is out of range.
+  explicit Simulation(const Params& p);
+  /// Starts from `initial`, whose sizes must equal p.n_boids and p.n_nodes.
+  Simulation(const Params& p, State initial);
+
+  /// One step: grid, boid forces, boundary forces, node-boid forces, integrate, check.
+  /// Throws NonFiniteError, leaving the state of the failed step for inspection.
+  void step();
+  void advance(std::int64_t n_steps);
+
+  /// Replaces the parameters without restarting (n_boids and n_nodes must stay).
+  void set_params(const Params& p);
+  /// Threads used inside a step; the results are the same bits for any count.
+  void set_threads(int n) { threads_ = n < 1 ? 1 : n; }
+  int threads() const { return threads_; }
+
+  const State& state() const { return state_; }
+  const Params& params() const { return params_; }
+  const Model& model() const { return model_; }
+  const Profile& profile() const { return profile_; }
+  const Forces& forces() const { return forces_; }  // of the last step
+  double time() const { return static_cast<double>(state_.step) * model_.dt; }
+
+ private:
+  Params params_;
+  Model model_;
+  State state_;
+  NeighbourGrid grid_;  // scratch: rebuilt every step from state_
+  Forces forces_;       // scratch
+  Profile profile_;
+  int threads_ = 1;
+};
+
+}  // namespace boidloop

@@ -1,0 +1,45 @@
+#include "io/atomic_file.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <system_error>
+
+namespace boidloop::io {
+
+std::filesystem::path temporary_name(const std::filesystem::path& path) {
+  auto tmp = path;
+  tmp += ".tmp";
+  return tmp;
+}
+
+void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
+  }
+}
+
+void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
+  const auto tmp = temporary_name(path);
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out)
+      throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+    out.write(content.data(), static_cast<std::streamsize>(content.size()));
+    out.flush();
+    if (!out) {
+      out.close();
+      std::error_code ec;
+      std::filesystem::remove(tmp, ec);
+      throw std::runtime_error("cannot write " + path.string() + ": write failed");
+    }
+  }
+  commit_file(tmp, path);
+}
+
+}  // namespace boidloop::io
