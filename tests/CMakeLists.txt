@@ -16,7 +16,7 @@ function(boidloop_layer_tests layer)
   gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
-boidloop_layer_tests(core boidloop_core)
+boidloop_layer_tests(core boidloop_analysis)
 boidloop_layer_tests(analysis boidloop_analysis)
 if(BOIDLOOP_APPS)
   boidloop_layer_tests(io boidloop_io)

@@ -1,6 +1,7 @@
 #include "core/params.hpp"
 
 #include <array>
+#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -86,11 +87,11 @@ const Field* find_field(std::string_view name) {
   return nullptr;
 }
 
+// The shortest text that reads back as the same double.
 std::string format_number(double v) {
-  std::ostringstream os;
-  os.precision(17);
-  os << v;
-  return os.str();
+  char buf[32];
+  const auto res = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, res.ptr);
 }
 
 bool in_range(const KeySpec& s, double v) {
@@ -117,7 +118,8 @@ std::string describe_range(const KeySpec& s) {
   if (s.type == KeyType::choice) return "one of " + std::string(s.choices);
   std::ostringstream os;
   if (s.type == KeyType::integer) {
-    os << "an integer in [" << format_number(s.min) << ", " << format_number(s.max) << "]";
+    os << "an integer in [" << static_cast<long long>(s.min) << ", "
+       << static_cast<long long>(s.max) << "]";
     return os.str();
   }
   os << (s.min_inclusive ? ">= " : "> ") << format_number(s.min);

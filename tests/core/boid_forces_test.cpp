@@ -1,0 +1,110 @@
+#include "core/boid_forces.hpp"
+
+#include <gtest/gtest.h>
+
+#include "core/energy.hpp"
+#include "force_test_support.hpp"
+#include "test_states.hpp"
+
+namespace boidloop {
+namespace {
+
+Forces grid_forces(const Model& m, const State& s) {
+  NeighbourGrid g;
+  g.build(m, s);
+  Forces f;
+  f.reset(s.n_boids(), s.n_nodes());
+  add_boid_forces(m, g, f, 1);
+  return f;
+}
+
+Forces brute_forces(const Model& m, const State& s) {
+  Forces f;
+  f.reset(s.n_boids(), s.n_nodes());
+  add_boid_forces_all_pairs(m, s, f);
+  return f;
+}
+
+TEST(BoidForces, RepelIsMinusTheGradientOfItsPotential) {
+  Model m = derive(Params{});
+  m.alpha_align = 0;  // repel alone
+  const State s = testing::random_state(400, 150, 11);
+  const Forces f = grid_forces(m, s);
+  auto energy = [&](const State& t) { return repel_energy(m, t); };
+  int checked = 0;
+  for (int i = 0; i < 400; i += 13) {
+    const double gx = testing::minus_gradient(energy, s, &State::x, i);
+    const double gy = testing::minus_gradient(energy, s, &State::y, i);
+    if (std::hypot(f.bx[i], f.by[i]) < 1e-6) continue;  // no neighbour within 2 d_repel
+    EXPECT_LE(testing::vector_rel(gx, gy, f.bx[i], f.by[i]), 1e-6) << "boid " << i;
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(BoidForces, RepelConservesMomentum) {
+  Model m = derive(Params{});
+  m.alpha_align = 0;
+  const State s = testing::random_state(400, 150, 12);
+  const Forces f = grid_forces(m, s);
+  double sx = 0, sy = 0, scale = 0;
+  for (int i = 0; i < 400; ++i) sx += f.bx[i], sy += f.by[i], scale += std::hypot(f.bx[i], f.by[i]);
+  EXPECT_LT(std::hypot(sx, sy), 1e-14 * scale);
+}
+
+TEST(BoidForces, GridEqualsAllPairs) {
+  for (double d_align : {0.2, 0.01, 1.1, 3.3}) {
+    Params p;
+    p.d_align = d_align;
+    p.d_repel = d_align > 1 ? 0.4 : 0.1;
+    const Model m = derive(p);
+    const State s = testing::random_state(300, 150, 13, 0.01, 2.5, -7.0);
+    const Forces a = grid_forces(m, s), b = brute_forces(m, s);
+    for (int i = 0; i < 300; ++i) {
+      EXPECT_NEAR(a.bx[i], b.bx[i], 1e-13) << "d_align " << d_align << " boid " << i;
+      EXPECT_NEAR(a.by[i], b.by[i], 1e-13) << "d_align " << d_align << " boid " << i;
+    }
+  }
+}
+
+TEST(BoidForces, AlignSteersTowardTheNeighboursMeanVelocityAtSpeedV0) {
+  Model m = derive(Params{});
+  m.u_repel = 0;
+  State s;
+  s.resize(3, 5);
+  s.x = {0.0, 0.1, 0.15};
+  s.y = {0.0, 0.0, 0.0};
+  s.vx = {0.5, 0.0, 2.0};
+  s.vy = {0.0, 1.0, 0.0};
+  const Forces f = brute_forces(m, s);
+  // Boid 0: w = v1 + v2 = (2, 1); F = alpha m (w_hat - v).
+  const double c = m.alpha_align * m.m_boid, w = std::sqrt(5.0);
+  EXPECT_NEAR(f.bx[0], c * (2 / w - 0.5), 1e-15);
+  EXPECT_NEAR(f.by[0], c * (1 / w), 1e-15);
+  // A lone boid (here: beyond d_align of all) propels along its own velocity.
+  s.x[0] = -0.5;
+  const Forces g = brute_forces(m, s);
+  EXPECT_NEAR(g.bx[0], c * (1 - 0.5), 1e-15);
+  EXPECT_EQ(g.by[0], 0.0);
+}
+
+TEST(BoidForces, CoincidentBoidsExertNothingAndAZeroSumSteersToZero) {
+  Model m = derive(Params{});
+  State s;
+  s.resize(3, 5);
+  s.x = {0.0, 0.0, 0.05};
+  s.y = {0.0, 0.0, 0.0};
+  s.vx = {1.0, -1.0, 1.0};  // boid 1 coincides with boid 0, and w_2 = v_0 + v_1 = 0
+  s.vy = {0.0, 0.0, 0.0};
+  const Forces f = brute_forces(m, s);
+  for (int i = 0; i < 3; ++i) {
+    EXPECT_TRUE(std::isfinite(f.bx[i]));
+    EXPECT_TRUE(std::isfinite(f.by[i]));
+  }
+  // Boid 2 sees w = 0, so w_hat = 0 and only -alpha m v plus the repulsion from 0 and 1 remain.
+  const double repel = 2 * repel_over_r(m, 0.05) * 0.05;
+  EXPECT_NEAR(f.bx[2], -m.alpha_align * m.m_boid * 1.0 + repel, 1e-15);
+}
+
+}  // namespace
+}  // namespace boidloop

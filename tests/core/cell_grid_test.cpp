@@ -1,0 +1,69 @@
+#include "core/cell_grid.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+#include "test_states.hpp"
+
+namespace boidloop {
+namespace {
+
+TEST(CellGrid, EveryParticleOnceInItsCellInIndexOrder) {
+  const State s = testing::random_state(500, 150, 3, 0.01, 5.0, -2.0);
+  const GridGeometry g = make_geometry(s, 0.2, 10000);
+  CellList cl;
+  cl.build(g, s.x, s.y);
+  ASSERT_EQ(cl.start.back(), 500);
+  std::vector<int> seen(500, 0);
+  for (int c = 0; c < g.n_cells(); ++c)
+    for (int k = cl.start[c]; k < cl.start[c + 1]; ++k) {
+      const int i = cl.index[k];
+      ++seen[i];
+      EXPECT_EQ(cl.cell[k], c);
+      EXPECT_EQ(g.cy(s.y[i]) * g.nx + g.cx(s.x[i]), c);
+      if (k > cl.start[c]) {
+        EXPECT_LT(cl.index[k - 1], i);  // stable
+      }
+    }
+  EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+}
+
+TEST(CellGrid, GeometryCoversTheExtentWithCellsNoSmallerThanTheCutoff) {
+  const State s = testing::random_state(100, 50, 4, 0.01, -30.0, 12.0);
+  const GridGeometry g = make_geometry(s, 0.2, 10000);
+  EXPECT_GE(g.cell, 0.2);
+  EXPECT_LE(g.x0, -31.0 + 0.02);
+  EXPECT_GE(g.x0 + g.nx * g.cell, -29.0 - 0.02);
+  EXPECT_GE(g.y0 + g.ny * g.cell, 13.0 - 0.02);
+}
+
+TEST(CellGrid, CellCountIsCappedByGrowingCells) {
+  State s = testing::random_state(10, 10, 5);
+  s.x[0] = 1000.0;  // one far-away boid
+  const GridGeometry g = make_geometry(s, 0.01, 100);
+  EXPECT_LE(g.n_cells(), 100);
+  EXPECT_GE(g.cell, 0.01);
+}
+
+TEST(CellGrid, ACutoffSpanningTheLoopGivesATinyGrid) {
+  const State s = testing::random_state(100, 50, 6);
+  const GridGeometry g = make_geometry(s, 3.3, 10000);
+  EXPECT_LE(g.nx, 1);
+  EXPECT_LE(g.ny, 1);
+}
+
+TEST(CellGrid, NeighbourGridCopiesBoidsInCellOrder) {
+  const State s = testing::random_state(200, 100, 7);
+  Model m = derive(Params{});
+  NeighbourGrid ng;
+  ng.build(m, s);
+  for (int k = 0; k < 200; ++k) {
+    EXPECT_EQ(ng.bx[k], s.x[ng.boids.index[k]]);
+    EXPECT_EQ(ng.bvy[k], s.vy[ng.boids.index[k]]);
+  }
+  for (int k = 0; k < 100; ++k) EXPECT_EQ(ng.ny[k], s.ny[ng.nodes.index[k]]);
+}
+
+}  // namespace
+}  // namespace boidloop

@@ -1,0 +1,197 @@
+#include "core/simulation.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "analysis/observables.hpp"
+#include "core/checks.hpp"
+#include "core/initial.hpp"
+
+namespace boidloop {
+namespace {
+
+// A ring with one boid resting at its centre: a resting boid with no neighbour feels nothing
+// (w = v = 0), so this is the loop alone.
+Simulation ring_alone(Params p, const State* start = nullptr) {
+  p.n_boids = 1;
+  State s = start ? *start : initial_state(p);
+  for (auto member : {&State::x, &State::y, &State::vx, &State::vy}) (s.*member).resize(1);
+  s.x[0] = s.y[0] = s.vx[0] = s.vy[0] = 0;
+  return Simulation(p, s);
+}
+
+TEST(Simulation, RunTakesRoundedStepCount) {
+  EXPECT_EQ(steps_for(50, 0.005), 10000);
+  EXPECT_EQ(steps_for(0.3, 0.1), 3);  // 0.3/0.1 = 2.9999999999999996
+}
+
+TEST(Simulation, RejectsInvalidParamsAndMismatchedStates) {
+  Params p;
+  p.d_align = -1;
+  EXPECT_THROW(Simulation{p}, std::invalid_argument);
+  Params q;
+  State s = initial_state(q);
+  q.n_boids = 10;
+  EXPECT_THROW(Simulation(q, s), std::invalid_argument);
+  q = Params{};
+  s.x[3] = std::nan("");
+  EXPECT_THROW(Simulation(q, s), std::invalid_argument);
+}
+
+TEST(Simulation, ALoneBoidRelaxesToV0AtRateAlphaAlign) {
+  Params p;
+  p.n_boids = 1;
+  State s = initial_state(p);
+  s.x[0] = s.y[0] = 0;
+  s.vx[0] = 0.2, s.vy[0] = 0;
+  Simulation sim(p, s);
+  sim.advance(200);  // t = 1
+  const double gap = 1 - std::hypot(sim.state().vx[0], sim.state().vy[0]);
+  const double rate = -std::log(gap / 0.8) / sim.time();
+  EXPECT_NEAR(rate, p.alpha_align, 0.01 * p.alpha_align);
+  EXPECT_EQ(sim.state().vy[0], 0.0);  // keeps its heading
+}
+
+TEST(Simulation, ARingWithoutBoidsStaysAtRestAndCircular) {
+  Simulation sim = ring_alone(Params{});
+  sim.advance(2000);
+  const State& s = sim.state();
+  double rmin = 10, rmax = 0, umax = 0;
+  for (int k = 0; k < s.n_nodes(); ++k) {
+    const double r = std::hypot(s.nx[k], s.ny[k]);
+    rmin = std::min(rmin, r), rmax = std::max(rmax, r);
+    umax = std::max(umax, std::hypot(s.ux[k], s.uy[k]));
+  }
+  // The bending pull of Eq. (15) on a circle compresses the springs by ~1e-5 R, uniformly.
+  EXPECT_LT(rmax - rmin, 1e-12);
+  EXPECT_NEAR(rmax, 1.0, 1e-4);
+  EXPECT_LT(umax, 1e-4);
+}
+
+// Amplitude of mode m of the radius about the node centroid, signed (cos m theta projection).
+double cos_mode(const State& s, int m) {
+  double cx, cy;
+  node_centroid(s, cx, cy);
+  double a = 0, r0 = 0;
+  for (int k = 0; k < s.n_nodes(); ++k) r0 += std::hypot(s.nx[k] - cx, s.ny[k] - cy);
+  r0 /= s.n_nodes();
+  for (int k = 0; k < s.n_nodes(); ++k) {
+    const double dx = s.nx[k] - cx, dy = s.ny[k] - cy;
+    a += (std::hypot(dx, dy) - r0) * std::cos(m * std::atan2(dy, dx));
+  }
+  return 2 * a / s.n_nodes();
+}
+
+TEST(Simulation, ABendOfModeTenOscillatesAtTheFrequencyOfEqA4) {
+  Params p;
+  p.gamma_damp = 0;
+  const int m = 10;
+  const double eps = 1e-3;
+  State s = initial_state(p);
+  for (int k = 0; k < p.n_nodes; ++k) {
+    // Inextensible mode: radial eps cos(m th) with tangential -(eps/m) sin(m th).
+    const double th = 2 * std::numbers::pi * k / p.n_nodes;
+    const double w = eps * std::cos(m * th), v = -eps / m * std::sin(m * th);
+    s.nx[k] = (1 + w) * std::cos(th) - v * std::sin(th);
+    s.ny[k] = (1 + w) * std::sin(th) + v * std::cos(th);
+  }
+  Simulation sim = ring_alone(p, &s);
+  std::vector<double> crossings;
+  double prev = cos_mode(sim.state(), m);
+  while (sim.time() < 12.0) {
+    sim.step();
+    const double a = cos_mode(sim.state(), m);
+    if ((a > 0) != (prev > 0)) crossings.push_back(sim.time() - p.dt * a / (a - prev));
+    prev = a;
+  }
+  ASSERT_GE(crossings.size(), 6u);
+  const double half_period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const double omega = std::numbers::pi / half_period;
+  const double mu = derive(p).m_node / derive(p).delta_s;
+  const double omega_a4 = std::sqrt(p.alpha_bend / mu) * m * m;  // Eq. (A4), k = m/R
+  EXPECT_NEAR(omega / omega_a4, 1.0, 0.05) << "omega " << omega << " vs " << omega_a4;
+}
+
+TEST(Simulation, PairForcesConserveMomentumWithDampingAndAlignmentOff) {
+  Params p;
+  p.alpha_align = 0, p.gamma_damp = 0;
+  Simulation sim(p);
+  const Model& m = sim.model();
+  auto momentum = [&](double& px, double& py) {
+    const State& s = sim.state();
+    px = py = 0;
+    for (int i = 0; i < s.n_boids(); ++i) px += m.m_boid * s.vx[i], py += m.m_boid * s.vy[i];
+    for (int k = 0; k < s.n_nodes(); ++k) px += m.m_node * s.ux[k], py += m.m_node * s.uy[k];
+  };
+  double px0, py0, px1, py1;
+  momentum(px0, py0);
+  sim.advance(2000);
+  momentum(px1, py1);
+  EXPECT_LT(std::hypot(px1 - px0, py1 - py0), 1e-13);
+}
+
+TEST(Simulation, OneAndTwoThreadsGiveTheSameBitsAfterAThousandSteps) {
+  Simulation one{Params{}}, two{Params{}};
+  two.set_threads(2);
+  one.advance(1000);
+  two.advance(1000);
+  EXPECT_EQ(one.state(), two.state());
+  EXPECT_EQ(hash(one.state()), hash(two.state()));
+  // Golden hash: the default run after 1000 steps. It changes only when the physics, the
+  // initial conditions or the floating-point order of a force sum change (docs/determinism.md).
+  EXPECT_EQ(hash(one.state()), 0x1c075b0af0186f24ULL) << std::hex << hash(one.state());
+}
+
+TEST(Simulation, SameSeedSameBits) {
+  Params p;
+  p.seed = 77;
+  Simulation a(p), b(p);
+  a.advance(300);
+  b.advance(300);
+  EXPECT_EQ(a.state(), b.state());
+  p.seed = 78;
+  Simulation c(p);
+  c.advance(300);
+  EXPECT_NE(hash(a.state()), hash(c.state()));
+}
+
+TEST(Simulation, ADefaultRunOfTenThousandStepsStaysFiniteAndContained) {
+  Simulation sim{Params{}};
+  sim.set_threads(2);
+  sim.advance(steps_for(50, 0.005));
+  const Observables o = observe(sim.state());
+  EXPECT_EQ(o.escaped, 0);
+  EXPECT_NEAR(o.perimeter / (2 * std::numbers::pi), 1.0, 0.02);
+  EXPECT_GT(o.mean_speed, 0.5);
+}
+
+TEST(Simulation, ExplicitEulerAtTableOneBlowsUpAndTheCheckNamesParticleQuantityAndStep) {
+  Params p;
+  p.integrator = Integrator::explicit_euler;
+  Simulation sim(p);
+  try {
+    sim.advance(20000);
+    FAIL() << "explicit Euler stayed finite";
+  } catch (const NonFiniteError& e) {
+    const std::string msg = e.what();
+    EXPECT_NE(msg.find("at step"), std::string::npos) << msg;
+    EXPECT_TRUE(msg.rfind("node ", 0) == 0 || msg.rfind("boid ", 0) == 0) << msg;
+  }
+}
+
+TEST(Simulation, SetParamsAppliesWithoutRestart) {
+  Simulation sim{Params{}};
+  sim.advance(10);
+  Params q = sim.params();
+  q.d_align = 0.5;
+  sim.set_params(q);
+  EXPECT_EQ(sim.model().d_align, 0.5);
+  EXPECT_EQ(sim.state().step, 10);
+  q.n_boids = 3;
+  EXPECT_THROW(sim.set_params(q), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace boidloop
