@@ -12,8 +12,27 @@ option(BOIDLOOP_TESTS "Unit and integration tests" ON)
 option(BOIDLOOP_BENCH "Google Benchmark targets" ON)
 option(BOIDLOOP_WERROR "Warnings are errors" ON)
 
-# Portable bits: no fused multiply-add, no fast-math, anywhere in the project.
-add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math)
+# Portable bits: no fused multiply-add, no fast-math, anywhere in the project. (-fno-math-errno
+# and -fno-trapping-math only let sqrt compile to the instruction and masked loops vectorise;
+# every value is still the IEEE result of the source expression.)
+add_compile_options(-Wall -Wextra -ffp-contract=off -fno-fast-math -fno-math-errno -fno-trapping-math)
+# AVX2 without FMA changes no bit (each lane is the same IEEE operation, and contraction is off)
+# and doubles the width of the force loops. AUTO uses it where this machine has it.
+set(BOIDLOOP_AVX2 AUTO CACHE STRING "Compile for x86-64-v3 (AVX2): ON, OFF or AUTO")
+if(BOIDLOOP_AVX2 STREQUAL "AUTO" AND CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  if(EXISTS /proc/cpuinfo)
+    file(READ /proc/cpuinfo _cpuinfo)
+    if(_cpuinfo MATCHES " avx2 ")
+      set(_use_avx2 ON)
+    endif()
+  endif()
+elseif(BOIDLOOP_AVX2)
+  set(_use_avx2 ON)
+endif()
+if(_use_avx2 AND NOT EMSCRIPTEN)
+  add_compile_options(-march=x86-64-v3 -mno-fma)
+endif()
+
 if(BOIDLOOP_WERROR)
   add_compile_options(-Werror)
 endif()

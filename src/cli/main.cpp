@@ -1,1 +1,43 @@
-int main() { return 0; }
+// boidloop: self-propelled particles in a flexible loop (Quillen, Smucker, Peshkov, PRE 101,
+// 052618, 2020).
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+
+#include "cli/info_command.hpp"
+#include "cli/run_command.hpp"
+
+int main(int argc, char** argv) {
+  using namespace boidloop::cli;
+  CLI::App app{
+      "boidloop " BOIDLOOP_VERSION
+      ": aligning, repelling self-propelled particles (boids) inside a damped elastic loop,\n"
+      "the model of Quillen, Smucker & Peshkov, Phys. Rev. E 101, 052618 (2020).\n"
+      "Units: R = v0 = M_boids = 1. Start with `boidloop run` (Table I, 50 t_R) or `boidloop info`.",
+      "boidloop"};
+  app.set_version_flag("--version", BOIDLOOP_VERSION);
+  app.require_subcommand(1);
+  app.footer("Exit status: 0 success, 1 the simulation failed, 2 bad input.\n"
+             "Run `boidloop COMMAND --help` for a command's options.");
+
+  RunOptions run;
+  InfoOptions info;
+  CLI::App* run_cmd = add_run_command(app, run);
+  CLI::App* info_cmd = add_info_command(app, info);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  try {
+    if (run_cmd->parsed()) return run_command(run);
+    if (info_cmd->parsed()) return info_command(info);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "boidloop: error: %s\n", e.what());
+    return 2;
+  }
+  return 0;
+}

@@ -1,4 +1,5 @@
 #include "core/boundary_forces.hpp"
+#include "core/parallel.hpp"
 
 namespace boidloop {
 
@@ -23,7 +24,7 @@ void add_boundary_forces(const Model& m, const State& s, Forces& f, int threads)
   const double damp = -m.m_node * m.gamma_damp;  // Eq. (19)
   const double* x = s.nx.data();
   const double* y = s.ny.data();
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
+#pragma omp parallel for num_threads(threads) if (go_parallel(threads, n)) schedule(static)
   for (int i = 0; i < n; ++i) {
     const int im2 = (i + n - 2) % n, im1 = (i + n - 1) % n;
     const int ip1 = (i + 1) % n, ip2 = (i + 2) % n;

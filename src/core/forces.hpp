@@ -9,6 +9,7 @@
 
 #include "core/cell_grid.hpp"
 #include "core/model.hpp"
+#include "core/pair_list.hpp"
 #include "core/portable_math.hpp"
 #include "core/state.hpp"
 
@@ -20,16 +21,32 @@ struct Forces {
   void reset(int n_boids, int n_nodes);  // resize and zero
 };
 
-/// Magnitude / r of the repel force of Eq. (4) at separation r (0 < r < 2 d_repel):
-/// (m_boid U_repel / d_repel) e^{-r/d_repel} / r, so that F = this * (x_i - x_j).
-inline double repel_over_r(const Model& m, double r) {
-  return m.m_boid * m.u_repel / m.d_repel * pmath::exp(-r / m.d_repel) / r;
-}
+/// Scratch of the pair forces, kept between steps to avoid allocation.
+struct ForceScratch {
+  PairList boid_pairs, node_pairs;
+  std::vector<double> fx, fy, wx, wy;  // per boid in cell order
+  std::vector<int> n_align;
+};
 
-/// Magnitude / r of the node-boid force of Eq. (20) (0 < r < 3 d_interact).
-inline double interact_over_r(const Model& m, double r) {
-  return m.f_interact * pmath::exp(-r / m.d_interact) / r;
-}
+/// The repel law of Eq. (4) between boids at separation 0 < r < 2 d_repel, as force / r:
+/// (m_boid U_repel / d_repel) e^{-r/d_repel} / r, so that F_i = over_r(r) (x_i - x_j).
+/// (The exponent is -r times 1/d_repel: a multiply is cheaper than a second division.)
+struct RepelLaw {
+  double c, inv_d, cut2;
+  explicit RepelLaw(const Model& m)
+      : c(m.m_boid * m.u_repel / m.d_repel),
+        inv_d(1.0 / m.d_repel),
+        cut2(m.cut_repel() * m.cut_repel()) {}
+  double over_r(double r) const { return c * pmath::exp_negative(-r * inv_d) / r; }
+};
+
+/// The node-boid law of Eq. (20) at 0 < r < 3 d_interact, as force / r: F_interact e^{-r/d} / r.
+struct InteractLaw {
+  double f, inv_d, cut2;
+  explicit InteractLaw(const Model& m)
+      : f(m.f_interact), inv_d(1.0 / m.d_interact), cut2(m.cut_interact() * m.cut_interact()) {}
+  double over_r(double r) const { return f * pmath::exp_negative(-r * inv_d) / r; }
+};
 
 /// The align force of Eqs. (5)-(6) on a boid of velocity v whose neighbours' velocities sum to w
 /// (Eq. 7); `has_neighbours` false means w = v_i. |w| = 0 gives w_hat = 0.

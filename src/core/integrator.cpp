@@ -1,4 +1,5 @@
 #include "core/integrator.hpp"
+#include "core/parallel.hpp"
 
 namespace boidloop {
 
@@ -9,7 +10,7 @@ void advance(Integrator scheme, double dt, double dt_over_m, const std::vector<d
              std::vector<double>& vx, std::vector<double>& vy, int threads) {
   const int n = static_cast<int>(x.size());
   if (scheme == Integrator::semi_implicit) {
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
+#pragma omp parallel for num_threads(threads) if (go_parallel(threads, n)) schedule(static)
     for (int i = 0; i < n; ++i) {
       vx[i] += dt_over_m * fx[i];
       vy[i] += dt_over_m * fy[i];
@@ -17,7 +18,7 @@ void advance(Integrator scheme, double dt, double dt_over_m, const std::vector<d
       y[i] += dt * vy[i];
     }
   } else {
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
+#pragma omp parallel for num_threads(threads) if (go_parallel(threads, n)) schedule(static)
     for (int i = 0; i < n; ++i) {
       x[i] += dt * vx[i];
       y[i] += dt * vy[i];

@@ -7,8 +7,9 @@
 
 namespace boidloop {
 
-/// Node-boid forces on every boid and every node through the grid; adds into f.
-void add_interact_forces(const Model& m, const NeighbourGrid& g, Forces& f, int threads);
+/// Node-boid forces on every boid and every node, pairs found through the grid; adds into f.
+void add_interact_forces(const Model& m, const NeighbourGrid& g, ForceScratch& scratch, Forces& f,
+                         int threads);
 
 /// The same over all pairs in index order, O(N_boids N_nodes): the test reference.
 void add_interact_forces_all_pairs(const Model& m, const State& s, Forces& f);

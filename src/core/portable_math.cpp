@@ -1,6 +1,5 @@
 #include "core/portable_math.hpp"
 
-#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -9,16 +8,11 @@ namespace boidloop::pmath {
 
 namespace {
 
-// 2^k for a normal result, built from its bits.
-double pow2(int k) {
-  return std::bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
-}
-
 // p * 2^k for k in [-1100, 1100], in two exact steps where 2^k alone is not a normal number.
 double scale(double p, int k) {
-  if (k > 1023) return p * pow2(1023) * pow2(k - 1023);
-  if (k < -1022) return p * pow2(k + 1000) * pow2(-1000);
-  return p * pow2(k);
+  if (k > 1023) return p * detail::pow2(1023) * detail::pow2(k - 1023);
+  if (k < -1022) return p * detail::pow2(k + 1000) * detail::pow2(-1000);
+  return p * detail::pow2(k);
 }
 
 }  // namespace
@@ -27,29 +21,12 @@ double exp(double x) {
   if (x != x) return x;
   if (x > 709.782712893384) return std::numeric_limits<double>::infinity();
   if (x < -745.1332191019412) return 0.0;
-  // x = k ln2 + r with |r| <= ln2/2. ln2_hi has 32 trailing zero bits, so k * ln2_hi is exact.
-  constexpr double inv_ln2 = 1.44269504088896338700e+00;
-  constexpr double ln2_hi = 6.93147180369123816490e-01;
-  constexpr double ln2_lo = 1.90821492927058770002e-10;
-  const double k = std::floor(x * inv_ln2 + 0.5);
-  const double r = (x - k * ln2_hi) - k * ln2_lo;
-  // Taylor series to r^13: truncation below 4e-18 relative for |r| <= 0.347.
-  double p = 1.0 / 6227020800.0;
-  p = p * r + 1.0 / 479001600.0;
-  p = p * r + 1.0 / 39916800.0;
-  p = p * r + 1.0 / 3628800.0;
-  p = p * r + 1.0 / 362880.0;
-  p = p * r + 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
-  p = p * r + 1.0 / 120.0;
-  p = p * r + 1.0 / 24.0;
-  p = p * r + 1.0 / 6.0;
-  p = p * r + 0.5;
-  p = p * r + 1.0;
-  // Sum the last term as 1 + r p so the leading 1 carries no rounding of r p.
-  const double e = 1.0 + r * p;
-  return scale(e, static_cast<int>(k));
+  if (x <= 0 && x >= -700) return exp_negative(x);
+  // Elsewhere: round to nearest with floor (x + 0.5 cannot tie differently here: both roundings
+  // give |r| <= ln2/2 + tiny, inside the kernel's accuracy), and a scale reaching subnormals.
+  const double k = std::floor(x * detail::inv_ln2 + 0.5);
+  const double r = (x - k * detail::ln2_hi) - k * detail::ln2_lo;
+  return scale(detail::exp_kernel(r), static_cast<int>(k));
 }
 
 namespace {

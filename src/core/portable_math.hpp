@@ -3,7 +3,58 @@
 // IEEE 754 operations and floor only, which are exact by the standard, never from the platform's
 // libm. core/ is compiled with -ffp-contract=off so that no compiler fuses a multiply and an add.
 
+#include <bit>
+#include <cstdint>
+
 namespace boidloop::pmath {
+
+namespace detail {
+// ln 2 in two parts (fdlibm): ln2_hi has 32 trailing zero bits, so k * ln2_hi is exact for the
+// |k| < 2^11 that occur.
+inline constexpr double inv_ln2 = 1.44269504088896338700e+00;
+inline constexpr double ln2_hi = 6.93147180369123816490e-01;
+inline constexpr double ln2_lo = 1.90821492927058770002e-10;
+
+// e^r for |r| <= ln2/2: Taylor series to r^13 (truncation below 4e-18 relative), Horner, with the
+// last step 1 + r p so the leading 1 carries no rounding of r p.
+inline double exp_kernel(double r) {
+  double p = 1.0 / 6227020800.0;
+  p = p * r + 1.0 / 479001600.0;
+  p = p * r + 1.0 / 39916800.0;
+  p = p * r + 1.0 / 3628800.0;
+  p = p * r + 1.0 / 362880.0;
+  p = p * r + 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  return 1.0 + r * p;
+}
+
+// 2^k for -1022 <= k <= 1023, from its exponent bits.
+inline double pow2(std::int64_t k) {
+  return std::bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
+}
+}  // namespace detail
+
+/// e^x for -700 <= x <= 0 (the range of every force law here) without branches, inline so that
+/// force loops vectorise. The same bits as exp(x) on that range.
+inline double exp_negative(double x) {
+  // Round x/ln2 to the nearest integer k by adding and removing 1.5 * 2^52: exact under IEEE
+  // round-to-nearest for |x/ln2| < 2^51, with no call to floor. The sum's low mantissa bits are
+  // then k itself, which gives 2^k by integer arithmetic alone (no float-to-int conversion, which
+  // SSE2 cannot vectorise).
+  constexpr double shifter = 6755399441055744.0;
+  const double t = x * detail::inv_ln2 + shifter;
+  const double k = t - shifter;
+  const double r = (x - k * detail::ln2_hi) - k * detail::ln2_lo;
+  const std::uint64_t kbits = std::bit_cast<std::uint64_t>(t) - std::bit_cast<std::uint64_t>(shifter);
+  const double scale = std::bit_cast<double>((kbits + 1023) << 52);
+  return detail::exp_kernel(r) * scale;
+}
 
 /// e^x, within 2 ulp of the true value for every finite x (Cody-Waite reduction, degree-13 Taylor).
 double exp(double x);

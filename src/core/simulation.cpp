@@ -1,5 +1,9 @@
 #include "core/simulation.hpp"
 
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -14,6 +18,14 @@
 namespace boidloop {
 
 std::int64_t steps_for(double t_max, double dt) { return std::llround(t_max / dt); }
+
+int max_threads() {
+#ifdef _OPENMP
+  return omp_get_max_threads();
+#else
+  return 1;
+#endif
+}
 
 namespace {
 const Params& validated(const Params& p) {
@@ -49,7 +61,7 @@ void Simulation::step() {
   t_grid.stop();
 
   PhaseTimer t_boid(profile_, Phase::boid_forces);
-  add_boid_forces(model_, grid_, forces_, threads_);  // Eqs. (4)-(7)
+  add_boid_forces(model_, grid_, scratch_, forces_, threads_);  // Eqs. (4)-(7)
   t_boid.stop();
 
   PhaseTimer t_boundary(profile_, Phase::boundary_forces);
@@ -57,7 +69,7 @@ void Simulation::step() {
   t_boundary.stop();
 
   PhaseTimer t_interact(profile_, Phase::interact_forces);
-  add_interact_forces(model_, grid_, forces_, threads_);  // Eq. (20)
+  add_interact_forces(model_, grid_, scratch_, forces_, threads_);  // Eq. (20)
   t_interact.stop();
 
   PhaseTimer t_integrate(profile_, Phase::integrate);

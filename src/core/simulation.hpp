@@ -15,6 +15,9 @@ namespace boidloop {
 /// The number of steps of a run of duration t_max: round(t_max/dt), counted as an integer.
 std::int64_t steps_for(double t_max, double dt);
 
+/// The threads OpenMP would use by default (1 in a build without OpenMP).
+int max_threads();
+
 class Simulation {
  public:
   /// Starts from the initial conditions of Appendix A1 (initial_state). Throws
@@ -47,6 +50,7 @@ class Simulation {
   State state_;
   NeighbourGrid grid_;  // scratch: rebuilt every step from state_
   Forces forces_;       // scratch
+  ForceScratch scratch_;
   Profile profile_;
   int threads_ = 1;
 };

@@ -14,7 +14,8 @@ Forces grid_forces(const Model& m, const State& s) {
   g.build(m, s);
   Forces f;
   f.reset(s.n_boids(), s.n_nodes());
-  add_boid_forces(m, g, f, 1);
+  ForceScratch scratch;
+  add_boid_forces(m, g, scratch, f, 1);
   return f;
 }
 
@@ -102,7 +103,7 @@ TEST(BoidForces, CoincidentBoidsExertNothingAndAZeroSumSteersToZero) {
     EXPECT_TRUE(std::isfinite(f.by[i]));
   }
   // Boid 2 sees w = 0, so w_hat = 0 and only -alpha m v plus the repulsion from 0 and 1 remain.
-  const double repel = 2 * repel_over_r(m, 0.05) * 0.05;
+  const double repel = 2 * RepelLaw(m).over_r(0.05) * 0.05;
   EXPECT_NEAR(f.bx[2], -m.alpha_align * m.m_boid * 1.0 + repel, 1e-15);
 }
 

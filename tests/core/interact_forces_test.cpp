@@ -26,7 +26,8 @@ Forces via_grid(const Model& m, const State& s) {
   g.build(m, s);
   Forces f;
   f.reset(s.n_boids(), s.n_nodes());
-  add_interact_forces(m, g, f, 1);
+  ForceScratch scratch;
+  add_interact_forces(m, g, scratch, f, 1);
   return f;
 }
 

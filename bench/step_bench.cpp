@@ -1,0 +1,64 @@
+// One step at the default parameters, per phase: N_boids = 400, 1600, 6400 at R fixed (denser),
+// and at fixed density (R = sqrt(N/400) R_0, Params::similar_at_fixed_density) up to 1e5.
+// Run: build/release/bench/step_bench [--benchmark_filter=...] [--benchmark_repetitions=5]
+
+#include <benchmark/benchmark.h>
+
+#include "core/simulation.hpp"
+
+namespace {
+
+using boidloop::Params;
+using boidloop::Phase;
+using boidloop::Simulation;
+
+// Warm up into the circulating state (boids pressed against the wall) before timing.
+Simulation warmed(const Params& p, int warmup, int threads) {
+  Simulation sim(p);
+  sim.set_threads(threads);
+  sim.advance(warmup);
+  return sim;
+}
+
+void report(benchmark::State& st, const Simulation& sim, const boidloop::Profile& before) {
+  const auto& now = sim.profile();
+  const double steps = static_cast<double>(now.steps - before.steps);
+  for (int k = 0; k < static_cast<int>(Phase::count); ++k)
+    st.counters[std::string(boidloop::kPhaseNames[k]) + "_us"] =
+        1e-3 * static_cast<double>(now.ns[k] - before.ns[k]) / steps;
+  const double particles = sim.params().n_boids + sim.params().n_nodes;
+  st.counters["particle_steps/s"] =
+      benchmark::Counter(particles * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["n_nodes"] = sim.params().n_nodes;
+}
+
+void run(benchmark::State& st, const Params& p, int warmup) {
+  Simulation sim = warmed(p, warmup, static_cast<int>(st.range(1)));
+  const boidloop::Profile before = sim.profile();
+  for (auto _ : st) sim.step();
+  report(st, sim, before);
+}
+
+void BM_StepFixedRadius(benchmark::State& st) {
+  Params p;
+  p.n_boids = static_cast<int>(st.range(0));
+  run(st, p, p.n_boids <= 1600 ? 1000 : 200);
+}
+
+void BM_StepFixedDensity(benchmark::State& st) {
+  const Params p = boidloop::similar_at_fixed_density(Params{}, static_cast<int>(st.range(0)));
+  run(st, p, st.range(0) <= 6400 ? 500 : 50);
+}
+
+}  // namespace
+
+BENCHMARK(BM_StepFixedRadius)
+    ->ArgsProduct({{400, 1600, 6400}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepFixedDensity)
+    ->ArgsProduct({{400, 1600, 6400, 25600, 102400}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();

@@ -1,0 +1,26 @@
+#include "cli/config_options.hpp"
+
+#include "io/config.hpp"
+
+namespace boidloop::cli {
+
+void add_config_options(CLI::App& app, ConfigOptions& o) {
+  app.add_option("config", o.config,
+                 "TOML file with [model] and [run] tables (see `boidloop info` for every key); "
+                 "omitted: Table I defaults");
+  app.add_option("--set", o.sets,
+                 "override one key, e.g. --set d_align=0.5 --set start=still (repeatable; "
+                 "applied after the file)")
+      ->type_name("KEY=VALUE");
+  app.add_option("--seed", o.seed, "seed of the initial conditions (same as --set seed=N)");
+}
+
+Params resolve_params(const ConfigOptions& o) {
+  Params p = o.config.empty() ? Params{} : io::load_config(o.config);
+  for (const auto& s : o.sets) io::apply_override(p, s);
+  if (o.seed) io::apply_override(p, "seed=" + std::to_string(*o.seed));
+  if (auto err = validate(p)) throw io::ConfigError(*err);
+  return p;
+}
+
+}  // namespace boidloop::cli

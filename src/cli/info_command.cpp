@@ -1,0 +1,87 @@
+#include "cli/info_command.hpp"
+
+#include <cstdio>
+#include <numbers>
+#include <sstream>
+
+#include "analysis/linear_theory.hpp"
+#include "core/model.hpp"
+#include "core/simulation.hpp"
+#include "io/summary.hpp"
+
+namespace boidloop::cli {
+
+CLI::App* add_info_command(CLI::App& app, InfoOptions& o) {
+  CLI::App* cmd = app.add_subcommand(
+      "info",
+      "Show every parameter of a config with its paper symbol and range, the derived quantities, "
+      "each constraint of the Appendix with its verdict, and the linear theory of Sec. III C.");
+  add_config_options(*cmd, o.config);
+  cmd->add_flag("--json", o.json, "print the same as JSON");
+  return cmd;
+}
+
+namespace {
+void row(std::ostringstream& os, const char* name, double v, const char* note = "") {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "  %-26s %-14.6g %s\n", name, v, note);
+  os << buf;
+}
+}  // namespace
+
+std::string info_text(const Params& p) {
+  std::ostringstream os;
+  char buf[256];
+  os << "Parameters (units R = v0 = M_boids = 1)\n";
+  for (const auto& s : key_specs()) {
+    std::snprintf(buf, sizeof buf, "  [%-5s] %-13s = %-14s %-28s %s; %s\n",
+                  std::string(s.table).c_str(), std::string(s.name).c_str(),
+                  get_text(p, s.name).c_str(), std::string(s.symbol).c_str(),
+                  std::string(s.meaning).c_str(), describe_range(s).c_str());
+    os << buf;
+  }
+  const Model m = derive(p);
+  os << "\nDerived\n";
+  row(os, "m_boid", m.m_boid, "M_boids / N_boids");
+  row(os, "m_node", m.m_node, "M_nodes / N_nodes");
+  row(os, "delta_s", m.delta_s, "2 pi R / N_nodes, spring rest length");
+  row(os, "k_s", m.k_s, "k_spring m_node");
+  row(os, "tension T", tension(p), "M_boids v0^2 / (2 pi R), Eq. (A7)");
+  row(os, "line density mu", line_density(p), "M_nodes / (2 pi R)");
+  row(os, "compression speed v_c", compression_speed(p), "Eq. (A2)");
+  row(os, "steps", static_cast<double>(steps_for(p.t_max, p.dt)), "round(t_max / dt)");
+  row(os, "max stable dt", max_stable_dt(p), to_string(p.integrator).data());
+
+  os << "\nConstraints\n";
+  for (const auto& c : check(p)) {
+    const char* verdict = c.ok ? "ok" : (c.severity == Severity::hard ? "FAIL" : "warn");
+    std::snprintf(buf, sizeof buf, "  %-4s %-14s %-11.4g %s %-11.4g %s\n", verdict, c.id.c_str(),
+                  c.value, c.upper ? "< " : ">=", c.limit, c.description.c_str());
+    os << buf;
+  }
+
+  os << "\nLinear theory, Sec. III C\n";
+  const double k = theory::k_crit(p);
+  row(os, "k_crit R", k, "Eq. (25), beta_swim = 0");
+  row(os, "lambda_crit / R", 2 * std::numbers::pi / k, "2 pi / k_crit, Eq. (25)");
+  row(os, "lambda_crit / R (approx)", theory::lambda_crit_eq27(p), "Eq. (27)");
+  row(os, "k_crit R (approx)", theory::k_crit_approx(p), "Eq. (26)");
+  row(os, "k_crit R, beta_swim = 0.8", theory::k_crit(p, 0.8), "Eq. (25)");
+  row(os, "gamma t_R, delta_lag = 0.1", theory::growth_rate(p, k, 0.1), "Eq. (30) at k_crit");
+  return os.str();
+}
+
+int info_command(const InfoOptions& o) {
+  const Params p = resolve_params(o.config);
+  if (o.json) {
+    const nlohmann::json j = {{"params", io::params_json(p)},
+                              {"derived", io::derived_json(p)},
+                              {"constraints", io::constraints_json(p)}};
+    std::printf("%s\n", j.dump(2).c_str());
+  } else {
+    std::fputs(info_text(p).c_str(), stdout);
+  }
+  return 0;
+}
+
+}  // namespace boidloop::cli

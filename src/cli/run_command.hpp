@@ -1,0 +1,26 @@
+#pragma once
+// `boidloop run`: one simulation, and the files it writes.
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "cli/config_options.hpp"
+
+namespace boidloop::cli {
+
+struct RunOptions {
+  ConfigOptions config;
+  std::string out;   // output directory; "" means runs/<timestamp>
+  std::string init;  // a state CSV to start from
+  int threads = 0;   // 0: all cores
+  bool quiet = false;
+  bool allow_unstable = false;
+};
+
+/// Registers the subcommand; `o` must outlive parsing.
+CLI::App* add_run_command(CLI::App& app, RunOptions& o);
+
+/// Runs it; returns the exit code (0 done, 1 the simulation failed, 2 bad input).
+int run_command(const RunOptions& o);
+
+}  // namespace boidloop::cli

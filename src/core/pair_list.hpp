@@ -1,0 +1,31 @@
+#pragma once
+// Every pair of particles closer than a cutoff, each found once, in a fixed order. Forces are
+// computed once per pair in a loop without branches (no dependency between pairs), then added to
+// both particles in pair order: Newton's third law holds exactly, and each particle receives its
+// contributions in the same order for any thread count.
+
+#include <vector>
+
+#include "core/cell_grid.hpp"
+
+namespace boidloop {
+
+struct PairList {
+  // Pair p joins a[p] (first set) and b[p] (second set), both sorted positions in the grid;
+  // r2[p] = |x_a - x_b|^2 > 0. The arrays are kept at capacity; only the first n are pairs.
+  std::vector<int> a, b;
+  std::vector<double> r2;
+  std::vector<double> k;  // force / r of the pair, filled by the force kernel
+  std::vector<int> first; // pairs of a = i are first[i] .. first[i+1]: pairs come grouped by a
+  int n = 0;
+  int size() const { return n; }
+};
+
+/// Boid-boid pairs with 0 < r^2 < cut2, each unordered pair once (half stencil: own cell with
+/// b > a, then the cell east, then the three cells north), in cell order.
+void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out);
+
+/// Node-boid pairs (a = node, b = boid, sorted positions) with 0 < r^2 < cut2, in node cell order.
+void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out);
+
+}  // namespace boidloop

@@ -1,0 +1,420 @@
+#include "io/config.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <map>
+#include <optional>
+#include <sstream>
+#include <vector>
+
+#include <toml++/toml.h>
+
+namespace boidloop::io {
+
+namespace {
+
+constexpr std::array<std::string_view, 2> kTables{"model", "run"};
+
+std::string str(std::string_view s) {
+  return std::string(s);
+}
+
+std::string_view trim(std::string_view s) {
+  const auto first = s.find_first_not_of(" \t\r\n");
+  if (first == std::string_view::npos) return {};
+  const auto last = s.find_last_not_of(" \t\r\n");
+  return s.substr(first, last - first + 1);
+}
+
+char lower(char c) {
+  return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+}
+
+// Optimal string alignment distance: insertions, deletions, substitutions and swaps of two
+// neighbouring characters each cost one; letters are compared without case.
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  const std::size_t n = a.size(), m = b.size();
+  std::vector<std::size_t> d((n + 1) * (m + 1));
+  auto at = [m, &d](std::size_t i, std::size_t j) -> std::size_t& { return d[i * (m + 1) + j]; };
+  for (std::size_t i = 0; i <= n; ++i) at(i, 0) = i;
+  for (std::size_t j = 0; j <= m; ++j) at(0, j) = j;
+  for (std::size_t i = 1; i <= n; ++i) {
+    for (std::size_t j = 1; j <= m; ++j) {
+      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
+      std::size_t best = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
+      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
+          lower(a[i - 2]) == lower(b[j - 1]))
+        best = std::min(best, at(i - 2, j - 2) + 1);
+      at(i, j) = best;
+    }
+  }
+  return at(n, m);
+}
+
+constexpr std::size_t kMaxSuggestionDistance = 3;
+
+template <class Range, class Name>
+std::string closest(std::string_view name, const Range& candidates, Name name_of) {
+  std::string best;
+  std::size_t best_distance = kMaxSuggestionDistance + 1;
+  for (const auto& c : candidates) {
+    const std::string_view candidate = name_of(c);
+    const std::size_t dist = edit_distance(name, candidate);
+    if (dist < best_distance) {
+      best_distance = dist;
+      best = str(candidate);
+    }
+  }
+  return best;
+}
+
+std::string suggest_table(std::string_view name) {
+  return closest(name, kTables, [](std::string_view t) { return t; });
+}
+
+// "; did you mean 'x'?" or "", noting the table of the suggestion when it is not `table`.
+std::string did_you_mean(std::string_view name, std::string_view table) {
+  const std::string s = suggest_key(name);
+  if (s.empty()) return "";
+  std::string out = "; did you mean '" + s + "'";
+  const KeySpec* spec = find_key(s);
+  if (!table.empty() && spec != nullptr && spec->table != table)
+    out += " (in [" + str(spec->table) + "])";
+  return out + "?";
+}
+
+// A real as TOML: 17 significant digits, always with a fraction or exponent so it reads back as
+// a float.
+std::string format_real(double v) {
+  std::array<char, 64> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general,
+                               std::numeric_limits<double>::max_digits10);
+  std::string s(buf.data(), r.ptr);
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+// A real for messages: the shortest spelling that reads back as the same double.
+std::string show_real(double v) {
+  std::array<char, 64> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  std::string s(buf.data(), r.ptr);
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+std::string toml_quoted(std::string_view s) {
+  std::string out = "\"";
+  for (const char c : s) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      std::array<char, 8> buf{};
+      std::snprintf(buf.data(), buf.size(), "\\u%04x", u);
+      out += buf.data();
+    } else {
+      out += c;
+    }
+  }
+  return out + "\"";
+}
+
+// A TOML value as it would be written, on one line.
+std::string show(const toml::node& n) {
+  if (const auto* v = n.as_floating_point()) return show_real(v->get());
+  if (const auto* v = n.as_integer()) return std::to_string(v->get());
+  if (const auto* v = n.as_string()) return toml_quoted(v->get());
+  if (const auto* v = n.as_boolean()) return v->get() ? "true" : "false";
+  if (n.is_table()) return "{...}";
+  std::ostringstream os;
+  n.visit([&os](const auto& x) { os << x; });
+  std::string s = os.str();
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+// What a key accepts, after "expected".
+std::string expected(const KeySpec& spec) {
+  switch (spec.type) {
+    case KeyType::integer:
+      return describe_range(spec);
+    case KeyType::real:
+      return "a number " + describe_range(spec);
+    case KeyType::choice:
+      return "a string, " + describe_range(spec);
+  }
+  return describe_range(spec);
+}
+
+// Sets the key of `spec` from a TOML value; on failure returns what is wrong with the value.
+std::optional<std::string> assign(Params& p, const KeySpec& spec, const toml::node& node) {
+  const std::string wrong_type = "wrong type, expected " + expected(spec);
+  const std::string out_of_range = "must be " + describe_range(spec);
+  switch (spec.type) {
+    case KeyType::integer: {
+      const auto* v = node.as_integer();
+      if (v == nullptr) return wrong_type;
+      // Integers up to 2^53 in magnitude are exact doubles; larger ones are outside every range.
+      constexpr std::int64_t kExact = std::int64_t{1} << 53;
+      const std::int64_t x = v->get();
+      if (x > kExact || x < -kExact) return out_of_range;
+      if (set_number(p, spec.name, static_cast<double>(x))) return out_of_range;
+      return std::nullopt;
+    }
+    case KeyType::real: {
+      double x = 0;
+      if (const auto* f = node.as_floating_point())
+        x = f->get();
+      else if (const auto* i = node.as_integer())
+        x = static_cast<double>(i->get());
+      else
+        return wrong_type;
+      if (!std::isfinite(x)) return "must be finite and " + describe_range(spec);
+      if (set_number(p, spec.name, x)) return out_of_range;
+      return std::nullopt;
+    }
+    case KeyType::choice: {
+      const auto* s = node.as_string();
+      if (s == nullptr) return wrong_type;
+      if (set_choice(p, spec.name, s->get())) return out_of_range;
+      return std::nullopt;
+    }
+  }
+  return wrong_type;
+}
+
+std::string where(const std::string& source, std::uint32_t line) {
+  if (line == 0) return source;
+  return source + ":" + std::to_string(line);
+}
+
+std::string where(const std::string& source, const toml::source_position& pos) {
+  if (pos.line == 0) return source;
+  std::string s = where(source, pos.line);
+  if (pos.column != 0) s += ":" + std::to_string(pos.column);
+  return s;
+}
+
+bool is_bare_word(std::string_view s) {
+  if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
+  return std::all_of(s.begin(), s.end(), [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
+  });
+}
+
+std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw ConfigError("cannot read '" + path + "': it is a directory, not a config file");
+  errno = 0;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    const int err = errno;
+    throw ConfigError("cannot read '" + path +
+                      "': " + (err != 0 ? std::strerror(err) : "cannot open the file"));
+  }
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  if (in.bad()) {
+    const int err = errno;
+    throw ConfigError("cannot read '" + path +
+                      "': " + (err != 0 ? std::strerror(err) : "read failed"));
+  }
+  return text;
+}
+
+// One key = value of the file, with the table it was found in ("" at top level).
+struct Entry {
+  std::string_view table;
+  const toml::key* key;
+  const toml::node* node;
+};
+
+bool before(const Entry& a, const Entry& b) {
+  const auto& pa = a.key->source().begin;
+  const auto& pb = b.key->source().begin;
+  if (pa.line != pb.line) return pa.line < pb.line;
+  return pa.column < pb.column;
+}
+
+[[noreturn]] void top_level_error(const Entry& e, const std::string& at) {
+  const std::string key = str(e.key->str());
+  if (key == "model" || key == "run")
+    throw ConfigError(at + ": '" + key + "' must be a table, written [" + key + "]");
+  if (e.node->is_table() || e.node->is_array_of_tables()) {
+    std::string msg = at + ": unknown table [" + key + "]";
+    const std::string s = suggest_table(key);
+    msg += s.empty() ? "; the tables are [model] and [run]" : "; did you mean [" + s + "]?";
+    throw ConfigError(msg);
+  }
+  if (const KeySpec* spec = find_key(key))
+    throw ConfigError(at + ": key '" + key + "' belongs in [" + str(spec->table) +
+                      "], not at top level");
+  throw ConfigError(at + ": unknown key '" + key + "' at top level" + did_you_mean(key, ""));
+}
+
+}  // namespace
+
+std::string suggest_key(std::string_view name) {
+  return closest(name, key_specs(), [](const KeySpec& s) { return s.name; });
+}
+
+Params parse_config(std::string_view text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(where(source, e.source().begin) +
+                      ": malformed TOML: " + str(e.description()));
+  }
+
+  std::vector<Entry> entries;
+  for (auto&& [k, v] : root) {
+    const toml::table* t = v.as_table();
+    if (t != nullptr && (k.str() == "model" || k.str() == "run")) {
+      const std::string_view table = k.str() == "model" ? kTables[0] : kTables[1];
+      for (auto&& [k2, v2] : *t) entries.push_back({table, &k2, &v2});
+    } else {
+      entries.push_back({"", &k, &v});
+    }
+  }
+  // Report the first problem in the file, not the first in key order.
+  std::stable_sort(entries.begin(), entries.end(), before);
+
+  Params p;
+  std::map<std::string, std::uint32_t, std::less<>> line_of;
+  for (const Entry& e : entries) {
+    const std::string key = str(e.key->str());
+    const std::uint32_t line = e.key->source().begin.line;
+    const std::string at = where(source, line);
+    if (e.table.empty()) top_level_error(e, at);
+
+    const KeySpec* spec = find_key(key);
+    if (spec == nullptr)
+      throw ConfigError(at + ": unknown key '" + key + "' in [" + str(e.table) + "]" +
+                        did_you_mean(key, e.table));
+    if (spec->table != e.table)
+      throw ConfigError(at + ": key '" + key + "' belongs in [" + str(spec->table) + "], not [" +
+                        str(e.table) + "]");
+    if (auto err = assign(p, *spec, *e.node)) {
+      const std::uint32_t value_line = e.node->source().begin.line;
+      throw ConfigError(where(source, value_line != 0 ? value_line : line) + ": " + key + " = " +
+                        show(*e.node) + ": " + *err);
+    }
+    line_of[key] = line;
+  }
+
+  if (auto err = validate(p)) {
+    // validate() names the offending key first.
+    const std::string_view key = std::string_view(*err).substr(0, err->find(' '));
+    const auto it = line_of.find(key);
+    throw ConfigError(where(source, it != line_of.end() ? it->second : 0) + ": " + *err);
+  }
+  return p;
+}
+
+Params load_config(const std::string& path) {
+  return parse_config(read_text(path), path);
+}
+
+void apply_override(Params& p, std::string_view assignment) {
+  const std::string head = "--set " + str(assignment) + ": ";
+  const auto eq = assignment.find('=');
+  if (eq == std::string_view::npos) throw ConfigError(head + "expected key=value");
+  std::string_view name = trim(assignment.substr(0, eq));
+  const std::string_view text = trim(assignment.substr(eq + 1));
+  if (name.empty() || text.empty()) throw ConfigError(head + "expected key=value");
+
+  std::string_view table;
+  if (const auto dot = name.find('.'); dot != std::string_view::npos) {
+    table = name.substr(0, dot);
+    name = name.substr(dot + 1);
+    if (table.empty() || name.empty()) throw ConfigError(head + "expected key=value");
+    if (table != "model" && table != "run") {
+      const std::string s = suggest_table(table);
+      throw ConfigError(
+          head + "unknown table '" + str(table) + "'" +
+          (s.empty() ? "; the tables are model and run" : "; did you mean '" + s + "'?"));
+    }
+  }
+  const KeySpec* spec = find_key(name);
+  if (spec == nullptr)
+    throw ConfigError(head + "unknown key '" + str(name) + "'" + did_you_mean(name, table));
+  if (!table.empty() && spec->table != table)
+    throw ConfigError(head + "key '" + str(name) + "' belongs in [" + str(spec->table) +
+                      "], not [" + str(table) + "]");
+
+  std::optional<std::string> err;
+  if (spec->type == KeyType::choice && is_bare_word(text)) {
+    err = assign(p, *spec, toml::value<std::string>(str(text)));
+  } else {
+    toml::table doc;
+    try {
+      doc = toml::parse("v = " + str(text));
+    } catch (const toml::parse_error&) {
+      throw ConfigError(head + "'" + str(text) + "' is not a TOML value; expected " +
+                        expected(*spec));
+    }
+    const toml::node* value = doc.get("v");
+    if (doc.size() != 1 || value == nullptr)
+      throw ConfigError(head + "expected a single value after '='");
+    err = assign(p, *spec, *value);
+  }
+  if (err) throw ConfigError(head + *err);
+}
+
+std::string to_toml(const Params& p) {
+  struct Line {
+    std::string_view table;
+    std::string assignment;
+    std::string comment;
+  };
+  std::vector<Line> lines;
+  std::size_t width = 0;
+  for (const KeySpec& spec : key_specs()) {
+    std::string value;
+    switch (spec.type) {
+      case KeyType::integer:
+        value = get_text(p, spec.name);
+        break;
+      case KeyType::real:
+        value = format_real(get_number(p, spec.name));
+        break;
+      case KeyType::choice:
+        value = toml_quoted(get_text(p, spec.name));
+        break;
+    }
+    std::string assignment = str(spec.name) + " = " + value;
+    std::string comment =
+        spec.symbol == "-" ? str(spec.meaning) : str(spec.symbol) + ": " + str(spec.meaning);
+    width = std::max(width, assignment.size());
+    lines.push_back({spec.table, std::move(assignment), std::move(comment)});
+  }
+
+  std::string out =
+      "# boidloop parameters in the paper's dimensionless units (R = v0 = M_boids = 1, t_R = 1)\n";
+  for (const std::string_view table : kTables) {
+    out += "\n[" + str(table) + "]\n";
+    for (const Line& l : lines) {
+      if (l.table != table) continue;
+      out += l.assignment;
+      out.append(width + 2 - l.assignment.size(), ' ');
+      out += "# " + l.comment + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace boidloop::io

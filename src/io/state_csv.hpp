@@ -1,0 +1,32 @@
+#pragma once
+// A State as CSV: header "kind,x,y,vx,vy", then one row per particle, the boids first and then the
+// boundary nodes in loop order. Numbers have 17 significant digits, so every double reads back
+// bit for bit.
+
+#include <stdexcept>
+#include <string>
+#include <string_view>
+
+#include "core/state.hpp"
+
+namespace boidloop::io {
+
+/// A state file that cannot be read; what() names the source and line and what is wrong.
+class FormatError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// Header "kind,x,y,vx,vy", one row per particle, boids first then nodes in loop order, kind
+/// "boid" or "node", numbers printed as with %.17g (independent of the locale). Ends in a newline.
+std::string state_to_csv(const State& s);
+
+/// Parses such text; n_boids and n_nodes come from the rows, which must hold at least 1 boid and
+/// 5 nodes with finite numbers. Accepts LF or CRLF line endings and a final newline. The returned
+/// State has step 0. Throws FormatError naming `source`:line.
+State parse_state_csv(std::string_view text, const std::string& source);
+
+/// Reads and parses a file; a file that cannot be read throws FormatError too.
+State read_state_csv(const std::string& path);
+
+}  // namespace boidloop::io

@@ -1,1 +1,0 @@
-// Placeholder until the snapshot renderer lands.
