@@ -7,7 +7,8 @@
 
 namespace boidloop::theory {
 
-/// omega^2 of Eq. (24): alpha_bend k^4 / mu + T (1 - beta_swim) k^2 / mu. beta_swim = 0 is Eq. (22).
+/// omega^2 of Eq. (24): alpha_bend k^4 / mu + T (1 - beta_swim) k^2 / mu. beta_swim = 0 is Eq.
+/// (22).
 double omega2(const Params& p, double k, double beta_swim = 0);
 
 /// Phase velocity omega / (k v0) of Eq. (24) (Fig. 3).
@@ -25,7 +26,8 @@ double lambda_crit_eq27(const Params& p);
 /// Growth rate gamma(k) of Eq. (30): delta_lag T k^2 / (2 mu Re omega(k)).
 double growth_rate(const Params& p, double k, double delta_lag, double beta_swim = 0);
 
-/// gamma(k_crit) t_R of Eq. (31), numerical form: 2 delta_lag (1e-3/alpha_bend)^(1/2) (10/ratio)^(1/2).
+/// gamma(k_crit) t_R of Eq. (31), numerical form: 2 delta_lag (1e-3/alpha_bend)^(1/2)
+/// (10/ratio)^(1/2).
 double growth_rate_eq31(const Params& p, double delta_lag);
 
 /// The delta_lag that Eq. (31) needs to give a measured growth rate gamma t_R.

@@ -14,12 +14,14 @@ int main(int argc, char** argv) {
       "boidloop " BOIDLOOP_VERSION
       ": aligning, repelling self-propelled particles (boids) inside a damped elastic loop,\n"
       "the model of Quillen, Smucker & Peshkov, Phys. Rev. E 101, 052618 (2020).\n"
-      "Units: R = v0 = M_boids = 1. Start with `boidloop run` (Table I, 50 t_R) or `boidloop info`.",
+      "Units: R = v0 = M_boids = 1. Start with `boidloop run` (Table I, 50 t_R) or `boidloop "
+      "info`.",
       "boidloop"};
   app.set_version_flag("--version", BOIDLOOP_VERSION);
   app.require_subcommand(1);
-  app.footer("Exit status: 0 success, 1 the simulation failed, 2 bad input.\n"
-             "Run `boidloop COMMAND --help` for a command's options.");
+  app.footer(
+      "Exit status: 0 success, 1 the simulation failed, 2 bad input.\n"
+      "Run `boidloop COMMAND --help` for a command's options.");
 
   RunOptions run;
   InfoOptions info;

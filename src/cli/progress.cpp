@@ -39,8 +39,8 @@ std::string ProgressBar::line(std::int64_t done, std::int64_t total, double elap
   char buf[160];
   std::snprintf(buf, sizeof buf, "[%s] %3.0f%%  %lld/%lld %s  %s elapsed  %.0f %s/s  %s left",
                 bar.c_str(), 100 * frac, static_cast<long long>(done),
-                static_cast<long long>(total), unit.c_str(), format_duration(elapsed).c_str(),
-                rate, unit.c_str(), format_duration(left).c_str());
+                static_cast<long long>(total), unit.c_str(), format_duration(elapsed).c_str(), rate,
+                unit.c_str(), format_duration(left).c_str());
   return buf;
 }
 

@@ -31,8 +31,9 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
   cmd->add_option("--init", o.init,
                   "start from a state CSV (kind,x,y,vx,vy; e.g. a run's final_state.csv); "
                   "n_boids and n_nodes come from the file");
-  cmd->add_option("--threads", o.threads, "threads inside a step (default: all cores); the "
-                                          "results are the same bits for any count")
+  cmd->add_option("--threads", o.threads,
+                  "threads inside a step (default: all cores); the "
+                  "results are the same bits for any count")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet,-q", o.quiet, "no progress bar and no warnings");
   cmd->add_flag("--allow-unstable", o.allow_unstable,
@@ -65,8 +66,9 @@ bool check_constraints(const Params& p, const RunOptions& o) {
     line << c.id << ": " << c.description << ": " << c.value << " should be " << rel << " "
          << c.limit;
     if (c.severity == Severity::hard && !o.allow_unstable) {
-      std::fprintf(stderr, "boidloop: error: dt = %g breaks the stability limit of the integrator\n"
-                           "  %s\n  use dt < %g, or --allow-unstable to run anyway\n",
+      std::fprintf(stderr,
+                   "boidloop: error: dt = %g breaks the stability limit of the integrator\n"
+                   "  %s\n  use dt < %g, or --allow-unstable to run anyway\n",
                    p.dt, line.str().c_str(), max_stable_dt(p));
       ok = false;
     } else if (!o.quiet) {
@@ -106,7 +108,8 @@ RunResult simulate(Simulation& sim, TimeSeries& ts, const RunOptions& o) {
     r.info.status = "failed";
     r.info.message = e.what();
   }
-  r.info.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.info.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.info.steps = r.info.status == "failed" ? done : total;
   r.info.t = static_cast<double>(r.last_good.step) * p.dt;
   return r;

@@ -16,8 +16,8 @@
 namespace boidloop {
 
 struct Forces {
-  std::vector<double> bx, by;  // on boids
-  std::vector<double> nx, ny;  // on nodes
+  std::vector<double> bx, by;            // on boids
+  std::vector<double> nx, ny;            // on nodes
   void reset(int n_boids, int n_nodes);  // resize and zero
 };
 

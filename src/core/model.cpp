@@ -14,7 +14,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The highest boundary frequencies: the zig-zag mode k = pi/Delta s, where a spring chain has
 // omega^2 = 4 k_s/m_node and the five-point stencil of Eq. (15) has eigenvalue 16/Delta s^4.
-double omega2_springs(const Model& m) { return 4.0 * m.k_s / m.m_node; }
+double omega2_springs(const Model& m) {
+  return 4.0 * m.k_s / m.m_node;
+}
 double omega2_bending(const Model& m) {
   return 16.0 * m.alpha_bend / (m.m_node * m.delta_s * m.delta_s * m.delta_s);
 }
@@ -64,9 +66,15 @@ Model derive(const Params& p) {
   return m;
 }
 
-double tension(const Params&) { return 1.0 / kTwoPi; }
-double line_density(const Params& p) { return p.mass_ratio / kTwoPi; }
-double compression_speed(const Params& p) { return std::sqrt(p.k_spring) * kTwoPi / p.n_nodes; }
+double tension(const Params&) {
+  return 1.0 / kTwoPi;
+}
+double line_density(const Params& p) {
+  return p.mass_ratio / kTwoPi;
+}
+double compression_speed(const Params& p) {
+  return std::sqrt(p.k_spring) * kTwoPi / p.n_nodes;
+}
 
 std::vector<Constraint> check(const Params& p) {
   const Model m = derive(p);
@@ -81,10 +89,10 @@ std::vector<Constraint> check(const Params& p) {
   const double a5 = m.alpha_bend > 0
                         ? std::sqrt(m.m_node / (m.alpha_bend * m.delta_s)) * m.delta_s * m.delta_s
                         : kInf;
-  c.push_back(make("A5", "dt < sqrt(m_node/(alpha_bend Ds)) Ds^2: bending wave at k = 1/Ds", dt,
-                   a5, true, Severity::soft));
-  const double a6 = std::min({m.delta_s, std::sqrt(std::numbers::pi / p.n_boids), m.d_repel,
-                              m.d_align, m.d_interact});
+  c.push_back(make("A5", "dt < sqrt(m_node/(alpha_bend Ds)) Ds^2: bending wave at k = 1/Ds", dt, a5,
+                   true, Severity::soft));
+  const double a6 = std::min(
+      {m.delta_s, std::sqrt(std::numbers::pi / p.n_boids), m.d_repel, m.d_align, m.d_interact});
   c.push_back(make("A6", "dt v0 < min(Ds, sqrt(pi R^2/N_boids), d_repel, d_align, d_interact)", dt,
                    a6, true, Severity::soft));
   const double eps_ks = p.n_nodes / (kTwoPi * kTwoPi * m.k_s);
@@ -93,21 +101,23 @@ std::vector<Constraint> check(const Params& p) {
   const double a9 = m.d_repel > 0 ? p.u_repel / m.d_repel : 0.0;
   c.push_back(make("A9", "(F_interact/m_boid)(d_interact/Ds) >= U_repel/d_repel: boundary wins",
                    m.f_interact / m.m_boid * m.d_interact / m.delta_s, a9, false, Severity::soft));
-  c.push_back(make("A10", "(F_interact/m_boid) dt/v0 <~ 1: a boid moves little per step at the wall",
+  c.push_back(make("A10",
+                   "(F_interact/m_boid) dt/v0 <~ 1: a boid moves little per step at the wall",
                    m.f_interact / m.m_boid * dt, 1.0, true, Severity::soft));
 
   const Model& mm = m;
   c.push_back(make("stab-springs", scheme + ": springs, zig-zag mode omega = 2 sqrt(k_s/m_node)",
                    dt, stable_dt(integ, omega2_springs(mm), m.gamma_damp), true, Severity::hard));
-  c.push_back(make("stab-bending", scheme + ": bending, zig-zag mode omega = 4 sqrt(alpha_bend/(m_node Ds^3))",
-                   dt, stable_dt(integ, omega2_bending(mm), m.gamma_damp), true, Severity::hard));
-  c.push_back(make("stab-boundary", scheme + ": springs and bending together",
-                   dt, stable_dt(integ, omega2_springs(mm) + omega2_bending(mm), m.gamma_damp),
-                   true, Severity::hard));
-  // A bounce off the wall is transient, so its limit is the oscillator bound of either scheme.
-  c.push_back(make("stab-interact", "node-boid contact stiffness F_interact/d_interact on the reduced mass",
-                   dt, stable_dt(Integrator::semi_implicit, omega2_interact(mm), 0.0), true,
+  c.push_back(make("stab-bending",
+                   scheme + ": bending, zig-zag mode omega = 4 sqrt(alpha_bend/(m_node Ds^3))", dt,
+                   stable_dt(integ, omega2_bending(mm), m.gamma_damp), true, Severity::hard));
+  c.push_back(make("stab-boundary", scheme + ": springs and bending together", dt,
+                   stable_dt(integ, omega2_springs(mm) + omega2_bending(mm), m.gamma_damp), true,
                    Severity::hard));
+  // A bounce off the wall is transient, so its limit is the oscillator bound of either scheme.
+  c.push_back(make(
+      "stab-interact", "node-boid contact stiffness F_interact/d_interact on the reduced mass", dt,
+      stable_dt(Integrator::semi_implicit, omega2_interact(mm), 0.0), true, Severity::hard));
   c.push_back(make("stab-align", "velocity relaxation alpha_align dt < 2", dt,
                    m.alpha_align > 0 ? 2.0 / m.alpha_align : kInf, true, Severity::hard));
   return c;

@@ -11,11 +11,11 @@ namespace boidloop {
 struct Model {
   int n_boids = 0;
   int n_nodes = 0;
-  double m_boid = 0;      // M_boids / N_boids = 1 / N_boids
-  double m_node = 0;      // M_nodes / N_nodes = mass_ratio / N_nodes
-  double delta_s = 0;     // 2 pi R / N_nodes: spring rest length and the Delta s of Eq. (15)
-  double k_s = 0;         // k_spring * m_node: the spring constant scales with node mass
-  double alpha_align = 0; // 1/t_R
+  double m_boid = 0;       // M_boids / N_boids = 1 / N_boids
+  double m_node = 0;       // M_nodes / N_nodes = mass_ratio / N_nodes
+  double delta_s = 0;      // 2 pi R / N_nodes: spring rest length and the Delta s of Eq. (15)
+  double k_s = 0;          // k_spring * m_node: the spring constant scales with node mass
+  double alpha_align = 0;  // 1/t_R
   double d_align = 0;
   double u_repel = 0;
   double d_repel = 0;
@@ -27,8 +27,8 @@ struct Model {
   Integrator integrator = Integrator::semi_implicit;
 
   // Cutoffs, all strict (r < cutoff).
-  double cut_repel() const { return 2.0 * d_repel; }         // Eq. (4)
-  double cut_interact() const { return 3.0 * d_interact; }   // Eq. (20)
+  double cut_repel() const { return 2.0 * d_repel; }        // Eq. (4)
+  double cut_interact() const { return 3.0 * d_interact; }  // Eq. (20)
   double cut_boid() const { return d_align > cut_repel() ? d_align : cut_repel(); }
 };
 
@@ -59,8 +59,8 @@ std::vector<Constraint> check(const Params& p);
 double max_stable_dt(const Params& p);
 
 /// Boundary quantities of Appendix A2, A4 and A7.
-double tension(const Params& p);           // T = M_boids v0^2 / (2 pi R), Eq. (A7)
-double line_density(const Params& p);      // mu = M_nodes / (2 pi R)
-double compression_speed(const Params& p); // v_c = sqrt(k_s/m_node) Delta s, Eq. (A2)
+double tension(const Params& p);            // T = M_boids v0^2 / (2 pi R), Eq. (A7)
+double line_density(const Params& p);       // mu = M_nodes / (2 pi R)
+double compression_speed(const Params& p);  // v_c = sqrt(k_s/m_node) Delta s, Eq. (A2)
 
 }  // namespace boidloop

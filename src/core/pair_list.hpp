@@ -15,8 +15,8 @@ struct PairList {
   // r2[p] = |x_a - x_b|^2 > 0. The arrays are kept at capacity; only the first n are pairs.
   std::vector<int> a, b;
   std::vector<double> r2;
-  std::vector<double> k;  // force / r of the pair, filled by the force kernel
-  std::vector<int> first; // pairs of a = i are first[i] .. first[i+1]: pairs come grouped by a
+  std::vector<double> k;   // force / r of the pair, filled by the force kernel
+  std::vector<int> first;  // pairs of a = i are first[i] .. first[i+1]: pairs come grouped by a
   int n = 0;
   int size() const { return n; }
 };

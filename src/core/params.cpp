@@ -15,8 +15,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // name, table, symbol, meaning, type, min, max, min_inclusive, choices
 constexpr std::array<KeySpec, 20> kSpecs{{
     {"n_boids", "model", "N_boids", "number of boids", KeyType::integer, 1, 1e7, true, ""},
-    {"n_nodes", "model", "N_nodes", "number of boundary nodes", KeyType::integer, 5, 1e7, true,
-     ""},
+    {"n_nodes", "model", "N_nodes", "number of boundary nodes", KeyType::integer, 5, 1e7, true, ""},
     {"mass_ratio", "model", "M_nodes/M_boids", "boundary to boid mass ratio", KeyType::real, 0,
      kInf, false, ""},
     {"alpha_align", "model", "alpha_align t_R", "alignment and propulsion rate, Eq. (5)",
@@ -48,8 +47,8 @@ constexpr std::array<KeySpec, 20> kSpecs{{
      KeyType::real, 0, 1, false, ""},
     {"inner_radius", "run", "r/R", "inner radius of the starting annulus", KeyType::real, 0, 1,
      true, ""},
-    {"seed", "run", "-", "seed of the counter-based generator", KeyType::integer, 0, 9007199254740991.0,
-     true, ""},
+    {"seed", "run", "-", "seed of the counter-based generator", KeyType::integer, 0,
+     9007199254740991.0, true, ""},
     {"sample_every", "run", "steps", "steps between samples of timeseries.csv", KeyType::integer, 1,
      1e9, true, ""},
 }};
@@ -106,7 +105,9 @@ std::string range_error(const KeySpec& s, std::string_view shown) {
 
 }  // namespace
 
-std::span<const KeySpec> key_specs() { return kSpecs; }
+std::span<const KeySpec> key_specs() {
+  return kSpecs;
+}
 
 const KeySpec* find_key(std::string_view name) {
   for (const auto& s : kSpecs)
@@ -127,7 +128,9 @@ std::string describe_range(const KeySpec& s) {
   return os.str();
 }
 
-std::string_view to_string(Start s) { return s == Start::rotating ? "rotating" : "still"; }
+std::string_view to_string(Start s) {
+  return s == Start::rotating ? "rotating" : "still";
+}
 
 std::string_view to_string(Integrator i) {
   return i == Integrator::semi_implicit ? "semi_implicit" : "explicit_euler";
@@ -182,7 +185,8 @@ std::optional<std::string> set_choice(Params& p, std::string_view name, std::str
     return std::nullopt;
   }
   if (name == "integrator" && (value == "semi_implicit" || value == "explicit_euler")) {
-    p.integrator = value == "semi_implicit" ? Integrator::semi_implicit : Integrator::explicit_euler;
+    p.integrator =
+        value == "semi_implicit" ? Integrator::semi_implicit : Integrator::explicit_euler;
     return std::nullopt;
   }
   return std::string(name) + " = \"" + std::string(value) + "\": must be " + describe_range(*s);

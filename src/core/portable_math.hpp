@@ -51,7 +51,8 @@ inline double exp_negative(double x) {
   const double t = x * detail::inv_ln2 + shifter;
   const double k = t - shifter;
   const double r = (x - k * detail::ln2_hi) - k * detail::ln2_lo;
-  const std::uint64_t kbits = std::bit_cast<std::uint64_t>(t) - std::bit_cast<std::uint64_t>(shifter);
+  const std::uint64_t kbits =
+      std::bit_cast<std::uint64_t>(t) - std::bit_cast<std::uint64_t>(shifter);
   const double scale = std::bit_cast<double>((kbits + 1023) << 52);
   return detail::exp_kernel(r) * scale;
 }

@@ -17,7 +17,9 @@
 
 namespace boidloop {
 
-std::int64_t steps_for(double t_max, double dt) { return std::llround(t_max / dt); }
+std::int64_t steps_for(double t_max, double dt) {
+  return std::llround(t_max / dt);
+}
 
 int max_threads() {
 #ifdef _OPENMP
@@ -40,9 +42,9 @@ Simulation::Simulation(const Params& p, State initial)
     : params_(validated(p)), model_(derive(p)), state_(std::move(initial)) {
   if (state_.n_boids() != p.n_boids || state_.n_nodes() != p.n_nodes)
     throw std::invalid_argument("state has " + std::to_string(state_.n_boids()) + " boids and " +
-                                std::to_string(state_.n_nodes()) + " nodes; n_boids = " +
-                                std::to_string(p.n_boids) + ", n_nodes = " +
-                                std::to_string(p.n_nodes));
+                                std::to_string(state_.n_nodes()) +
+                                " nodes; n_boids = " + std::to_string(p.n_boids) +
+                                ", n_nodes = " + std::to_string(p.n_nodes));
   if (auto err = check_finite(state_, model_.dt))
     throw std::invalid_argument("initial state: " + *err);
 }

@@ -94,18 +94,8 @@ std::string did_you_mean(std::string_view name, std::string_view table) {
   return out + "?";
 }
 
-// A real as TOML: 17 significant digits, always with a fraction or exponent so it reads back as
-// a float.
-std::string format_real(double v) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::general,
-                               std::numeric_limits<double>::max_digits10);
-  std::string s(buf.data(), r.ptr);
-  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
-  return s;
-}
-
-// A real for messages: the shortest spelling that reads back as the same double.
+// A real as TOML and in messages: the shortest spelling that reads back as the same double,
+// always with a fraction or exponent so that TOML reads it back as a float.
 std::string show_real(double v) {
   std::array<char, 64> buf{};
   const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
@@ -390,7 +380,7 @@ std::string to_toml(const Params& p) {
         value = get_text(p, spec.name);
         break;
       case KeyType::real:
-        value = format_real(get_number(p, spec.name));
+        value = show_real(get_number(p, spec.name));
         break;
       case KeyType::choice:
         value = toml_quoted(get_text(p, spec.name));

@@ -25,7 +25,9 @@ nlohmann::json params_json(const Params& p) {
 
 namespace {
 // JSON has no NaN or infinity; an undefined number is null.
-nlohmann::json number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json number(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 }  // namespace
 
 nlohmann::json derived_json(const Params& p) {

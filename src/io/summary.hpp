@@ -18,7 +18,7 @@ struct RunInfo {
   double t = 0;                      // time reached, t_R
   double wall_seconds = 0;
   int threads = 1;
-  std::string init;                  // the --init file, or "" for Appendix A1
+  std::string init;  // the --init file, or "" for Appendix A1
 };
 
 /// Every parameter under its config key.

@@ -12,8 +12,7 @@ TEST(Profile, EveryPhaseOfAStepIsTimed) {
   sim.advance(20);
   const Profile& p = sim.profile();
   EXPECT_EQ(p.steps, 20);
-  for (int k = 0; k < static_cast<int>(Phase::count); ++k)
-    EXPECT_GT(p.ns[k], 0) << kPhaseNames[k];
+  for (int k = 0; k < static_cast<int>(Phase::count); ++k) EXPECT_GT(p.ns[k], 0) << kPhaseNames[k];
   double sum = 0;
   for (int k = 0; k < static_cast<int>(Phase::count); ++k) sum += p.seconds(static_cast<Phase>(k));
   EXPECT_DOUBLE_EQ(sum, p.total_seconds());

@@ -39,7 +39,8 @@ TEST(Rng, UniformIsInUnitIntervalWithTheRightMoments) {
 TEST(Rng, NeighbouringStreamsAreUncorrelated) {
   const int n = 100000;
   double sxy = 0;
-  for (int k = 0; k < n; ++k) sxy += (rng::uniform(5, k, 0) - 0.5) * (rng::uniform(5, k + 1, 0) - 0.5);
+  for (int k = 0; k < n; ++k)
+    sxy += (rng::uniform(5, k, 0) - 0.5) * (rng::uniform(5, k + 1, 0) - 0.5);
   EXPECT_NEAR(sxy / n, 0.0, 4.0 / 12 / std::sqrt(n));
 }
 

@@ -403,7 +403,7 @@ TEST(ToToml, Layout) {
   }
   EXPECT_TRUE(Contains(text, "\nn_boids = 400 "));
   EXPECT_TRUE(Contains(text, "\nseed = 1 "));
-  EXPECT_TRUE(Contains(text, "\nd_align = 0.20000000000000001 "));
+  EXPECT_TRUE(Contains(text, "\nd_align = 0.2 "));
   EXPECT_TRUE(Contains(text, "\nk_spring = 20000.0 "));
   EXPECT_TRUE(Contains(text, "\nstart = \"rotating\" "));
   EXPECT_TRUE(Contains(text, "\nintegrator = \"semi_implicit\" "));

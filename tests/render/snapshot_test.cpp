@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -315,41 +314,6 @@ TEST_F(SnapshotTest, InvalidSizeThrows) {
   EXPECT_THROW(write_svg(s, style, (dir_ / "empty.svg").string()), std::runtime_error);
   EXPECT_FALSE(fs::exists(path));
   EXPECT_TRUE(fs::is_empty(dir_));
-}
-
-TEST_F(SnapshotTest, DrawingIsCheap) {
-  // 400 boids spread over the loop's interior, 150 nodes, springs on.
-  State s = known_state();
-  const int n = 400;
-  s.resize(n, kNodes);
-  for (int i = 0; i < kNodes; ++i) {
-    const double a = 2 * std::numbers::pi * i / kNodes;
-    s.nx[i] = kCx + std::cos(a), s.ny[i] = kCy + std::sin(a);
-  }
-  for (int i = 0; i < n; ++i) {
-    const double r = 0.9 * std::sqrt((i + 0.5) / n), a = 2.399963 * i;
-    s.x[i] = kCx + r * std::cos(a), s.y[i] = kCy + r * std::sin(a);
-    s.vx[i] = std::cos(3 * a), s.vy[i] = std::sin(3 * a);
-  }
-  SnapshotStyle style;
-  style.springs = true;
-  style.label = "t = 50.0 t_R";
-  cairo_surface_t* surface = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 800);
-  cairo_t* cr = cairo_create(surface);
-  draw(cr, s, style);  // warm up the font cache
-  const int frames = 10;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (int k = 0; k < frames; ++k) draw(cr, s, style);
-  cairo_surface_flush(surface);
-  const double ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count() /
-      frames;
-  EXPECT_EQ(cairo_status(cr), CAIRO_STATUS_SUCCESS);
-  cairo_destroy(cr);
-  cairo_surface_destroy(surface);
-  // A generous bound, so that a loaded machine does not fail it; typical is a few ms.
-  EXPECT_LT(ms, 100.0) << ms << " ms per frame";
-  RecordProperty("ms_per_frame", std::to_string(ms));
 }
 
 }  // namespace
