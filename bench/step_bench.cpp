@@ -27,8 +27,8 @@ void report(benchmark::State& st, const Simulation& sim, const boidloop::Profile
     st.counters[std::string(boidloop::kPhaseNames[k]) + "_us"] =
         1e-3 * static_cast<double>(now.ns[k] - before.ns[k]) / steps;
   const double particles = sim.params().n_boids + sim.params().n_nodes;
-  st.counters["particle_steps/s"] =
-      benchmark::Counter(particles * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["particle_steps/s"] = benchmark::Counter(
+      particles * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
   st.counters["n_nodes"] = sim.params().n_nodes;
 }
 
