@@ -1,5 +1,7 @@
 #include "cli/config_options.hpp"
 
+#include <charconv>
+
 #include "io/config.hpp"
 
 namespace boidloop::cli {
@@ -18,7 +20,16 @@ void add_config_options(CLI::App& app, ConfigOptions& o) {
 Params resolve_params(const ConfigOptions& o) {
   Params p = o.config.empty() ? Params{} : io::load_config(o.config);
   for (const auto& s : o.sets) io::apply_override(p, s);
-  if (o.seed) io::apply_override(p, "seed=" + std::to_string(*o.seed));
+  if (o.seed) {
+    const std::string& text = *o.seed;
+    std::uint64_t seed = 0;
+    const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), seed);
+    const auto err = ec == std::errc() && end == text.data() + text.size()
+                         ? set_number(p, "seed", static_cast<double>(seed))
+                         : std::optional<std::string>("not an integer");
+    if (err || static_cast<std::uint64_t>(get_number(p, "seed")) != seed)
+      throw io::ConfigError("--seed " + text + ": must be " + describe_range(*find_key("seed")));
+  }
   if (auto err = validate(p)) throw io::ConfigError(*err);
   return p;
 }

@@ -12,9 +12,9 @@
 namespace boidloop::cli {
 
 struct ConfigOptions {
-  std::string config;             // a TOML file, or "" for the defaults
-  std::vector<std::string> sets;  // key=value, applied in order after the file
-  std::optional<std::uint64_t> seed;
+  std::string config;               // a TOML file, or "" for the defaults
+  std::vector<std::string> sets;    // key=value, applied in order after the file
+  std::optional<std::string> seed;  // checked in resolve_params
 };
 
 void add_config_options(CLI::App& app, ConfigOptions& o);

@@ -10,13 +10,14 @@ namespace boidloop::cli {
 std::string format_duration(double s) {
   char buf[32];
   if (!std::isfinite(s) || s < 0) return "?";
-  if (s < 60)
-    std::snprintf(buf, sizeof buf, "%.1fs", s);
-  else if (s < 3600)
-    std::snprintf(buf, sizeof buf, "%dm%02ds", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
+  if (s > 1e8) return ">3y";
+  const long long whole = std::llround(s);
+  if (s < 59.95)
+    std::snprintf(buf, sizeof buf, "%.1fs", s + 0.0);  // + 0.0 turns -0 into 0
+  else if (whole < 3600)
+    std::snprintf(buf, sizeof buf, "%lldm%02llds", whole / 60, whole % 60);
   else
-    std::snprintf(buf, sizeof buf, "%dh%02dm", static_cast<int>(s) / 3600,
-                  static_cast<int>(s) % 3600 / 60);
+    std::snprintf(buf, sizeof buf, "%lldh%02lldm", whole / 3600, whole % 3600 / 60);
   return buf;
 }
 

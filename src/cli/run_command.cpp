@@ -58,24 +58,23 @@ std::string default_out_dir() {
 
 // Refuses a dt that breaks a hard limit (unless allowed); prints the soft constraints it breaks.
 bool check_constraints(const Params& p, const RunOptions& o) {
-  bool ok = true;
+  std::string hard, soft;
   for (const auto& c : check(p)) {
     if (c.ok) continue;
-    const char* rel = c.upper ? "<" : ">=";
     std::ostringstream line;
-    line << c.id << ": " << c.description << ": " << c.value << " should be " << rel << " "
-         << c.limit;
-    if (c.severity == Severity::hard && !o.allow_unstable) {
-      std::fprintf(stderr,
-                   "boidloop: error: dt = %g breaks the stability limit of the integrator\n"
-                   "  %s\n  use dt < %g, or --allow-unstable to run anyway\n",
-                   p.dt, line.str().c_str(), max_stable_dt(p));
-      ok = false;
-    } else if (!o.quiet) {
-      std::fprintf(stderr, "boidloop: warning: %s\n", line.str().c_str());
-    }
+    line << "  " << c.id << ": " << c.description << ": " << c.value << " should be "
+         << (c.upper ? "<" : ">=") << " " << c.limit << "\n";
+    (c.severity == Severity::hard ? hard : soft) += line.str();
   }
-  return ok;
+  if (!soft.empty() && !o.quiet)
+    std::fprintf(stderr, "boidloop: warning: outside the paper's constraints (Appendix):\n%s",
+                 soft.c_str());
+  if (hard.empty() || o.allow_unstable) return true;
+  std::fprintf(stderr,
+               "boidloop: error: dt = %g breaks the stability limit of %s:\n%s"
+               "  use dt < %g, or --allow-unstable to run anyway\n",
+               p.dt, std::string(to_string(p.integrator)).c_str(), hard.c_str(), max_stable_dt(p));
+  return false;
 }
 
 struct RunResult {

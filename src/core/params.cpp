@@ -198,6 +198,11 @@ std::optional<std::string> validate(const Params& p) {
     const double v = get_number(p, s.name);
     if (!in_range(s, v)) return range_error(s, get_text(p, s.name));
   }
+  // Steps are counted in 64-bit integers; 1e12 steps is far beyond any run and far inside them.
+  if (!(p.t_max / p.dt <= 1e12))
+    return "t_max/dt = " + format_number(p.t_max / p.dt) +
+           " steps (t_max = " + format_number(p.t_max) + ", dt = " + format_number(p.dt) +
+           "): must be <= 1e12";
   if (p.inner_radius >= p.init_radius)
     return "inner_radius = " + format_number(p.inner_radius) +
            ": must be < init_radius = " + format_number(p.init_radius);

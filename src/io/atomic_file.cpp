@@ -19,8 +19,9 @@ void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& 
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
+    const std::string reason = ec.message();
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string() + ": " + ec.message());
+    throw std::runtime_error("cannot write " + path.string() + ": " + reason);
   }
 }
 

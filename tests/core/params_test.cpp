@@ -83,6 +83,16 @@ TEST(Params, ValidateChecksCrossKeyRules) {
   EXPECT_NE(err->find("k_spring = -1"), std::string::npos);
 }
 
+TEST(Params, StepCountMustFitComfortablyInSixtyFourBits) {
+  Params p;
+  p.dt = 1e-300;
+  auto err = validate(p);
+  ASSERT_TRUE(err);
+  EXPECT_NE(err->find("t_max/dt"), std::string::npos) << *err;
+  p.dt = 50.0 / 1e12;
+  EXPECT_FALSE(validate(p));
+}
+
 TEST(Params, FixedDensityScalingIsTheIdentityAtTheReferenceSize) {
   const Params p;
   EXPECT_EQ(similar_at_fixed_density(p, 400), p);

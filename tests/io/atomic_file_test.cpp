@@ -105,6 +105,8 @@ TEST_F(AtomicFile, FailedCommitRemovesTheTemporaryAndKeepsTheTarget) {
     ADD_FAILURE() << "no error";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(target.string()), std::string::npos) << e.what();
+    // The reason is the rename's, not that of the clean-up that followed it.
+    EXPECT_EQ(std::string(e.what()).find("Success"), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(tmp));
   EXPECT_TRUE(fs::is_directory(target / "inside"));

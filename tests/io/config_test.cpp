@@ -366,7 +366,7 @@ TEST(ToToml, RoundTripsRandomReals) {
       if (s.type != KeyType::real || s.table != "model") continue;
       ASSERT_FALSE(set_number(p, s.name, std::ldexp(mantissa(rng), exponent(rng))).has_value());
     }
-    p.dt = std::ldexp(mantissa(rng), exponent(rng));
+    p.dt = std::ldexp(mantissa(rng), exponent(rng) / 3);  // t_max/dt stays below 1e12 steps
     p.t_max = std::ldexp(mantissa(rng), -exponent(rng) / 3);
     p.init_radius = std::ldexp(mantissa(rng), -1 - trial % 20);
     p.inner_radius = p.init_radius * std::ldexp(mantissa(rng), -2);

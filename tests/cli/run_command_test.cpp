@@ -1,0 +1,551 @@
+// `boidloop run` as a user sees it: the exit code, the messages for bad input, and the files a
+// run leaves in its output directory.
+
+#include "cli/run_command.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iterator>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "cli/cli_test_support.hpp"
+#include "io/state_csv.hpp"
+
+namespace boidloop::cli {
+namespace {
+
+namespace fs = std::filesystem;
+using testing::CliResult;
+using testing::CliTest;
+using testing::contains;
+using testing::count_rows;
+using testing::expect_bad_input;
+using testing::expect_completed_run;
+using testing::kOutputFiles;
+using testing::partial_outputs;
+
+// Ten steps of the default model: fast enough for every test here.
+const std::vector<std::string> kShort{"--set", "t_max=0.05"};
+
+class RunCommand : public CliTest {
+ protected:
+  fs::path out() const { return path("out"); }
+
+  // `boidloop run ARGS... --out out` plus the short duration.
+  CliResult run_short(std::vector<std::string> args) const {
+    std::vector<std::string> all{"run"};
+    all.insert(all.end(), args.begin(), args.end());
+    all.insert(all.end(), kShort.begin(), kShort.end());
+    all.insert(all.end(), {"--out", out().string()});
+    return run(all);
+  }
+
+  // Writes a config file and runs it.
+  CliResult run_config(const std::string& text) const {
+    write("bad.toml", text);
+    return run_short({"bad.toml"});
+  }
+
+  // A minimal valid state: `boids` boids near the centre and `nodes` nodes on the unit circle.
+  std::string state_csv(int boids, int nodes) const {
+    std::string s = "kind,x,y,vx,vy\n";
+    for (int i = 0; i < boids; ++i) s += "boid," + std::to_string(0.1 * i) + ",0.05,0,0.5\n";
+    for (int k = 0; k < nodes; ++k) {
+      const double a = 2 * std::numbers::pi * k / nodes;
+      s += "node," + std::to_string(std::cos(a)) + "," + std::to_string(std::sin(a)) + ",0,0\n";
+    }
+    return s;
+  }
+};
+
+// ---- Bad input: a config file ----
+
+TEST_F(RunCommand, RejectsUnknownKeyInConfigFile) {
+  const auto r = run_config("[model]\nfrobnication = 1\n");
+  expect_bad_input(r, {"bad.toml:2", "unknown key", "frobnication"}, out());
+}
+
+TEST_F(RunCommand, RejectsUnknownTable) {
+  const auto r = run_config("[modle]\nn_boids = 10\n");
+  expect_bad_input(r, {"bad.toml", "unknown table", "[modle]", "did you mean [model]"}, out());
+}
+
+TEST_F(RunCommand, RejectsMisspeltKeyWithSuggestion) {
+  const auto r = run_config("[model]\nd_alig = 0.3\n");
+  expect_bad_input(r, {"bad.toml:2", "d_alig", "did you mean 'd_align'"}, out());
+}
+
+TEST_F(RunCommand, SuggestsKeyWithSwappedLetters) {
+  const auto r = run_config("[model]\nk_sprnig = 100\n");
+  expect_bad_input(r, {"bad.toml:2", "k_sprnig", "did you mean 'k_spring'"}, out());
+}
+
+TEST_F(RunCommand, SuggestionNamesTheTableOfTheKey) {
+  const auto r = run_config("[model]\nt_mx = 1\n");
+  expect_bad_input(r, {"bad.toml:2", "t_mx", "did you mean 't_max' (in [run])"}, out());
+}
+
+TEST_F(RunCommand, RejectsStringForInteger) {
+  const auto r = run_config("[model]\nn_boids = \"many\"\n");
+  expect_bad_input(r, {"bad.toml:2", "n_boids", "\"many\"", "wrong type"}, out());
+}
+
+TEST_F(RunCommand, RejectsRealForInteger) {
+  const auto r = run_config("[model]\nn_boids = 3.5\n");
+  expect_bad_input(r, {"bad.toml:2", "n_boids", "3.5", "wrong type"}, out());
+}
+
+TEST_F(RunCommand, RejectsStringForReal) {
+  const auto r = run_config("[model]\nd_align = \"wide\"\n");
+  expect_bad_input(r, {"bad.toml:2", "d_align", "\"wide\"", "wrong type"}, out());
+}
+
+TEST_F(RunCommand, RejectsUnknownChoice) {
+  const auto r = run_config("[run]\nstart = \"spinning\"\n");
+  expect_bad_input(r, {"bad.toml:2", "start", "spinning", "rotating|still"}, out());
+}
+
+TEST_F(RunCommand, RejectsNegativeSize) {
+  const auto r = run_config("[model]\nn_boids = -5\n");
+  expect_bad_input(r, {"bad.toml:2", "n_boids", "-5"}, out());
+}
+
+TEST_F(RunCommand, RejectsZeroSize) {
+  const auto r = run_config("[model]\nd_repel = 0\n");
+  expect_bad_input(r, {"bad.toml:2", "d_repel = 0", "> 0"}, out());
+}
+
+TEST_F(RunCommand, RejectsFourNodes) {
+  const auto r = run_config("[model]\nn_nodes = 4\n");
+  expect_bad_input(r, {"bad.toml:2", "n_nodes = 4", "[5, "}, out());
+}
+
+TEST_F(RunCommand, RejectsDtAboveStabilityLimit) {
+  const auto r = run_config("[run]\ndt = 0.01\n");
+  expect_bad_input(r, {"dt = 0.01", "stability limit", "--allow-unstable"}, out());
+  // One message listing every broken limit, not one block per limit.
+  EXPECT_EQ(r.err.find("use dt <"), r.err.rfind("use dt <")) << r.err;
+  EXPECT_NE(r.err.find("stab-springs"), std::string::npos) << r.err;
+}
+
+TEST_F(RunCommand, RejectsDtAboveStabilityLimitFromSet) {
+  const auto r = run_short({"--set", "dt=0.01"});
+  expect_bad_input(r, {"dt = 0.01", "stability limit"}, out());
+}
+
+TEST_F(RunCommand, RejectsNonexistentConfigFile) {
+  const auto r = run_short({"no_such_config.toml"});
+  expect_bad_input(r, {"cannot read", "no_such_config.toml"}, out());
+}
+
+TEST_F(RunCommand, RejectsDirectoryAsConfigFile) {
+  fs::create_directories(path("conf.d"));
+  const auto r = run_short({"conf.d"});
+  expect_bad_input(r, {"conf.d", "directory"}, out());
+}
+
+TEST_F(RunCommand, RejectsMalformedTomlWithFileAndLine) {
+  const auto r = run_config("[model]\nn_boids = 10\nd_align = = 3\n");
+  expect_bad_input(r, {"bad.toml:3", "malformed TOML"}, out());
+}
+
+TEST_F(RunCommand, RejectsUnterminatedTableHeader) {
+  const auto r = run_config("[model\nn_boids = 10\n");
+  expect_bad_input(r, {"bad.toml:1", "malformed TOML"}, out());
+}
+
+TEST_F(RunCommand, RejectsKeyInTheWrongTable) {
+  const auto r = run_config("[model]\nn_boids = 10\ndt = 0.001\n");
+  expect_bad_input(r, {"bad.toml:3", "'dt'", "belongs in [run]", "not [model]"}, out());
+}
+
+TEST_F(RunCommand, RejectsKeyAtTopLevel) {
+  const auto r = run_config("n_boids = 10\n");
+  expect_bad_input(r, {"bad.toml:1", "'n_boids'", "belongs in [model]"}, out());
+}
+
+TEST_F(RunCommand, RejectsCrossKeyRuleInFile) {
+  const auto r = run_config("[run]\ninner_radius = 0.95\n");
+  expect_bad_input(r, {"bad.toml:2", "inner_radius = 0.95", "init_radius"}, out());
+}
+
+// ---- Bad input: --set ----
+
+TEST_F(RunCommand, RejectsSetWithoutEquals) {
+  const auto r = run_short({"--set", "n_boids"});
+  expect_bad_input(r, {"--set n_boids", "key=value"}, out());
+}
+
+TEST_F(RunCommand, RejectsSetWithEmptyValue) {
+  const auto r = run_short({"--set", "n_boids="});
+  expect_bad_input(r, {"--set n_boids=", "key=value"}, out());
+}
+
+TEST_F(RunCommand, RejectsSetUnknownKey) {
+  const auto r = run_short({"--set", "zorblat=1"});
+  expect_bad_input(r, {"zorblat", "unknown key"}, out());
+}
+
+TEST_F(RunCommand, RejectsSetMisspeltKeyWithSuggestion) {
+  const auto r = run_short({"--set", "alpha_alin=1"});
+  expect_bad_input(r, {"alpha_alin", "did you mean 'alpha_align'"}, out());
+}
+
+TEST_F(RunCommand, RejectsSetBadValue) {
+  const auto r = run_short({"--set", "n_boids=abc"});
+  expect_bad_input(r, {"n_boids", "abc"}, out());
+}
+
+TEST_F(RunCommand, RejectsSetOutOfRange) {
+  const auto r = run_short({"--set", "d_align=-1"});
+  expect_bad_input(r, {"d_align", "-1", "> 0"}, out());
+}
+
+TEST_F(RunCommand, RejectsSetUnknownTable) {
+  const auto r = run_short({"--set", "modl.n_boids=10"});
+  expect_bad_input(r, {"modl", "did you mean 'model'"}, out());
+}
+
+TEST_F(RunCommand, RejectsSetKeyInTheWrongTable) {
+  const auto r = run_short({"--set", "model.dt=0.001"});
+  expect_bad_input(r, {"dt", "belongs in [run]"}, out());
+}
+
+TEST_F(RunCommand, RejectsSetCrossKeyRule) {
+  const auto r = run_short({"--set", "inner_radius=0.95"});
+  expect_bad_input(r, {"inner_radius = 0.95", "init_radius"}, out());
+}
+
+// ---- Bad input: --init ----
+
+TEST_F(RunCommand, RejectsNonexistentInitFile) {
+  const auto r = run_short({"--init", "missing_state.csv"});
+  expect_bad_input(r, {"cannot read", "missing_state.csv"}, out());
+}
+
+TEST_F(RunCommand, RejectsDirectoryAsInitFile) {
+  fs::create_directories(path("states"));
+  const auto r = run_short({"--init", "states"});
+  expect_bad_input(r, {"states", "directory"}, out());
+}
+
+TEST_F(RunCommand, RejectsInitWithWrongHeader) {
+  write("init.csv", "x,y,vx,vy\n0,0,0,0\n");
+  const auto r = run_short({"--init", "init.csv"});
+  expect_bad_input(r, {"init.csv:1", "header", "kind,x,y,vx,vy"}, out());
+}
+
+TEST_F(RunCommand, RejectsInitWithNonNumberAndNamesTheLine) {
+  std::string text = state_csv(2, 6);
+  text += "node,0.5,oops,0,0\n";  // line 10: header, 2 boids, 6 nodes, then this one
+  write("init.csv", text);
+  const auto r = run_short({"--init", "init.csv"});
+  expect_bad_input(r, {"init.csv:10", "'oops'", "not a number"}, out());
+}
+
+TEST_F(RunCommand, RejectsInitWithTooFewNodes) {
+  write("init.csv", state_csv(3, 4));
+  const auto r = run_short({"--init", "init.csv"});
+  expect_bad_input(r, {"init.csv", "4 nodes", "at least 5"}, out());
+}
+
+TEST_F(RunCommand, RejectsInitWithoutBoids) {
+  write("init.csv", state_csv(0, 8));
+  const auto r = run_short({"--init", "init.csv"});
+  expect_bad_input(r, {"init.csv", "0 boids"}, out());
+}
+
+// ---- Bad input: options ----
+
+TEST_F(RunCommand, RejectsNegativeThreads) {
+  const auto r = run_short({"--threads", "-1"});
+  expect_bad_input(r, {"--threads", "-1"}, out());
+}
+
+TEST_F(RunCommand, RejectsNonNumericThreads) {
+  const auto r = run_short({"--threads", "many"});
+  expect_bad_input(r, {"--threads", "many"}, out());
+}
+
+TEST_F(RunCommand, RejectsNonNumericSeed) {
+  const auto r = run_short({"--seed", "abc"});
+  expect_bad_input(r, {"--seed", "abc"}, out());
+}
+
+TEST_F(RunCommand, RejectsSeedOutOfRange) {
+  const auto r = run_short({"--seed", "9007199254740993"});
+  expect_bad_input(r, {"seed", "9007199254740993"}, out());
+}
+
+TEST_F(RunCommand, RejectsUnknownOption) {
+  const auto r = run_short({"--frobnicate"});
+  expect_bad_input(r, {"--frobnicate"}, out());
+}
+
+TEST_F(RunCommand, RejectsOutDirThatIsAFile) {
+  write("out", "not a directory\n");
+  const auto r = run_short({});
+  EXPECT_TRUE(r.exited) << r;
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_TRUE(contains(r.err, "cannot create output directory")) << r;
+  EXPECT_TRUE(contains(r.err, out().string())) << r;
+  EXPECT_EQ(read("out"), "not a directory\n");
+}
+
+TEST_F(RunCommand, BadInputLeavesAnExistingOutDirUntouched) {
+  fs::create_directories(out());
+  write("out/notes.txt", "keep me\n");
+  const auto r = run_config("[model]\nn_boids = -5\n");
+  expect_bad_input(r, {"n_boids", "-5"}, out());
+  EXPECT_EQ(read("out/notes.txt"), "keep me\n");
+  std::size_t entries = 0;
+  for (const auto& e : fs::directory_iterator(out())) entries += e.exists() ? 1 : 0;
+  EXPECT_EQ(entries, 1u);
+}
+
+// ---- Runs that work ----
+
+TEST_F(RunCommand, ShortRunWritesAllFiles) {
+  const auto r = run_short({"--quiet"});
+  expect_completed_run(r, out());
+  for (const char* f : kOutputFiles) EXPECT_GT(fs::file_size(out() / f), 0u) << f;
+  EXPECT_EQ(partial_outputs(out()).size(), kOutputFiles.size());
+
+  const auto summary = read_json("out/summary.json");
+  EXPECT_EQ(summary.at("status"), "completed");
+  EXPECT_EQ(summary.at("message"), "");
+  EXPECT_EQ(summary.at("steps"), 10);
+  EXPECT_EQ(summary.at("seed"), 1);
+  EXPECT_EQ(summary.at("init"), "appendix_a1");
+  EXPECT_DOUBLE_EQ(summary.at("t").get<double>(), 0.05);
+  EXPECT_EQ(summary.at("params").at("n_boids"), 400);
+  EXPECT_EQ(summary.at("params").at("n_nodes"), 150);
+  EXPECT_DOUBLE_EQ(summary.at("params").at("t_max").get<double>(), 0.05);
+  EXPECT_TRUE(summary.at("constraints").is_array());
+  EXPECT_TRUE(summary.at("final").is_object());
+
+  const std::string state = read("out/final_state.csv");
+  EXPECT_TRUE(state.starts_with("kind,x,y,vx,vy\n"));
+  EXPECT_EQ(count_rows(state, "boid"), 400);
+  EXPECT_EQ(count_rows(state, "node"), 150);
+
+  EXPECT_TRUE(read("out/timeseries.csv").starts_with("step,"));
+  EXPECT_TRUE(contains(read("out/config.toml"), "t_max = 0.05"));
+  EXPECT_TRUE(read("out/final.png").starts_with("\x89PNG\r\n\x1a\n"));
+}
+
+TEST_F(RunCommand, SeedOptionReachesTheSummary) {
+  const auto r = run_short({"--quiet", "--seed", "7"});
+  expect_completed_run(r, out());
+  const auto summary = read_json("out/summary.json");
+  EXPECT_EQ(summary.at("seed"), 7);
+  EXPECT_EQ(summary.at("params").at("seed"), 7);
+}
+
+TEST_F(RunCommand, ConfigFileAndSetReachTheSummary) {
+  write("my.toml", "[model]\nd_align = 0.3\n[run]\nstart = \"still\"\n");
+  const auto r = run_short({"my.toml", "--set", "u_repel=0.2", "--quiet"});
+  expect_completed_run(r, out());
+  const auto params = read_json("out/summary.json").at("params");
+  EXPECT_DOUBLE_EQ(params.at("d_align").get<double>(), 0.3);
+  EXPECT_DOUBLE_EQ(params.at("u_repel").get<double>(), 0.2);
+  EXPECT_EQ(params.at("start"), "still");
+}
+
+TEST_F(RunCommand, WrittenConfigReproducesTheRun) {
+  const auto first = run_short({"--quiet", "--seed", "3", "--set", "d_align=0.25"});
+  expect_completed_run(first, out());
+  const fs::path again = path("again");
+  const auto second =
+      run({"run", (out() / "config.toml").string(), "--quiet", "--out", again.string()});
+  expect_completed_run(second, again);
+  EXPECT_EQ(testing::read_file(again / "final_state.csv"), read("out/final_state.csv"));
+  EXPECT_EQ(testing::read_file(again / "config.toml"), read("out/config.toml"));
+}
+
+TEST_F(RunCommand, ZeroDurationWritesTheStart) {
+  const auto r = run({"run", "--set", "t_max=0", "--quiet", "--out", out().string()});
+  expect_completed_run(r, out());
+  const auto summary = read_json("out/summary.json");
+  EXPECT_EQ(summary.at("steps"), 0);
+  EXPECT_EQ(summary.at("status"), "completed");
+}
+
+TEST_F(RunCommand, CreatesNestedOutDir) {
+  const fs::path nested = path("a/b/c");
+  const auto r = run({"run", "--set", "t_max=0.05", "--quiet", "--out", "a/b/c"});
+  expect_completed_run(r, nested);
+}
+
+TEST_F(RunCommand, QuietRunPrintsNothing) {
+  const auto r = run_short({"--quiet"});
+  expect_completed_run(r, out());
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(r.out, "");
+}
+
+TEST_F(RunCommand, LoudRunReportsStepsAndOutDir) {
+  const auto r = run_short({});
+  expect_completed_run(r, out());
+  EXPECT_TRUE(contains(r.err, "10 steps")) << r;
+  EXPECT_TRUE(contains(r.err, out().string())) << r;
+}
+
+TEST_F(RunCommand, ExplicitEulerIsRefusedByDefault) {
+  const auto r = run_short({"--set", "integrator=explicit_euler"});
+  expect_bad_input(r, {"stability limit", "explicit Euler", "--allow-unstable"}, out());
+}
+
+TEST_F(RunCommand, ExplicitEulerRunsWithAllowUnstable) {
+  const auto r = run_short({"--set", "integrator=explicit_euler", "--allow-unstable", "--quiet"});
+  EXPECT_TRUE(r.exited) << r;
+  EXPECT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r;
+  for (const char* f : kOutputFiles) EXPECT_TRUE(fs::is_regular_file(out() / f)) << f;
+  const auto summary = read_json("out/summary.json");
+  EXPECT_EQ(summary.at("status"), r.exit_code == 0 ? "completed" : "failed");
+  EXPECT_EQ(summary.at("params").at("integrator"), "explicit_euler");
+}
+
+TEST_F(RunCommand, BlowUpExitsOneAndKeepsTheLastFiniteState) {
+  // Explicit Euler at 4000 times its stability limit: the boundary blows up within seconds.
+  const auto r = run({"run", "--set", "integrator=explicit_euler", "--set", "t_max=5",
+                      "--allow-unstable", "--quiet", "--out", out().string()});
+  EXPECT_TRUE(r.exited) << r;
+  ASSERT_TRUE(r.exit_code == 0 || r.exit_code == 1) << r;
+  for (const char* f : kOutputFiles) EXPECT_TRUE(fs::is_regular_file(out() / f)) << f;
+  const auto summary = read_json("out/summary.json");
+  if (r.exit_code == 1) {
+    EXPECT_EQ(summary.at("status"), "failed");
+    EXPECT_NE(summary.at("message"), "");
+    EXPECT_LT(summary.at("steps").get<long long>(), 1000);
+    EXPECT_TRUE(contains(r.err, "non-finite")) << r;
+    EXPECT_TRUE(contains(r.err, "final_state.csv")) << r;
+  } else {
+    EXPECT_EQ(summary.at("status"), "completed");
+  }
+  // Whatever happened, final_state.csv is a readable, finite state.
+  const State s = io::read_state_csv((out() / "final_state.csv").string());
+  EXPECT_EQ(s.n_boids(), 400);
+  EXPECT_EQ(s.n_nodes(), 150);
+}
+
+TEST_F(RunCommand, InitFromFinalStateRuns) {
+  const auto first = run_short({"--quiet"});
+  expect_completed_run(first, out());
+  const fs::path init = out() / "final_state.csv";
+  const fs::path next = path("next");
+  const auto second = run(
+      {"run", "--init", init.string(), "--set", "t_max=0.05", "--quiet", "--out", next.string()});
+  expect_completed_run(second, next);
+  const auto summary = nlohmann::json::parse(testing::read_file(next / "summary.json"));
+  const std::string state = read("out/final_state.csv");
+  EXPECT_EQ(summary.at("params").at("n_boids"), count_rows(state, "boid"));
+  EXPECT_EQ(summary.at("params").at("n_nodes"), count_rows(state, "node"));
+  EXPECT_EQ(summary.at("init"), init.string());
+  EXPECT_EQ(summary.at("steps"), 10);
+}
+
+TEST_F(RunCommand, InitFileSetsTheParticleCounts) {
+  write("small.csv", state_csv(3, 7));
+  const auto r = run_short({"--init", "small.csv", "--set", "n_boids=50", "--quiet"});
+  expect_completed_run(r, out());
+  const auto summary = read_json("out/summary.json");
+  EXPECT_EQ(summary.at("params").at("n_boids"), 3);
+  EXPECT_EQ(summary.at("params").at("n_nodes"), 7);
+  const std::string state = read("out/final_state.csv");
+  EXPECT_EQ(count_rows(state, "boid"), 3);
+  EXPECT_EQ(count_rows(state, "node"), 7);
+}
+
+TEST_F(RunCommand, ThreadCountDoesNotChangeTheResult) {
+  const fs::path one = path("one"), two = path("two");
+  const auto a = run({"run", "--set", "t_max=0.5", "--seed", "11", "--threads", "1", "--quiet",
+                      "--out", one.string()});
+  const auto b = run({"run", "--set", "t_max=0.5", "--seed", "11", "--threads", "2", "--quiet",
+                      "--out", two.string()});
+  expect_completed_run(a, one);
+  expect_completed_run(b, two);
+  const std::string sa = testing::read_file(one / "final_state.csv");
+  ASSERT_FALSE(sa.empty());
+  EXPECT_TRUE(sa == testing::read_file(two / "final_state.csv"))
+      << "final_state.csv differs between --threads 1 and --threads 2";
+  EXPECT_EQ(nlohmann::json::parse(testing::read_file(two / "summary.json")).at("threads"), 2);
+}
+
+TEST_F(RunCommand, DifferentSeedsGiveDifferentStates) {
+  const fs::path a = path("a"), b = path("b");
+  expect_completed_run(
+      run({"run", "--set", "t_max=0.05", "--seed", "1", "--quiet", "--out", a.string()}), a);
+  expect_completed_run(
+      run({"run", "--set", "t_max=0.05", "--seed", "2", "--quiet", "--out", b.string()}), b);
+  EXPECT_NE(testing::read_file(a / "final_state.csv"), testing::read_file(b / "final_state.csv"));
+}
+
+TEST_F(RunCommand, NoPartialFilesAfterARun) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  for (const auto& name : partial_outputs(out())) EXPECT_FALSE(name.ends_with(".tmp")) << name;
+}
+
+TEST_F(RunCommand, HelpMentionsSetAndExitsZero) {
+  const auto r = run({"run", "--help"});
+  EXPECT_TRUE(r.exited) << r;
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_TRUE(contains(r.out, "--set")) << r;
+  EXPECT_TRUE(contains(r.out, "--init")) << r;
+  EXPECT_TRUE(contains(r.out, "--allow-unstable")) << r;
+  EXPECT_EQ(partial_outputs(dir()), std::vector<std::string>{});
+}
+
+// ---- The registration, without a process ----
+
+TEST(RunCommandOptions, ParsesEveryOption) {
+  CLI::App app;
+  RunOptions o;
+  add_run_command(app, o);
+  const char* argv[] = {
+      "boidloop", "run",     "c.toml",          "--set", "d_align=0.5", "--set", "start=still",
+      "--seed",   "9",       "--out",           "dir",   "--init",      "s.csv", "--threads",
+      "3",        "--quiet", "--allow-unstable"};
+  app.parse(static_cast<int>(std::size(argv)), argv);
+  EXPECT_EQ(o.config.config, "c.toml");
+  EXPECT_EQ(o.config.sets, (std::vector<std::string>{"d_align=0.5", "start=still"}));
+  ASSERT_TRUE(o.config.seed.has_value());
+  EXPECT_EQ(*o.config.seed, "9");
+  EXPECT_EQ(o.out, "dir");
+  EXPECT_EQ(o.init, "s.csv");
+  EXPECT_EQ(o.threads, 3);
+  EXPECT_TRUE(o.quiet);
+  EXPECT_TRUE(o.allow_unstable);
+}
+
+TEST(RunCommandOptions, DefaultsWhenNothingIsGiven) {
+  CLI::App app;
+  RunOptions o;
+  add_run_command(app, o);
+  const char* argv[] = {"boidloop", "run"};
+  app.parse(2, argv);
+  EXPECT_EQ(o.config.config, "");
+  EXPECT_TRUE(o.config.sets.empty());
+  EXPECT_FALSE(o.config.seed.has_value());
+  EXPECT_EQ(o.out, "");
+  EXPECT_EQ(o.init, "");
+  EXPECT_EQ(o.threads, 0);
+  EXPECT_FALSE(o.quiet);
+  EXPECT_FALSE(o.allow_unstable);
+}
+
+TEST(RunCommandOptions, ThreadsOutOfRangeIsAParseError) {
+  CLI::App app;
+  RunOptions o;
+  add_run_command(app, o);
+  const char* argv[] = {"boidloop", "run", "--threads", "-1"};
+  EXPECT_THROW(app.parse(4, argv), CLI::ParseError);
+}
+
+}  // namespace
+}  // namespace boidloop::cli
