@@ -22,11 +22,13 @@ void repel_range(const RepelLaw& law_in, const double* __restrict r2, double* __
 void repel_kernel(const RepelLaw& law, PairList& pairs, int threads) {
   const int n = pairs.size();
   pairs.k.resize(static_cast<std::size_t>(n));
+  // Chunks of 4096 pairs: long enough to vectorise, many enough to share among threads.
+  constexpr int chunk = 4096;
+  const int n_chunks = (n + chunk - 1) / chunk;
   if (!go_parallel(threads, n)) return repel_range(law, pairs.r2.data(), pairs.k.data(), 0, n);
-  const int chunk = 4096;
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (int lo = 0; lo < n; lo += chunk)
-    repel_range(law, pairs.r2.data(), pairs.k.data(), lo, std::min(lo + chunk, n));
+  for (int c = 0; c < n_chunks; ++c)
+    repel_range(law, pairs.r2.data(), pairs.k.data(), c * chunk, std::min((c + 1) * chunk, n));
 }
 
 }  // namespace
@@ -43,39 +45,43 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
   // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay
   // in registers; the partner j receives its share at once. Every boid thus receives its
   // contributions in pair order, the same for any thread count.
-  const std::size_t nb = g.bx.size();
-  s.fx.assign(nb, 0.0), s.fy.assign(nb, 0.0), s.wx.assign(nb, 0.0), s.wy.assign(nb, 0.0);
-  s.n_align.assign(nb, 0);
+  const int nb = static_cast<int>(g.bx.size());
+  s.sums.assign(static_cast<std::size_t>(nb), BoidSums{0, 0, 0, 0, 0});
+  BoidSums* sums = s.sums.data();
   const double* vx = g.bvx.data();
   const double* vy = g.bvy.data();
   const double* x = g.bx.data();
   const double* y = g.by.data();
-  for (std::size_t i = 0; i < nb; ++i) {
-    double fxi = 0, fyi = 0, wxi = 0, wyi = 0;
-    int ni = 0;
+  const int* partner = pairs.b.data();
+  const double* k = pairs.k.data();
+  const double* r2 = pairs.r2.data();
+  for (int i = 0; i < nb; ++i) {
+    BoidSums own{0, 0, 0, 0, 0};
+    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
     for (int p = pairs.first[i]; p < pairs.first[i + 1]; ++p) {
-      const int j = pairs.b[p];
+      const int j = partner[p];
       // The same subtraction as in find_boid_pairs, so the same bits as the r2 it measured.
-      const double fx = pairs.k[p] * (x[i] - x[j]), fy = pairs.k[p] * (y[i] - y[j]);
-      fxi += fx, fyi += fy;
-      s.fx[j] -= fx, s.fy[j] -= fy;
+      const double fx = k[p] * (xi - x[j]), fy = k[p] * (yi - y[j]);
       // Eq. (7): j != i and 0 < r < d_align. A 0/1 weight keeps the loop free of branches.
-      const double w = pairs.r2[p] < align2 ? 1.0 : 0.0;
-      const int iw = pairs.r2[p] < align2 ? 1 : 0;
-      wxi += w * vx[j], wyi += w * vy[j], ni += iw;
-      s.wx[j] += w * vx[i], s.wy[j] += w * vy[i], s.n_align[j] += iw;
+      const bool aligned = r2[p] < align2;
+      const double w = aligned ? 1.0 : 0.0;
+      own.fx += fx, own.fy += fy;
+      own.wx += w * vx[j], own.wy += w * vy[j], own.n_align += aligned;
+      BoidSums& other = sums[j];
+      other.fx -= fx, other.fy -= fy;
+      other.wx += w * vxi, other.wy += w * vyi, other.n_align += aligned;
     }
-    s.fx[i] += fxi, s.fy[i] += fyi, s.wx[i] += wxi, s.wy[i] += wyi, s.n_align[i] += ni;
+    BoidSums& mine = sums[i];
+    mine.fx += own.fx, mine.fy += own.fy, mine.wx += own.wx, mine.wy += own.wy;
+    mine.n_align += own.n_align;
   }
-  const int n = static_cast<int>(nb);
-#pragma omp parallel for num_threads(threads) if (go_parallel(threads, n)) schedule(static)
-  for (int k = 0; k < n; ++k) {
+  parallel_for(threads, nb, [&](int i) {
     double ax, ay;
-    align_force(m, vx[k], vy[k], s.wx[k], s.wy[k], s.n_align[k] > 0, ax, ay);
-    const int i = g.boids.index[k];
-    f.bx[i] += ax + s.fx[k];
-    f.by[i] += ay + s.fy[k];
-  }
+    align_force(m, vx[i], vy[i], sums[i].wx, sums[i].wy, sums[i].n_align > 0, ax, ay);
+    const int orig = g.boids.index[i];
+    f.bx[orig] += ax + sums[i].fx;
+    f.by[orig] += ay + sums[i].fy;
+  });
 }
 
 void add_boid_forces_all_pairs(const Model& m, const State& s, Forces& f) {

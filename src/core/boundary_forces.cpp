@@ -24,8 +24,7 @@ void add_boundary_forces(const Model& m, const State& s, Forces& f, int threads)
   const double damp = -m.m_node * m.gamma_damp;  // Eq. (19)
   const double* x = s.nx.data();
   const double* y = s.ny.data();
-#pragma omp parallel for num_threads(threads) if (go_parallel(threads, n)) schedule(static)
-  for (int i = 0; i < n; ++i) {
+  parallel_for(threads, n, [&](int i) {
     const int im2 = (i + n - 2) % n, im1 = (i + n - 1) % n;
     const int ip1 = (i + 1) % n, ip2 = (i + 2) % n;
     double fx = bend * (x[im2] - 4.0 * x[im1] + 6.0 * x[i] - 4.0 * x[ip1] + x[ip2]);
@@ -36,7 +35,7 @@ void add_boundary_forces(const Model& m, const State& s, Forces& f, int threads)
     fy += damp * s.uy[i];
     f.nx[i] += fx;
     f.ny[i] += fy;
-  }
+  });
 }
 
 }  // namespace boidloop

@@ -24,23 +24,29 @@ void extend(const std::vector<double>& v, double& lo, double& hi) {
 }
 }  // namespace
 
-GridGeometry make_geometry(const State& s, double cutoff, int max_cells) {
-  double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
+Extent extent_of(const State& s) {
+  Extent e;
   if (s.n_nodes() > 0) {
-    xlo = xhi = s.nx[0];
-    ylo = yhi = s.ny[0];
+    e.xlo = e.xhi = s.nx[0];
+    e.ylo = e.yhi = s.ny[0];
   } else if (s.n_boids() > 0) {
-    xlo = xhi = s.x[0];
-    ylo = yhi = s.y[0];
+    e.xlo = e.xhi = s.x[0];
+    e.ylo = e.yhi = s.y[0];
   }
-  extend(s.x, xlo, xhi);
-  extend(s.nx, xlo, xhi);
-  extend(s.y, ylo, yhi);
-  extend(s.ny, ylo, yhi);
+  extend(s.x, e.xlo, e.xhi);
+  extend(s.nx, e.xlo, e.xhi);
+  extend(s.y, e.ylo, e.yhi);
+  extend(s.ny, e.ylo, e.yhi);
+  return e;
+}
+
+GridGeometry make_geometry(const Extent& e, double cutoff, int max_cells, int reach) {
+  const double xlo = e.xlo, ylo = e.ylo, xhi = e.xhi, yhi = e.yhi;
   GridGeometry g;
   const double w = xhi - xlo, h = yhi - ylo;
   if (!std::isfinite(w) || !std::isfinite(h)) return g;  // checks stop the run before this matters
-  double cell = cutoff;
+  g.reach = reach;
+  double cell = cutoff / reach;
   // Grow the cell until the grid fits in max_cells; +1 because floor(w/cell) + 1 columns cover w.
   while ((std::floor(w / cell) + 1) * (std::floor(h / cell) + 1) > max_cells) cell *= 1.25;
   g.x0 = xlo;
@@ -53,41 +59,45 @@ GridGeometry make_geometry(const State& s, double cutoff, int max_cells) {
 }
 
 void CellList::build(const GridGeometry& g, const std::vector<double>& x,
-                     const std::vector<double>& y) {
+                     const std::vector<double>& y, bool with_cells) {
   const int n = static_cast<int>(x.size());
   const int nc = g.n_cells();
   start.assign(static_cast<std::size_t>(nc) + 1, 0);
   index.resize(static_cast<std::size_t>(n));
-  cell.resize(static_cast<std::size_t>(n));
-  std::vector<int>& of = cell;  // first holds each particle's cell, then each sorted slot's
+  cell.resize(static_cast<std::size_t>(n));  // first: the cell of each particle
   for (int i = 0; i < n; ++i) {
-    of[i] = g.cy(y[i]) * g.nx + g.cx(x[i]);
-    ++start[of[i] + 1];
+    cell[i] = g.cy(y[i]) * g.nx + g.cx(x[i]);
+    ++start[cell[i] + 1];
   }
   for (int c = 0; c < nc; ++c) start[c + 1] += start[c];
-  std::vector<int> fill(start.begin(), start.end() - 1);
-  for (int i = 0; i < n; ++i) index[fill[of[i]]++] = i;
-  for (int c = 0; c < nc; ++c)
-    for (int k = start[c]; k < start[c + 1]; ++k) of[k] = c;
+  fill.assign(start.begin(), start.end() - 1);  // the next free slot of each cell
+  for (int i = 0; i < n; ++i) index[fill[cell[i]]++] = i;
+  if (!with_cells) return;
+  for (int c = 0; c < nc; ++c)  // then: the cell of each sorted position
+    for (int k = start[c]; k < start[c + 1]; ++k) cell[k] = c;
 }
 
+namespace {
+// Copies v in the order of `cl`.
+void gather(const CellList& cl, const std::vector<double>& v, std::vector<double>& out) {
+  out.resize(v.size());
+  for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[cl.index[k]];
+}
+}  // namespace
+
 void NeighbourGrid::build(const Model& m, const State& s) {
-  const double cutoff = std::max(m.cut_boid(), m.cut_interact());
   const int max_cells = 4 * (s.n_boids() + s.n_nodes()) + 64;
-  geometry = make_geometry(s, cutoff, max_cells);
+  const Extent e = extent_of(s);
+  geometry = make_geometry(e, m.cut_boid(), max_cells, 2);
   boids.build(geometry, s.x, s.y);
-  nodes.build(geometry, s.nx, s.ny);
-  const std::size_t nb = s.x.size(), nn = s.nx.size();
-  bx.resize(nb), by.resize(nb), bvx.resize(nb), bvy.resize(nb);
-  for (std::size_t k = 0; k < nb; ++k) {
-    const int i = boids.index[k];
-    bx[k] = s.x[i], by[k] = s.y[i], bvx[k] = s.vx[i], bvy[k] = s.vy[i];
-  }
-  nx.resize(nn), ny.resize(nn);
-  for (std::size_t k = 0; k < nn; ++k) {
-    const int i = nodes.index[k];
-    nx[k] = s.nx[i], ny[k] = s.ny[i];
-  }
+  gather(boids, s.x, bx), gather(boids, s.y, by);
+  gather(boids, s.vx, bvx), gather(boids, s.vy, bvy);
+
+  fine = make_geometry(e, m.cut_interact(), max_cells, 1);
+  fine_boids.build(fine, s.x, s.y);
+  nodes.build(fine, s.nx, s.ny, true);
+  gather(fine_boids, s.x, fbx), gather(fine_boids, s.y, fby);
+  gather(nodes, s.nx, nx), gather(nodes, s.ny, ny);
 }
 
 }  // namespace boidloop

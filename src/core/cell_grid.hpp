@@ -1,8 +1,9 @@
 #pragma once
-// A uniform cell grid over the current extent of all particles, rebuilt every step. Cells are at
-// least as wide as the largest cutoff, so every interacting pair lies in the same or an adjacent
-// cell. When a cutoff spans the whole loop the grid has one or two cells per side and the search
-// becomes all-pairs, still correct.
+// A uniform cell grid over the current extent of all particles, rebuilt every step. A cutoff spans
+// at most `reach` cells (cells are at least cutoff / reach wide), so every interacting pair lies
+// within `reach` cells of each other in both directions. reach = 2 searches 25% less area than
+// reach = 1 for the same pairs. When a cutoff spans the whole loop the grid has a few cells per
+// side and the search becomes all-pairs, still correct.
 
 #include <vector>
 
@@ -15,31 +16,49 @@ struct GridGeometry {
   double x0 = 0, y0 = 0;  // lower-left corner
   double cell = 1, inv_cell = 1;
   int nx = 1, ny = 1;
+  int reach = 1;  // a cutoff spans at most this many cells
   int n_cells() const { return nx * ny; }
   int cx(double x) const;  // column of x, clamped to [0, nx)
   int cy(double y) const;
 };
 
-/// The grid of square cells of side >= `cutoff` covering every boid and node of `s`, with at most
-/// `max_cells` cells (cells grow beyond `cutoff` to respect it).
-GridGeometry make_geometry(const State& s, double cutoff, int max_cells);
+/// The bounding box of every boid and node.
+struct Extent {
+  double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
+};
+Extent extent_of(const State& s);
+
+/// The grid of square cells of side >= cutoff / reach covering `e`, with at most `max_cells`
+/// cells (cells grow to respect it).
+GridGeometry make_geometry(const Extent& e, double cutoff, int max_cells, int reach = 1);
+inline GridGeometry make_geometry(const State& s, double cutoff, int max_cells, int reach = 1) {
+  return make_geometry(extent_of(s), cutoff, max_cells, reach);
+}
 
 /// Particles binned by cell with a stable counting sort: the particles of cell c are
 /// index[start[c] .. start[c+1]) in increasing particle order.
 struct CellList {
   std::vector<int> start;  // n_cells + 1
   std::vector<int> index;  // particle index at each sorted position
-  std::vector<int> cell;   // cell of each sorted position
-  void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y);
+  std::vector<int> cell;   // with_cells: the cell of each sorted position; else scratch
+  std::vector<int> fill;   // scratch of the sort
+  void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y,
+             bool with_cells = false);
 };
 
-/// The neighbour structure a step needs: the geometry, boids and nodes binned, and copies of the
-/// boid and node coordinates in cell order so that the inner loops read memory in sequence.
+/// The neighbour structure a step needs, with copies of the coordinates in cell order so that the
+/// inner loops read memory in sequence. Two grids over the same extent: a coarse one with cells
+/// of the boid-boid cutoff, and a fine one with cells of the node-boid cutoff (3 d_interact is
+/// several times smaller than d_align, and only boids at the wall meet nodes).
 struct NeighbourGrid {
-  GridGeometry geometry;
-  CellList boids, nodes;
-  std::vector<double> bx, by, bvx, bvy;  // boids in cell order
-  std::vector<double> nx, ny;            // nodes in cell order
+  GridGeometry geometry;  // coarse: cell >= max(d_align, 2 d_repel)
+  CellList boids;
+  std::vector<double> bx, by, bvx, bvy;  // boids in coarse cell order
+
+  GridGeometry fine;             // fine: cell >= 3 d_interact
+  CellList fine_boids, nodes;    // fine_boids.index: original boid indices
+  std::vector<double> fbx, fby;  // boids in fine cell order
+  std::vector<double> nx, ny;    // nodes in fine cell order
 
   void build(const Model& m, const State& s);
 };

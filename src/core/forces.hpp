@@ -22,10 +22,17 @@ struct Forces {
 };
 
 /// Scratch of the pair forces, kept between steps to avoid allocation.
+/// What each boid (in cell order) gathers from its pairs: the repel force and the velocity sum w
+/// of Eq. (7) with its count. One record per boid, so a pair updates one cache line per partner.
+struct BoidSums {
+  double fx, fy, wx, wy;
+  int n_align;
+};
+
+/// Scratch of the pair forces, kept between steps to avoid allocation.
 struct ForceScratch {
   PairList boid_pairs, node_pairs;
-  std::vector<double> fx, fy, wx, wy;  // per boid in cell order
-  std::vector<int> n_align;
+  std::vector<BoidSums> sums;
 };
 
 /// The repel law of Eq. (4) between boids at separation 0 < r < 2 d_repel, as force / r:

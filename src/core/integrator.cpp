@@ -10,21 +10,19 @@ void advance(Integrator scheme, double dt, double dt_over_m, const std::vector<d
              std::vector<double>& vx, std::vector<double>& vy, int threads) {
   const int n = static_cast<int>(x.size());
   if (scheme == Integrator::semi_implicit) {
-#pragma omp parallel for num_threads(threads) if (go_parallel(threads, n)) schedule(static)
-    for (int i = 0; i < n; ++i) {
+    parallel_for(threads, n, [&](int i) {
       vx[i] += dt_over_m * fx[i];
       vy[i] += dt_over_m * fy[i];
       x[i] += dt * vx[i];
       y[i] += dt * vy[i];
-    }
+    });
   } else {
-#pragma omp parallel for num_threads(threads) if (go_parallel(threads, n)) schedule(static)
-    for (int i = 0; i < n; ++i) {
+    parallel_for(threads, n, [&](int i) {
       x[i] += dt * vx[i];
       y[i] += dt * vy[i];
       vx[i] += dt_over_m * fx[i];
       vy[i] += dt_over_m * fy[i];
-    }
+    });
   }
 }
 

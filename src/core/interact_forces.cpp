@@ -12,17 +12,16 @@ void add_interact_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s
   pairs.k.resize(static_cast<std::size_t>(n));
   const double* __restrict r2 = pairs.r2.data();
   double* __restrict k = pairs.k.data();
-#pragma omp parallel for num_threads(threads) if (go_parallel(threads, n)) schedule(static)
-  for (int p = 0; p < n; ++p) k[p] = law.over_r(std::sqrt(r2[p]));
+  parallel_for(threads, n, [&](int p) { k[p] = law.over_r(std::sqrt(r2[p])); });
   // Pair order fixes the order of every particle's sum, for any thread count. Pairs come
   // grouped by node, whose sum stays in registers.
   const int n_nodes = static_cast<int>(g.nodes.index.size());
   for (int a = 0; a < n_nodes; ++a) {
     double fxa = 0, fya = 0;
     for (int p = pairs.first[a]; p < pairs.first[a + 1]; ++p) {
-      const int boid = g.boids.index[pairs.b[p]];
-      const double fx = k[p] * (g.nx[a] - g.bx[pairs.b[p]]);  // node - boid: pushes both apart
-      const double fy = k[p] * (g.ny[a] - g.by[pairs.b[p]]);
+      const int b = pairs.b[p], boid = g.fine_boids.index[b];
+      const double fx = k[p] * (g.nx[a] - g.fbx[b]);  // node - boid: pushes both apart
+      const double fy = k[p] * (g.ny[a] - g.fby[b]);
       fxa += fx, fya += fy;
       f.bx[boid] -= fx, f.by[boid] -= fy;
     }

@@ -9,24 +9,23 @@ namespace {
 // Makes room for `more` pairs beyond out.n.
 inline void reserve_more(PairList& out, int more) {
   const std::size_t need = static_cast<std::size_t>(out.n) + static_cast<std::size_t>(more);
-  if (need <= out.a.size()) return;
-  const std::size_t cap = std::max(need, 2 * out.a.size());
-  out.a.resize(cap), out.b.resize(cap), out.r2.resize(cap);
+  if (need <= out.b.size()) return;
+  const std::size_t cap = std::max(need, 2 * out.b.size());
+  out.b.resize(cap), out.r2.resize(cap);
 }
 
-// Tests candidates b in [lo, hi) against a, appending the close ones without a branch: each is
-// written, and kept by advancing n only when it is close (mispredicted branches cost more than
-// the stores).
-inline void scan(PairList& out, int ia, double xa, double ya, int lo, int hi, const double* x,
+// Tests candidates b in [lo, hi) against the particle at (xa, ya), appending the close ones
+// without a branch: each is written, and kept by advancing n only when it is close (mispredicted
+// branches cost more than the stores).
+inline void scan(PairList& out, double xa, double ya, int lo, int hi, const double* x,
                  const double* y, double cut2) {
   int n = out.n;
-  int* a = out.a.data();
   int* b = out.b.data();
   double* r2s = out.r2.data();
   for (int j = lo; j < hi; ++j) {
     const double dx = xa - x[j], dy = ya - y[j];
     const double r2 = dx * dx + dy * dy;
-    a[n] = ia, b[n] = j, r2s[n] = r2;
+    b[n] = j, r2s[n] = r2;
     n += (r2 < cut2) & (r2 > 0);
   }
   out.n = n;
@@ -38,24 +37,27 @@ void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
   out.n = 0;
   out.first.resize(g.bx.size() + 1);
   const GridGeometry& geo = g.geometry;
+  const int reach = geo.reach;
   const int* start = g.boids.start.data();
   const double* x = g.bx.data();
   const double* y = g.by.data();
   for (int cy = 0; cy < geo.ny; ++cy) {
     for (int cx = 0; cx < geo.nx; ++cx) {
       const int c = cy * geo.nx + cx;
-      const int east_hi = cx + 1 < geo.nx ? start[c + 2] : start[c + 1];
-      int north_lo = 0, north_hi = 0;  // cells (cx-1..cx+1, cy+1): one contiguous range
-      if (cy + 1 < geo.ny) {
-        const int row = (cy + 1) * geo.nx;
-        north_lo = start[row + std::max(cx - 1, 0)];
-        north_hi = start[row + std::min(cx + 1, geo.nx - 1) + 1];
-      }
+      // Half the stencil: this row from the cell itself to `reach` cells east, then the `reach`
+      // rows above from `reach` cells west to `reach` east; each a contiguous range of boids.
+      const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, geo.nx - 1);
+      const int east_hi = start[cy * geo.nx + x1 + 1];
+      const int y1 = std::min(cy + reach, geo.ny - 1);
       for (int i = start[c]; i < start[c + 1]; ++i) {
         out.first[i] = out.n;
-        reserve_more(out, (east_hi - i) + (north_hi - north_lo));
-        scan(out, i, x[i], y[i], i + 1, east_hi, x, y, cut2);  // own cell after i, then east
-        scan(out, i, x[i], y[i], north_lo, north_hi, x, y, cut2);
+        reserve_more(out, east_hi - i);
+        scan(out, x[i], y[i], i + 1, east_hi, x, y, cut2);
+        for (int ny = cy + 1; ny <= y1; ++ny) {
+          const int lo = start[ny * geo.nx + x0], hi = start[ny * geo.nx + x1 + 1];
+          reserve_more(out, hi - lo);
+          scan(out, x[i], y[i], lo, hi, x, y, cut2);
+        }
       }
     }
   }
@@ -64,20 +66,21 @@ void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
 
 void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
   out.n = 0;
-  const GridGeometry& geo = g.geometry;
-  const int* bstart = g.boids.start.data();
+  const GridGeometry& geo = g.fine;
+  const int* bstart = g.fine_boids.start.data();
   const int n_nodes = static_cast<int>(g.nodes.index.size());
   out.first.resize(static_cast<std::size_t>(n_nodes) + 1);
   for (int k = 0; k < n_nodes; ++k) {
     out.first[k] = out.n;
     const int c = g.nodes.cell[k];
     const int cx = c % geo.nx, cy = c / geo.nx;
-    const int x0 = std::max(cx - 1, 0), x1 = std::min(cx + 1, geo.nx - 1);
-    for (int ny = std::max(cy - 1, 0); ny <= std::min(cy + 1, geo.ny - 1); ++ny) {
+    const int x0 = std::max(cx - geo.reach, 0), x1 = std::min(cx + geo.reach, geo.nx - 1);
+    const int y0 = std::max(cy - geo.reach, 0), y1 = std::min(cy + geo.reach, geo.ny - 1);
+    for (int ny = y0; ny <= y1; ++ny) {
       // Cells x0..x1 of one row are consecutive, so their boids are one contiguous range.
       const int lo = bstart[ny * geo.nx + x0], hi = bstart[ny * geo.nx + x1 + 1];
       reserve_more(out, hi - lo);
-      scan(out, k, g.nx[k], g.ny[k], lo, hi, g.bx.data(), g.by.data(), cut2);
+      scan(out, g.nx[k], g.ny[k], lo, hi, g.fbx.data(), g.fby.data(), cut2);
     }
   }
   out.first[n_nodes] = out.n;

@@ -21,11 +21,12 @@ struct PairList {
   int size() const { return n; }
 };
 
-/// Boid-boid pairs with 0 < r^2 < cut2, each unordered pair once (half stencil: own cell with
-/// b > a, then the cell east, then the three cells north), in cell order.
+/// Boid-boid pairs with 0 < r^2 < cut2, each unordered pair once (half stencil: the rest of the
+/// own row up to `reach` cells east, then the `reach` rows north), in cell order.
 void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out);
 
-/// Node-boid pairs (a = node, b = boid, sorted positions) with 0 < r^2 < cut2, in node cell order.
+/// Node-boid pairs (a = node, b = boid, positions in the fine grid's order) with 0 < r^2 < cut2,
+/// in node cell order.
 void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out);
 
 }  // namespace boidloop

@@ -40,21 +40,40 @@ inline double pow2(std::int64_t k) {
 }
 }  // namespace detail
 
+namespace detail {
+// 2^(j/8), j = 0..7, correctly rounded.
+inline constexpr double exp2_eighths[8] = {
+    0x1.0000000000000p+0, 0x1.172b83c7d517bp+0, 0x1.306fe0a31b715p+0, 0x1.4bfdad5362a27p+0,
+    0x1.6a09e667f3bcdp+0, 0x1.8ace5422aa0dbp+0, 0x1.ae89f995ad3adp+0, 0x1.d5818dcfba487p+0};
+}  // namespace detail
+
 /// e^x for -700 <= x <= 0 (the range of every force law here) without branches, inline so that
-/// force loops vectorise. The same bits as exp(x) on that range.
+/// force loops vectorise; within 2 ulp. x = (8q + j) ln2/8 + r with |r| <= ln2/16, so
+/// e^x = 2^q 2^(j/8) e^r with a degree-8 Taylor series for e^r (truncation below 2e-18).
 inline double exp_negative(double x) {
-  // Round x/ln2 to the nearest integer k by adding and removing 1.5 * 2^52: exact under IEEE
-  // round-to-nearest for |x/ln2| < 2^51, with no call to floor. The sum's low mantissa bits are
-  // then k itself, which gives 2^k by integer arithmetic alone (no float-to-int conversion, which
-  // SSE2 cannot vectorise).
+  // Round 8x/ln2 to the nearest integer n by adding and removing 1.5 * 2^52: exact under IEEE
+  // round-to-nearest for |8x/ln2| < 2^51, with no call to floor. The sum's low mantissa bits are
+  // then n itself, which gives 2^q and j by integer arithmetic alone (no float-to-int conversion,
+  // which SSE2 cannot vectorise).
   constexpr double shifter = 6755399441055744.0;
-  const double t = x * detail::inv_ln2 + shifter;
-  const double k = t - shifter;
-  const double r = (x - k * detail::ln2_hi) - k * detail::ln2_lo;
-  const std::uint64_t kbits =
-      std::bit_cast<std::uint64_t>(t) - std::bit_cast<std::uint64_t>(shifter);
-  const double scale = std::bit_cast<double>((kbits + 1023) << 52);
-  return detail::exp_kernel(r) * scale;
+  constexpr double eight_over_ln2 = 11.541560327111707;
+  const double t = x * eight_over_ln2 + shifter;
+  const double n = t - shifter;
+  // ln2_hi/8 and ln2_lo/8 are exact, and n ln2_hi/8 is exact for |n| < 2^21.
+  const double r = (x - n * (detail::ln2_hi / 8)) - n * (detail::ln2_lo / 8);
+  const auto bits = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(t) -
+                                              std::bit_cast<std::uint64_t>(shifter));
+  const double two_q = std::bit_cast<double>(static_cast<std::uint64_t>((bits >> 3) + 1023) << 52);
+  double p = 1.0 / 40320.0;
+  p = p * r + 1.0 / 5040.0;
+  p = p * r + 1.0 / 720.0;
+  p = p * r + 1.0 / 120.0;
+  p = p * r + 1.0 / 24.0;
+  p = p * r + 1.0 / 6.0;
+  p = p * r + 0.5;
+  p = p * r + 1.0;
+  const double er = 1.0 + r * p;
+  return detail::exp2_eighths[bits & 7] * er * two_q;
 }
 
 /// e^x, within 2 ulp of the true value for every finite x (Cody-Waite reduction, degree-13 Taylor).

@@ -13,7 +13,7 @@ TEST(CellGrid, EveryParticleOnceInItsCellInIndexOrder) {
   const State s = testing::random_state(500, 150, 3, 0.01, 5.0, -2.0);
   const GridGeometry g = make_geometry(s, 0.2, 10000);
   CellList cl;
-  cl.build(g, s.x, s.y);
+  cl.build(g, s.x, s.y, true);
   ASSERT_EQ(cl.start.back(), 500);
   std::vector<int> seen(500, 0);
   for (int c = 0; c < g.n_cells(); ++c)
@@ -63,6 +63,11 @@ TEST(CellGrid, NeighbourGridCopiesBoidsInCellOrder) {
     EXPECT_EQ(ng.bvy[k], s.vy[ng.boids.index[k]]);
   }
   for (int k = 0; k < 100; ++k) EXPECT_EQ(ng.ny[k], s.ny[ng.nodes.index[k]]);
+  for (int k = 0; k < 200; ++k) EXPECT_EQ(ng.fbx[k], s.x[ng.fine_boids.index[k]]);
+  // The fine grid serves the node-boid cutoff, the coarse one the boid-boid cutoffs.
+  EXPECT_GE(ng.fine.cell * ng.fine.reach, m.cut_interact());
+  EXPECT_GE(ng.geometry.cell * ng.geometry.reach, m.cut_boid());
+  EXPECT_LT(ng.fine.cell * ng.fine.reach, ng.geometry.cell * ng.geometry.reach);
 }
 
 }  // namespace
