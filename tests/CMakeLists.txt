@@ -10,9 +10,10 @@ function(boidloop_layer_tests layer)
   add_executable(test_${layer} ${sources})
   target_link_libraries(test_${layer} PRIVATE ${ARGN} GTest::gtest_main)
   target_include_directories(test_${layer} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_compile_definitions(test_${layer} PRIVATE
-    BOIDLOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    BOIDLOOP_EXE="$<IF:$<TARGET_EXISTS:boidloop>,$<TARGET_FILE:boidloop>,>")
+  target_compile_definitions(test_${layer} PRIVATE BOIDLOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(TARGET boidloop)
+    target_compile_definitions(test_${layer} PRIVATE BOIDLOOP_EXE="$<TARGET_FILE:boidloop>")
+  endif()
   gtest_discover_tests(test_${layer} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endfunction()
 
@@ -22,4 +23,22 @@ if(BOIDLOOP_APPS)
   boidloop_layer_tests(io boidloop_io)
   boidloop_layer_tests(render boidloop_render)
   boidloop_layer_tests(cli boidloop_cli)
+endif()
+
+# GSD trajectories as Debian's python3-gsd (gsd.hoomd) reads them: gsd_fixture writes a trajectory
+# and the values it holds, then pytest compares the two.
+if(BOIDLOOP_APPS)
+  set(BOIDLOOP_PYTHON /usr/bin/python3 CACHE FILEPATH "Python with gsd, numpy and pytest")
+  add_executable(gsd_fixture ${CMAKE_CURRENT_SOURCE_DIR}/python/gsd_fixture.cpp)
+  target_link_libraries(gsd_fixture PRIVATE boidloop_io)
+  set(gsd_fixture_dir ${CMAKE_CURRENT_BINARY_DIR}/python_gsd)
+  add_test(NAME python_gsd_fixture COMMAND gsd_fixture ${gsd_fixture_dir})
+  set_tests_properties(python_gsd_fixture PROPERTIES FIXTURES_SETUP gsd_python_fixture)
+  add_test(NAME python_gsd_read
+           COMMAND ${BOIDLOOP_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_gsd_read.py)
+  set_tests_properties(python_gsd_read PROPERTIES
+    FIXTURES_REQUIRED gsd_python_fixture
+    ENVIRONMENT "BOIDLOOP_GSD_FIXTURE=${gsd_fixture_dir};BOIDLOOP_GSD_FIXTURE_EXE=$<TARGET_FILE:gsd_fixture>;PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 300)
 endif()

@@ -1,8 +1,14 @@
 #include "analysis/observables.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <numbers>
 
+#include "analysis/loop_band.hpp"
 #include "core/containment.hpp"
+#include "core/forces.hpp"
+#include "core/interact_forces.hpp"
 
 namespace boidloop {
 
@@ -27,9 +33,86 @@ double mean_tangential(const std::vector<double>& x, const std::vector<double>& 
   }
   return t / static_cast<double>(x.size());
 }
+
+// Squared distance from (x, y) to the segment from (ax, ay) to (bx, by).
+double segment_distance2(double x, double y, double ax, double ay, double bx, double by) {
+  const double ex = bx - ax, ey = by - ay;
+  const double e2 = ex * ex + ey * ey;
+  double t = e2 > 0 ? ((x - ax) * ex + (y - ay) * ey) / e2 : 0.0;
+  t = std::clamp(t, 0.0, 1.0);
+  const double dx = x - (ax + t * ex), dy = y - (ay + t * ey);
+  return dx * dx + dy * dy;
+}
+
+void add_boid_measures(const State& s, double cx, double cy, Observables& o) {
+  const int nb = s.n_boids();
+  if (nb == 0) return;
+  double mx = 0, my = 0, l = 0, l_norm = 0;
+  for (int i = 0; i < nb; ++i) {
+    mx += s.vx[i], my += s.vy[i];
+    const double dx = s.x[i] - cx, dy = s.y[i] - cy;
+    l += dx * s.vy[i] - dy * s.vx[i];
+    l_norm += std::hypot(dx, dy) * std::hypot(s.vx[i], s.vy[i]);
+  }
+  mx /= nb, my /= nb;
+  double var = 0;
+  for (int i = 0; i < nb; ++i) {
+    const double dx = s.vx[i] - mx, dy = s.vy[i] - my;
+    var += dx * dx + dy * dy;
+  }
+  o.dispersion = std::sqrt(var / nb);
+  o.angular_momentum = l_norm > 0 ? l / l_norm : 0.0;
+}
+
+double border_fraction(const State& s, double band) {
+  const int nb = s.n_boids();
+  if (nb == 0) return 0;
+  const LoopBand loop(s, band);
+  int near = 0;
+  for (int i = 0; i < nb; ++i) near += loop.near(s.x[i], s.y[i]);
+  return static_cast<double>(near) / nb;
+}
+
+double max_spring_strain(const State& s) {
+  const int nn = s.n_nodes();
+  if (nn == 0) return 0;
+  const double ds = 2 * std::numbers::pi / nn;
+  double worst = 0;
+  for (int i = 0; i < nn; ++i) {
+    const int j = (i + 1) % nn;
+    const double r = std::hypot(s.nx[j] - s.nx[i], s.ny[j] - s.ny[i]);
+    worst = std::max(worst, std::fabs(r - ds) / ds);
+  }
+  return worst;
+}
+
+// Twice the signed area of the node polygon: > 0 when the loop runs counter-clockwise.
+double twice_signed_area(const State& s) {
+  const int nn = s.n_nodes();
+  double a = 0;
+  for (int i = 0; i < nn; ++i) {
+    const int j = (i + 1) % nn;
+    a += s.nx[i] * s.ny[j] - s.nx[j] * s.ny[i];
+  }
+  return a;
+}
 }  // namespace
 
+double distance_to_loop(const State& s, double x, double y) {
+  const int nn = s.n_nodes();
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < nn; ++k) {
+    const int j = (k + 1) % nn;
+    best = std::min(best, segment_distance2(x, y, s.nx[k], s.ny[k], s.nx[j], s.ny[j]));
+  }
+  return std::sqrt(best);
+}
+
 Observables observe(const State& s) {
+  return observe(s, ObserveOptions{});
+}
+
+Observables observe(const State& s, const ObserveOptions& opt) {
   Observables o;
   double cx, cy;
   node_centroid(s, cx, cy);
@@ -46,15 +129,46 @@ Observables observe(const State& s) {
   o.boid_tangential = mean_tangential(s.x, s.y, s.vx, s.vy, cx, cy);
   o.node_tangential = mean_tangential(s.nx, s.ny, s.ux, s.uy, cx, cy);
   const int nn = s.n_nodes();
-  double twice_area = 0;
   for (int i = 0; i < nn; ++i) {
     const int j = (i + 1) % nn;
     o.perimeter += std::hypot(s.nx[j] - s.nx[i], s.ny[j] - s.ny[i]);
-    twice_area += s.nx[i] * s.ny[j] - s.nx[j] * s.ny[i];
   }
-  o.area = 0.5 * std::fabs(twice_area);
+  o.area = 0.5 * std::fabs(twice_signed_area(s));
   o.escaped = count_escaped(s);
+
+  o.rotation = (o.boid_tangential > 0) - (o.boid_tangential < 0);
+  add_boid_measures(s, cx, cy, o);
+  o.area_ratio = o.area / std::numbers::pi;
+  o.perimeter_ratio = o.perimeter / (2 * std::numbers::pi);
+  o.border_fraction = border_fraction(s, opt.band);
+  o.max_spring_strain = max_spring_strain(s);
   return o;
+}
+
+SwimPressure swim_pressure(const Model& m, const State& s) {
+  SwimPressure p;
+  const int nn = s.n_nodes();
+  if (nn < 3) return p;
+  Forces f;
+  f.reset(s.n_boids(), nn);
+  add_interact_forces_all_pairs(m, s, f);
+  // Counter-clockwise loops have the outside on the right of the direction of travel.
+  const double turn = twice_signed_area(s) >= 0 ? 1.0 : -1.0;
+  p.profile.assign(static_cast<std::size_t>(nn), 0.0);
+  double perimeter = 0;
+  for (int i = 0; i < nn; ++i) {
+    const int prev = (i + nn - 1) % nn, next = (i + 1) % nn;
+    const double tx = s.nx[next] - s.nx[prev], ty = s.ny[next] - s.ny[prev];
+    const double t = std::hypot(tx, ty);
+    const double normal_force = t > 0 ? turn * (f.nx[i] * ty - f.ny[i] * tx) / t : 0.0;
+    const double length = 0.5 * (std::hypot(s.nx[i] - s.nx[prev], s.ny[i] - s.ny[prev]) +
+                                 std::hypot(s.nx[next] - s.nx[i], s.ny[next] - s.ny[i]));
+    p.profile[i] = length > 0 ? normal_force / length : 0.0;
+    p.outward_force += normal_force;
+    perimeter += length;
+  }
+  p.pressure = perimeter > 0 ? p.outward_force / perimeter : 0.0;
+  return p;
 }
 
 }  // namespace boidloop

@@ -2,6 +2,7 @@
 // `boidloop run`: one simulation, and the files it writes.
 
 #include <CLI/CLI.hpp>
+#include <optional>
 #include <string>
 
 #include "cli/config_options.hpp"
@@ -10,9 +11,11 @@ namespace boidloop::cli {
 
 struct RunOptions {
   ConfigOptions config;
-  std::string out;   // output directory; "" means runs/<timestamp>
-  std::string init;  // a state CSV to start from
-  int threads = 0;   // 0: all cores
+  std::string out;              // output directory; "" means runs/<timestamp>
+  std::string init;             // a state CSV or trajectory frame (FILE.gsd[:FRAME]) to start from
+  std::string restart;          // a checkpoint to continue
+  std::optional<double> t_max;  // --t-max: the end time, overriding the config's t_max
+  int threads = 0;              // 0: all cores
   bool quiet = false;
   bool allow_unstable = false;
 };

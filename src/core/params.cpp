@@ -13,7 +13,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // name, table, symbol, meaning, type, min, max, min_inclusive, choices
-constexpr std::array<KeySpec, 20> kSpecs{{
+constexpr std::array<KeySpec, 21> kSpecs{{
     {"n_boids", "model", "N_boids", "number of boids", KeyType::integer, 1, 1e7, true, ""},
     {"n_nodes", "model", "N_nodes", "number of boundary nodes", KeyType::integer, 5, 1e7, true, ""},
     {"mass_ratio", "model", "M_nodes/M_boids", "boundary to boid mass ratio", KeyType::real, 0,
@@ -51,6 +51,8 @@ constexpr std::array<KeySpec, 20> kSpecs{{
      9007199254740991.0, true, ""},
     {"sample_every", "run", "steps", "steps between samples of timeseries.csv", KeyType::integer, 1,
      1e9, true, ""},
+    {"gsd_every", "run", "steps", "steps between frames of trajectory.gsd; 0: none",
+     KeyType::integer, 0, 1e9, true, ""},
 }};
 
 struct Field {
@@ -60,7 +62,7 @@ struct Field {
 };
 
 // The numeric keys and where they live in Params (choices and seed are handled by name).
-constexpr std::array<Field, 17> kFields{{
+constexpr std::array<Field, 18> kFields{{
     {"n_boids", nullptr, &Params::n_boids},
     {"n_nodes", nullptr, &Params::n_nodes},
     {"mass_ratio", &Params::mass_ratio},
@@ -78,6 +80,7 @@ constexpr std::array<Field, 17> kFields{{
     {"init_radius", &Params::init_radius},
     {"inner_radius", &Params::inner_radius},
     {"sample_every", nullptr, &Params::sample_every},
+    {"gsd_every", nullptr, &Params::gsd_every},
 }};
 
 const Field* find_field(std::string_view name) {

@@ -37,6 +37,7 @@ struct Params {
   double inner_radius = 0.0;      // 0.5 gives the annulus of the authors' JS code
   std::uint64_t seed = 1;         // counter-based generator key (rng.hpp)
   int sample_every = 10;          // steps between time-series samples
+  int gsd_every = 100;            // steps between trajectory frames; 0: no trajectory
 
   bool operator==(const Params&) const = default;
 };

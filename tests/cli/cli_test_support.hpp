@@ -114,8 +114,9 @@ inline CliResult run_binary(const std::vector<std::string>& args, const fs::path
 }
 
 /// The files a finished run writes into its output directory.
-inline constexpr std::array<const char*, 5> kOutputFiles{
-    "config.toml", "summary.json", "timeseries.csv", "final_state.csv", "final.png"};
+inline constexpr std::array<const char*, 7> kOutputFiles{
+    "config.toml",    "summary.json",   "timeseries.csv", "final_state.csv",
+    "checkpoint.bin", "trajectory.gsd", "final.png"};
 
 /// Names of the output files and temporaries under `dir` (recursively), or none when `dir` does
 /// not exist.

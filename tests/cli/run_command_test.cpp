@@ -450,6 +450,72 @@ TEST_F(RunCommand, InitFromFinalStateRuns) {
   EXPECT_EQ(summary.at("steps"), 10);
 }
 
+// Run 2000 steps; or 1000, then restart from the checkpoint for 1000 more: the same bits.
+TEST_F(RunCommand, RestartFromCheckpointContinuesBitForBit) {
+  const fs::path whole = path("whole"), half = path("half"), rest = path("rest");
+  expect_completed_run(run({"run", "--set", "t_max=10", "--quiet", "--out", whole.string()}),
+                       whole);
+  expect_completed_run(run({"run", "--set", "t_max=5", "--quiet", "--out", half.string()}), half);
+  const auto r = run({"run", "--restart", (half / "checkpoint.bin").string(), "--t-max", "10",
+                      "--quiet", "--out", rest.string()});
+  expect_completed_run(r, rest);
+  EXPECT_EQ(testing::read_file(rest / "final_state.csv"),
+            testing::read_file(whole / "final_state.csv"));
+  EXPECT_EQ(testing::read_file(rest / "checkpoint.bin"),
+            testing::read_file(whole / "checkpoint.bin"));
+  // The continuation samples the same steps as the uninterrupted run.
+  const std::string all = testing::read_file(whole / "timeseries.csv");
+  const std::string tail = testing::read_file(rest / "timeseries.csv");
+  const std::string body = tail.substr(tail.find('\n') + 1);
+  EXPECT_NE(all.find(body), std::string::npos);
+}
+
+// A trajectory frame holds the exact doubles: starting from frame 10 (step 1000) and running
+// 1000 steps gives the state of the uninterrupted run.
+TEST_F(RunCommand, InitFromTrajectoryFrameContinuesBitForBit) {
+  const fs::path whole = path("whole"), rest = path("rest");
+  expect_completed_run(run({"run", "--set", "t_max=10", "--quiet", "--out", whole.string()}),
+                       whole);
+  const auto r = run({"run", "--init", (whole / "trajectory.gsd").string() + ":10", "--set",
+                      "t_max=5", "--quiet", "--out", rest.string()});
+  expect_completed_run(r, rest);
+  EXPECT_EQ(testing::read_file(rest / "final_state.csv"),
+            testing::read_file(whole / "final_state.csv"));
+}
+
+TEST_F(RunCommand, RestartRefusesOverridesAndAnEarlierEnd) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  const std::string ckpt = (out() / "checkpoint.bin").string();
+  expect_bad_input(run({"run", "--restart", ckpt, "--set", "d_align=0.5", "--out", "o2"}),
+                   {"--restart", "checkpoint"}, path("o2"));
+  expect_bad_input(run({"run", "--restart", ckpt, "--t-max", "0.01", "--out", "o3"}),
+                   {"--t-max", "t_max = 0.01"}, path("o3"));
+}
+
+TEST_F(RunCommand, RejectsTruncatedCorruptAndWrongKindCheckpoints) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  const std::string bytes = read("out/checkpoint.bin");
+  write("truncated.bin", bytes.substr(0, bytes.size() / 2));
+  std::string corrupt = bytes;
+  corrupt[corrupt.size() - 9] ^= 0x40;
+  write("corrupt.bin", corrupt);
+  write("wrong.bin", read("out/final_state.csv"));
+  for (const char* f : {"truncated.bin", "corrupt.bin", "wrong.bin"}) {
+    const auto r = run({"run", "--restart", f, "--out", "bad"});
+    expect_bad_input(r, {f}, path("bad"));
+  }
+}
+
+TEST_F(RunCommand, RejectsTruncatedAndWrongKindTrajectories) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  write("cut.gsd", read("out/trajectory.gsd").substr(0, 200));
+  write("png.gsd", read("out/final.png"));
+  for (const char* f : {"cut.gsd", "png.gsd", "out/trajectory.gsd:99"}) {
+    const auto r = run({"run", "--init", f, "--out", "bad"});
+    expect_bad_input(r, {std::string(f).substr(0, std::string(f).find(':'))}, path("bad"));
+  }
+}
+
 TEST_F(RunCommand, InitFileSetsTheParticleCounts) {
   write("small.csv", state_csv(3, 7));
   const auto r = run_short({"--init", "small.csv", "--set", "n_boids=50", "--quiet"});

@@ -1,0 +1,78 @@
+#pragma once
+// The state of a run over a time window (Sec. III): the flock is a gas, circulating or a bullet,
+// the boundary a circle, an oval, a sprocket or irregular, and rotating or not. The paper
+// classified by eye; the thresholds start from those of the authors' C classifier (MODEL.md,
+// "States") and are averaged over a window of samples, not read off one frame. Every label comes
+// with the numbers behind it, and a window that cannot be judged is "unclassified" with a reason.
+//
+// Rules, on window means (<.>) of the samples:
+//   flock    bullet       <dispersion> < bullet_dispersion and <polarization> > bullet_polarization
+//            circulating  otherwise, if |<boid_tangential>| > circulating_tangential
+//            gas          otherwise
+//   boundary from the window mean a_m = <A_m / A_0> of each mode m >= 2 (amplitudes, so a shape
+//            that turns keeps its spectrum), with m* the largest and a_2nd the next largest:
+//            circle       a_m* < circle_max
+//            oval         m* = 2
+//            sprocket     m* >= 3, a_m* >= sprocket_min and a_m* >= sprocket_dominance a_2nd
+//            irregular    otherwise
+//            rotating     |<node_tangential>| > rotating_tangential
+//   unclassified          a boid escaped in some sample, a non-finite number, or a window shorter
+//                         than min_duration or with fewer than min_samples samples.
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/boundary_modes.hpp"
+#include "analysis/observables.hpp"
+
+namespace boidloop {
+
+struct ClassifyThresholds {
+  double bullet_dispersion = 0.1;  // v0
+  double bullet_polarization = 0.9;
+  double circulating_tangential = 0.2;  // v0
+  double circle_max = 0.02;             // A_m / A_0
+  double sprocket_min = 0.07;           // A_m / A_0
+  double sprocket_dominance = 1.5;      // A_m* / (second largest A_m)
+  double rotating_tangential = 0.03;    // v0
+  double min_duration = 5.0;            // t_R
+  int min_samples = 10;
+};
+
+/// One sample of a run: what the classifier reads.
+struct ClassifySample {
+  double t = 0;
+  Observables obs;
+  BoundaryModes modes;
+};
+
+/// The sample of `s` at time t.
+ClassifySample make_sample(const State& s, double t, int m_max = 40);
+
+/// The samples with t >= t_last - t_window (samples in increasing t).
+std::span<const ClassifySample> window_of(std::span<const ClassifySample> samples,
+                                          double t_window = 10.0);
+
+struct Classification {
+  std::string flock;     // "bullet", "circulating", "gas" or "unclassified"
+  std::string boundary;  // "circle", "oval", "sprocket", "irregular" or "unclassified"
+  int sprocket_m = 0;    // m* of a sprocket, else 0
+  bool boundary_rotating = false;
+  std::string reason;  // why unclassified; empty otherwise
+
+  // The numbers behind the labels.
+  double t_start = 0, t_end = 0;
+  int n_samples = 0;
+  int max_escaped = 0;  // largest number of escaped boids in a sample
+  double polarization = 0, dispersion = 0, boid_tangential = 0, angular_momentum = 0;
+  double node_tangential = 0;
+  int dominant_m = 0;            // m* (0 when no mode m >= 2 is measured)
+  double dominant_relative = 0;  // a_m*
+  double second_relative = 0;    // a_2nd
+  ClassifyThresholds thresholds;
+};
+
+Classification classify(std::span<const ClassifySample> window, const ClassifyThresholds& th = {});
+
+}  // namespace boidloop

@@ -1,0 +1,26 @@
+#pragma once
+// Which points lie within a distance `band` of the loop (the closed polygon of the nodes in loop
+// order). The segments are bucketed once in a square grid, so a query looks at the few segments
+// of one cell: N queries cost O(N + N_nodes), not O(N N_nodes).
+
+#include <vector>
+
+#include "core/state.hpp"
+
+namespace boidloop {
+
+class LoopBand {
+ public:
+  LoopBand(const State& s, double band);
+
+  /// True when (x, y) is closer than `band` to some segment of the loop.
+  bool near(double x, double y) const;
+
+ private:
+  std::vector<double> px_, py_;  // nodes
+  double band_, x0_, y0_, inv_h_;
+  int cols_ = 0, rows_ = 0;
+  std::vector<int> first_, segments_;  // cell c holds segments_[first_[c] .. first_[c + 1])
+};
+
+}  // namespace boidloop

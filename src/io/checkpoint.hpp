@@ -1,0 +1,57 @@
+#pragma once
+// Checkpoints: the Params and the State, bit for bit, in one small binary file.
+//
+// Layout (every number little-endian):
+//   offset  size  field
+//        0     8  magic: 89 'B' 'L' 'C' 'K' 0d 0a 1a
+//        8     4  format version (uint32, 1)
+//       12     4  reserved (uint32, 0)
+//       16     8  payload size in bytes (uint64)
+//       24     8  FNV-1a 64 hash of the payload (uint64)
+//       32     -  payload:
+//                   uint64 length of the TOML text, then the text (io::to_toml of the Params)
+//                   int64 step
+//                   uint64 n_boids, uint64 n_nodes
+//                   float64 arrays x, y, vx, vy (n_boids each), nx, ny, ux, uy (n_nodes each)
+// The file ends with the payload.
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "core/params.hpp"
+#include "core/state.hpp"
+#include "io/state_csv.hpp"  // FormatError
+
+namespace boidloop::io {
+
+/// The first 8 bytes of every checkpoint.
+inline constexpr std::string_view kCheckpointMagic{
+    "\x89"
+    "BLCK\r\n\x1a",
+    8};
+inline constexpr std::uint32_t kCheckpointVersion = 1;
+
+struct Checkpoint {
+  Params params;
+  State state;
+};
+
+/// The checkpoint file's bytes.
+std::string checkpoint_bytes(const Params& p, const State& s);
+
+/// Parses checkpoint bytes; `source` names the file in messages. Throws FormatError when the bytes
+/// are cut short, corrupt (checksum), of another kind or of an unknown version.
+Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source);
+
+/// Writes a checkpoint through a temporary name and a rename (write_file_atomic): the file at
+/// `path` is either the old one or the new one. Throws std::runtime_error on I/O failure.
+void write_checkpoint(const std::string& path, const Params& p, const State& s);
+
+/// Reads a checkpoint; a file that cannot be read throws FormatError too.
+Checkpoint read_checkpoint(const std::string& path);
+
+/// The 64-bit FNV-1a hash of `bytes`.
+std::uint64_t fnv1a64(std::string_view bytes);
+
+}  // namespace boidloop::io

@@ -1,0 +1,174 @@
+#include "analysis/classify.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "analysis_test_states.hpp"
+
+namespace boidloop {
+namespace {
+
+using testing::pi;
+using Shape = std::function<double(double)>;
+
+double round_shape(double) {
+  return 1.0;
+}
+
+// 400 boids in the disc r < 0.8 inside a loop of shape r(theta); velocities set by `move`.
+State make_state(const Shape& r, const std::function<void(State&)>& move, double turn = 0) {
+  State s;
+  testing::set_ring(s, 150, r, 0, 0, turn);
+  testing::place_boids_in_disc(s, 400, 0.8, 9);
+  move(s);
+  return s;
+}
+
+// Samples every 0.5 t_R over [0, duration]; the shape turns at angular velocity `spin`.
+std::vector<ClassifySample> run(const Shape& r, const std::function<void(State&)>& move,
+                                double duration = 10, double spin = 0) {
+  std::vector<ClassifySample> out;
+  for (int k = 0; k * 0.5 <= duration + 1e-9; ++k)
+    out.push_back(make_sample(make_state(r, move, spin * k * 0.5), k * 0.5));
+  return out;
+}
+
+void rotate(State& s) {
+  testing::rotate_boids(s, 1.0);
+}
+
+TEST(Classify, RigidRotationInACircleIsCirculating) {
+  const Classification c = classify(run(round_shape, rotate));
+  EXPECT_TRUE(c.reason.empty()) << c.reason;
+  EXPECT_EQ(c.flock, "circulating");
+  EXPECT_EQ(c.boundary, "circle");
+  EXPECT_FALSE(c.boundary_rotating);
+  EXPECT_EQ(c.sprocket_m, 0);
+  EXPECT_NEAR(c.angular_momentum, 1.0, 1e-12);
+  EXPECT_GT(c.boid_tangential, 0.5);  // omega <r> = 2/3 0.8 for a uniform disc
+  EXPECT_EQ(c.n_samples, 21);
+  EXPECT_EQ(c.t_start, 0.0);
+  EXPECT_EQ(c.t_end, 10.0);
+  EXPECT_EQ(c.thresholds.circulating_tangential, ClassifyThresholds{}.circulating_tangential);
+
+  const Classification back =
+      classify(run(round_shape, [](State& s) { testing::rotate_boids(s, -1.0); }));
+  EXPECT_EQ(back.flock, "circulating");
+  EXPECT_LT(back.boid_tangential, -0.5);
+}
+
+TEST(Classify, UniformTranslationIsABullet) {
+  const Classification c =
+      classify(run(round_shape, [](State& s) { testing::translate_boids(s, 0.0, 1.0); }));
+  EXPECT_EQ(c.flock, "bullet");
+  EXPECT_NEAR(c.polarization, 1.0, 1e-12);
+  EXPECT_NEAR(c.dispersion, 0.0, 1e-12);
+}
+
+TEST(Classify, RandomVelocitiesAreAGas) {
+  const Classification c =
+      classify(run(round_shape, [](State& s) { testing::random_directions(s, 12); }));
+  EXPECT_EQ(c.flock, "gas");
+  EXPECT_LT(c.polarization, 0.2);
+  EXPECT_GT(c.dispersion, 0.9);
+}
+
+TEST(Classify, ModeTwoIsAnOval) {
+  const Classification c =
+      classify(run([](double th) { return 1 + 0.05 * std::cos(2 * th); }, rotate));
+  EXPECT_EQ(c.boundary, "oval");
+  EXPECT_EQ(c.dominant_m, 2);
+  EXPECT_NEAR(c.dominant_relative, 0.05, 1e-6);
+}
+
+TEST(Classify, ModeEightIsASprocket) {
+  const Shape eight = [](double th) { return 1 + 0.1 * std::cos(8 * th); };
+  for (double spin : {0.0, 0.3}) {  // a turning sprocket keeps its amplitudes
+    const Classification c = classify(run(eight, rotate, 10, spin));
+    EXPECT_EQ(c.flock, "circulating");
+    EXPECT_EQ(c.boundary, "sprocket");
+    EXPECT_EQ(c.sprocket_m, 8);
+    EXPECT_NEAR(c.dominant_relative, 0.1, 1e-6);
+    EXPECT_LT(c.second_relative, 1e-6);
+  }
+}
+
+TEST(Classify, SeveralModesAreIrregular) {
+  const Shape weak = [](double th) {
+    return 1 + 0.04 * std::cos(3 * th) + 0.035 * std::cos(5 * th + 1) + 0.03 * std::cos(7 * th);
+  };
+  const Classification c = classify(run(weak, rotate));
+  EXPECT_EQ(c.boundary, "irregular");  // above circle_max, below sprocket_min
+  EXPECT_EQ(c.dominant_m, 3);
+  EXPECT_EQ(c.sprocket_m, 0);
+
+  const Shape rivals = [](double th) {
+    return 1 + 0.08 * std::cos(3 * th) + 0.07 * std::cos(6 * th + 0.5);
+  };
+  const Classification r = classify(run(rivals, rotate));
+  EXPECT_EQ(r.boundary, "irregular");  // strong, but m = 3 does not dominate m = 6
+  EXPECT_NEAR(r.second_relative, 0.07, 1e-6);
+}
+
+TEST(Classify, MovingNodesMakeTheBoundaryRotate) {
+  const auto turning = [](State& s) {
+    testing::rotate_boids(s, 1.0);
+    for (int i = 0; i < s.n_nodes(); ++i) s.ux[i] = -0.05 * s.ny[i], s.uy[i] = 0.05 * s.nx[i];
+  };
+  const Classification c = classify(run(round_shape, turning));
+  EXPECT_TRUE(c.boundary_rotating);
+  EXPECT_NEAR(c.node_tangential, 0.05, 1e-12);
+  EXPECT_FALSE(classify(run(round_shape, rotate)).boundary_rotating);
+}
+
+TEST(Classify, EscapedBoidIsUnclassified) {
+  std::vector<ClassifySample> w = run(round_shape, rotate);
+  State s = make_state(round_shape, rotate);
+  s.x[0] = 1.5, s.y[0] = 0;
+  w[7] = make_sample(s, w[7].t);
+  const Classification c = classify(w);
+  EXPECT_EQ(c.flock, "unclassified");
+  EXPECT_EQ(c.boundary, "unclassified");
+  EXPECT_EQ(c.max_escaped, 1);
+  EXPECT_NE(c.reason.find("escaped"), std::string::npos) << c.reason;
+}
+
+TEST(Classify, ShortOrBrokenWindowsAreUnclassified) {
+  const Classification few = classify(run(round_shape, rotate, 3));  // 7 samples over 3 t_R
+  EXPECT_EQ(few.flock, "unclassified");
+  EXPECT_NE(few.reason.find("samples"), std::string::npos) << few.reason;
+  EXPECT_NE(few.reason.find("shorter"), std::string::npos) << few.reason;
+  EXPECT_NE(classify({}).reason, "");
+
+  std::vector<ClassifySample> w = run(round_shape, rotate);
+  w[3].obs.polarization = std::numeric_limits<double>::quiet_NaN();
+  const Classification nan = classify(w);
+  EXPECT_EQ(nan.flock, "unclassified");
+  EXPECT_NE(nan.reason.find("non-finite"), std::string::npos) << nan.reason;
+}
+
+TEST(Classify, ThresholdsCanBeMoved) {
+  ClassifyThresholds th;
+  th.circulating_tangential = 0.9;  // faster than the rotation
+  EXPECT_EQ(classify(run(round_shape, rotate), th).flock, "gas");
+  th.min_duration = 20;
+  EXPECT_EQ(classify(run(round_shape, rotate), th).flock, "unclassified");
+}
+
+TEST(Classify, WindowOfTakesTheLastStretch) {
+  const std::vector<ClassifySample> all = run(round_shape, rotate, 30);
+  const auto w = window_of(all);
+  ASSERT_EQ(w.size(), 21u);
+  EXPECT_EQ(w.front().t, 20.0);
+  EXPECT_EQ(w.back().t, 30.0);
+  EXPECT_EQ(window_of(all, 100).size(), all.size());
+  EXPECT_EQ(window_of(all, 0).size(), 1u);
+  EXPECT_TRUE(window_of(std::span<const ClassifySample>{}).empty());
+}
+
+}  // namespace
+}  // namespace boidloop
