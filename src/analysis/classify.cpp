@@ -6,8 +6,20 @@
 
 namespace boidloop {
 
-ClassifySample make_sample(const State& s, double t, int m_max) {
-  return {t, observe(s), boundary_modes(s, m_max)};
+ClassifySample make_sample(const State& s, double t, int m_max, const ObserveOptions& opt) {
+  return {s.step, t, observe(s, opt), boundary_modes(s, m_max)};
+}
+
+ClassifyThresholds thresholds_from(const Params& p) {
+  ClassifyThresholds th;
+  th.bullet_dispersion = p.bullet_dispersion;
+  th.bullet_polarization = p.bullet_polarization;
+  th.circulating_tangential = p.circulating_tangential;
+  th.circle_max = p.circle_max;
+  th.sprocket_min = p.sprocket_min;
+  th.sprocket_dominance = p.sprocket_dominance;
+  th.rotating_tangential = p.rotating_tangential;
+  return th;
 }
 
 std::span<const ClassifySample> window_of(std::span<const ClassifySample> samples,

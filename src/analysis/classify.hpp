@@ -19,12 +19,14 @@
 //   unclassified          a boid escaped in some sample, a non-finite number, or a window shorter
 //                         than min_duration or with fewer than min_samples samples.
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
 
 #include "analysis/boundary_modes.hpp"
 #include "analysis/observables.hpp"
+#include "core/params.hpp"
 
 namespace boidloop {
 
@@ -42,13 +44,18 @@ struct ClassifyThresholds {
 
 /// One sample of a run: what the classifier reads.
 struct ClassifySample {
+  std::int64_t step = 0;
   double t = 0;
   Observables obs;
   BoundaryModes modes;
 };
 
 /// The sample of `s` at time t.
-ClassifySample make_sample(const State& s, double t, int m_max = 40);
+ClassifySample make_sample(const State& s, double t, int m_max = 40,
+                           const ObserveOptions& opt = {});
+
+/// The thresholds that `p`'s [analysis] keys set.
+ClassifyThresholds thresholds_from(const Params& p);
 
 /// The samples with t >= t_last - t_window (samples in increasing t).
 std::span<const ClassifySample> window_of(std::span<const ClassifySample> samples,

@@ -1,27 +1,29 @@
 #pragma once
-// The observables of a run sampled every sample_every steps.
+// The samples of a run: observables and boundary modes every sample_every steps (or every
+// trajectory frame when recomputed by `boidloop analyze`).
 
-#include <cstdint>
+#include <span>
 #include <vector>
 
-#include "analysis/observables.hpp"
+#include "analysis/classify.hpp"
 
 namespace boidloop {
 
-struct Sample {
-  std::int64_t step = 0;
-  double t = 0;
-  Observables obs;
-};
-
 class TimeSeries {
  public:
-  void record(const State& s, double dt) { samples_.push_back({s.step, s.step * dt, observe(s)}); }
-  const std::vector<Sample>& samples() const { return samples_; }
+  explicit TimeSeries(ObserveOptions opt = {}, int m_max = 40) : opt_(opt), m_max_(m_max) {}
+
+  /// Records the observables and modes of `s` at t = s.step * dt.
+  void record(const State& s, double dt) {
+    samples_.push_back(make_sample(s, static_cast<double>(s.step) * dt, m_max_, opt_));
+  }
+  std::span<const ClassifySample> samples() const { return samples_; }
   bool empty() const { return samples_.empty(); }
 
  private:
-  std::vector<Sample> samples_;
+  ObserveOptions opt_;
+  int m_max_;
+  std::vector<ClassifySample> samples_;
 };
 
 }  // namespace boidloop

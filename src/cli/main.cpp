@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "cli/analyze_command.hpp"
 #include "cli/info_command.hpp"
 #include "cli/run_command.hpp"
 
@@ -25,8 +26,10 @@ int main(int argc, char** argv) {
 
   RunOptions run;
   InfoOptions info;
+  AnalyzeOptions analyze;
   CLI::App* run_cmd = add_run_command(app, run);
   CLI::App* info_cmd = add_info_command(app, info);
+  CLI::App* analyze_cmd = add_analyze_command(app, analyze);
 
   try {
     app.parse(argc, argv);
@@ -37,6 +40,7 @@ int main(int argc, char** argv) {
   try {
     if (run_cmd->parsed()) return run_command(run);
     if (info_cmd->parsed()) return info_command(info);
+    if (analyze_cmd->parsed()) return analyze_command(analyze);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "boidloop: error: %s\n", e.what());
     return 2;

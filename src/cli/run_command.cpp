@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "analysis/run_analysis.hpp"
 #include "analysis/timeseries.hpp"
 #include "cli/progress.hpp"
 #include "core/checks.hpp"
@@ -153,7 +154,9 @@ void write_outputs(const fs::path& dir, const Params& p, const RunResult& r, con
   style.label = label;
   render::write_png(r.last_good, style, (dir / "final.png").string());
   // The summary goes last: its presence marks a finished run directory.
-  const auto summary = io::summary_json(p, r.info, observe(r.last_good), profile);
+  const ObserveOptions opt{p.border_band};
+  const auto summary =
+      io::summary_json(p, r.info, observe(r.last_good, opt), profile, analyze_run(p, ts.samples()));
   io::write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
 }
 
@@ -215,7 +218,7 @@ int run_command(const RunOptions& o) {
 
   Simulation sim = start ? Simulation(p, std::move(*start)) : Simulation(p);
   sim.set_threads(o.threads > 0 ? o.threads : max_threads());
-  TimeSeries ts;
+  TimeSeries ts(ObserveOptions{p.border_band});
   std::optional<io::GsdWriter> gsd;
   if (p.gsd_every > 0) gsd.emplace((dir / "trajectory.gsd").string());
   RunResult r = simulate(sim, ts, gsd ? &*gsd : nullptr, o);

@@ -13,7 +13,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // name, table, symbol, meaning, type, min, max, min_inclusive, choices
-constexpr std::array<KeySpec, 21> kSpecs{{
+constexpr std::array<KeySpec, 30> kSpecs{{
     {"n_boids", "model", "N_boids", "number of boids", KeyType::integer, 1, 1e7, true, ""},
     {"n_nodes", "model", "N_nodes", "number of boundary nodes", KeyType::integer, 5, 1e7, true, ""},
     {"mass_ratio", "model", "M_nodes/M_boids", "boundary to boid mass ratio", KeyType::real, 0,
@@ -53,6 +53,25 @@ constexpr std::array<KeySpec, 21> kSpecs{{
      1e9, true, ""},
     {"gsd_every", "run", "steps", "steps between frames of trajectory.gsd; 0: none",
      KeyType::integer, 0, 1e9, true, ""},
+    {"window", "analysis", "t_R", "time averages and classification over the last window",
+     KeyType::real, 0, kInf, false, ""},
+    {"border_band", "analysis", "R", "band along the loop counted as near the boundary",
+     KeyType::real, 0, kInf, false, ""},
+    {"bullet_dispersion", "analysis", "v0", "bullet: velocity dispersion below this",
+     KeyType::real, 0, kInf, false, ""},
+    {"bullet_polarization", "analysis", "-", "bullet: polarization above this", KeyType::real, 0,
+     1, true, ""},
+    {"circulating_tangential", "analysis", "v0",
+     "circulating: |mean tangential boid velocity| above this", KeyType::real, 0, kInf, true, ""},
+    {"circle_max", "analysis", "A_m/A_0", "circle: every mode m >= 2 below this", KeyType::real, 0,
+     kInf, false, ""},
+    {"sprocket_min", "analysis", "A_m/A_0", "sprocket: dominant mode m >= 3 above this",
+     KeyType::real, 0, kInf, false, ""},
+    {"sprocket_dominance", "analysis", "-", "sprocket: dominant mode over the second largest",
+     KeyType::real, 1, kInf, true, ""},
+    {"rotating_tangential", "analysis", "v0",
+     "boundary rotating: |mean tangential node velocity| above this", KeyType::real, 0, kInf,
+     true, ""},
 }};
 
 struct Field {
@@ -62,7 +81,7 @@ struct Field {
 };
 
 // The numeric keys and where they live in Params (choices and seed are handled by name).
-constexpr std::array<Field, 18> kFields{{
+constexpr std::array<Field, 27> kFields{{
     {"n_boids", nullptr, &Params::n_boids},
     {"n_nodes", nullptr, &Params::n_nodes},
     {"mass_ratio", &Params::mass_ratio},
@@ -81,6 +100,15 @@ constexpr std::array<Field, 18> kFields{{
     {"inner_radius", &Params::inner_radius},
     {"sample_every", nullptr, &Params::sample_every},
     {"gsd_every", nullptr, &Params::gsd_every},
+    {"window", &Params::window},
+    {"border_band", &Params::border_band},
+    {"bullet_dispersion", &Params::bullet_dispersion},
+    {"bullet_polarization", &Params::bullet_polarization},
+    {"circulating_tangential", &Params::circulating_tangential},
+    {"circle_max", &Params::circle_max},
+    {"sprocket_min", &Params::sprocket_min},
+    {"sprocket_dominance", &Params::sprocket_dominance},
+    {"rotating_tangential", &Params::rotating_tangential},
 }};
 
 const Field* find_field(std::string_view name) {

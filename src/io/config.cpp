@@ -24,7 +24,14 @@ namespace boidloop::io {
 
 namespace {
 
-constexpr std::array<std::string_view, 2> kTables{"model", "run"};
+constexpr std::array<std::string_view, 3> kTables{"model", "run", "analysis"};
+
+// The table named `name`, as a view into kTables, or an empty view.
+std::string_view table_named(std::string_view name) {
+  for (const std::string_view t : kTables)
+    if (t == name) return t;
+  return {};
+}
 
 std::string str(std::string_view s) {
   return std::string(s);
@@ -241,12 +248,13 @@ bool before(const Entry& a, const Entry& b) {
 
 [[noreturn]] void top_level_error(const Entry& e, const std::string& at) {
   const std::string key = str(e.key->str());
-  if (key == "model" || key == "run")
+  if (!table_named(key).empty())
     throw ConfigError(at + ": '" + key + "' must be a table, written [" + key + "]");
   if (e.node->is_table() || e.node->is_array_of_tables()) {
     std::string msg = at + ": unknown table [" + key + "]";
     const std::string s = suggest_table(key);
-    msg += s.empty() ? "; the tables are [model] and [run]" : "; did you mean [" + s + "]?";
+    msg += s.empty() ? "; the tables are [model], [run] and [analysis]"
+                     : "; did you mean [" + s + "]?";
     throw ConfigError(msg);
   }
   if (const KeySpec* spec = find_key(key))
@@ -273,8 +281,7 @@ Params parse_config(std::string_view text, const std::string& source) {
   std::vector<Entry> entries;
   for (auto&& [k, v] : root) {
     const toml::table* t = v.as_table();
-    if (t != nullptr && (k.str() == "model" || k.str() == "run")) {
-      const std::string_view table = k.str() == "model" ? kTables[0] : kTables[1];
+    if (const std::string_view table = table_named(k.str()); t != nullptr && !table.empty()) {
       for (auto&& [k2, v2] : *t) entries.push_back({table, &k2, &v2});
     } else {
       entries.push_back({"", &k, &v});
@@ -332,11 +339,11 @@ void apply_override(Params& p, std::string_view assignment) {
     table = name.substr(0, dot);
     name = name.substr(dot + 1);
     if (table.empty() || name.empty()) throw ConfigError(head + "expected key=value");
-    if (table != "model" && table != "run") {
+    if (table_named(table).empty()) {
       const std::string s = suggest_table(table);
       throw ConfigError(
           head + "unknown table '" + str(table) + "'" +
-          (s.empty() ? "; the tables are model and run" : "; did you mean '" + s + "'?"));
+          (s.empty() ? "; the tables are model, run and analysis" : "; did you mean '" + s + "'?"));
     }
   }
   const KeySpec* spec = find_key(name);

@@ -65,18 +65,89 @@ nlohmann::json constraints_json(const Params& p) {
 }
 
 nlohmann::json observables_json(const Observables& o) {
-  return {{"mean_speed", o.mean_speed},
-          {"polarization", o.polarization},
-          {"boid_tangential", o.boid_tangential},
-          {"node_tangential", o.node_tangential},
-          {"perimeter", o.perimeter},
-          {"perimeter_over_2piR", o.perimeter / (2 * std::numbers::pi)},
-          {"area", o.area},
+  return {{"mean_speed", number(o.mean_speed)},
+          {"polarization", number(o.polarization)},
+          {"boid_tangential", number(o.boid_tangential)},
+          {"rotation", o.rotation},
+          {"angular_momentum", number(o.angular_momentum)},
+          {"dispersion", number(o.dispersion)},
+          {"node_tangential", number(o.node_tangential)},
+          {"perimeter", number(o.perimeter)},
+          {"perimeter_over_2piR", number(o.perimeter_ratio)},
+          {"area", number(o.area)},
+          {"area_over_piR2", number(o.area_ratio)},
+          {"border_fraction", number(o.border_fraction)},
+          {"max_spring_strain", number(o.max_spring_strain)},
           {"escaped", o.escaped}};
 }
 
+namespace {
+nlohmann::json growth_json(const GrowthFit& g) {
+  return {{"growth", g.growth},
+          {"gamma_tR", number(g.gamma)},
+          {"gamma_err", number(g.gamma_err)},
+          {"t_start", number(g.t_start)},
+          {"t_end", number(g.t_end)},
+          {"r2", number(g.r2)},
+          {"reason", g.reason}};
+}
+
+nlohmann::json classification_json(const Classification& c) {
+  const ClassifyThresholds& t = c.thresholds;
+  return {{"flock", c.flock},
+          {"boundary", c.boundary},
+          {"sprocket_m", c.sprocket_m},
+          {"boundary_rotating", c.boundary_rotating},
+          {"reason", c.reason},
+          {"numbers",
+           {{"t_start", c.t_start},
+            {"t_end", c.t_end},
+            {"n_samples", c.n_samples},
+            {"max_escaped", c.max_escaped},
+            {"polarization", number(c.polarization)},
+            {"dispersion", number(c.dispersion)},
+            {"boid_tangential", number(c.boid_tangential)},
+            {"angular_momentum", number(c.angular_momentum)},
+            {"node_tangential", number(c.node_tangential)},
+            {"dominant_m", c.dominant_m},
+            {"dominant_relative", number(c.dominant_relative)},
+            {"second_relative", number(c.second_relative)}}},
+          {"thresholds",
+           {{"bullet_dispersion", t.bullet_dispersion},
+            {"bullet_polarization", t.bullet_polarization},
+            {"circulating_tangential", t.circulating_tangential},
+            {"circle_max", t.circle_max},
+            {"sprocket_min", t.sprocket_min},
+            {"sprocket_dominance", t.sprocket_dominance},
+            {"rotating_tangential", t.rotating_tangential},
+            {"min_duration", t.min_duration},
+            {"min_samples", t.min_samples}}}};
+}
+}  // namespace
+
+nlohmann::json analysis_json(const RunAnalysis& a) {
+  const WindowMeans& w = a.means;
+  return {{"window", {{"t_start", w.t_start}, {"t_end", w.t_end}, {"n_samples", w.n_samples}}},
+          {"averages", observables_json(w.obs)},
+          {"band_3_7", number(w.band_3_7)},
+          {"band_10_20", number(w.band_10_20)},
+          {"classification", classification_json(a.classification)},
+          {"dominant_mode",
+           {{"m", a.dominant.m},
+            {"amplitude_over_R", number(a.dominant.amplitude)},
+            {"relative", number(a.dominant.relative)}}},
+          {"growth_3_7", growth_json(a.growth_3_7)},
+          {"growth_10_20", growth_json(a.growth_10_20)},
+          {"linear_theory",
+           {{"k_crit_R", number(a.theory.k_crit_R)},
+            {"lambda_crit_over_R", number(a.theory.lambda_crit_over_R)},
+            {"lambda_crit_over_R_eq27", number(a.theory.lambda_crit_eq27)},
+            {"delta_lag_from_growth_3_7", number(a.theory.delta_lag_3_7)},
+            {"delta_lag_from_growth_10_20", number(a.theory.delta_lag_10_20)}}}};
+}
+
 nlohmann::json summary_json(const Params& p, const RunInfo& run, const Observables& final_obs,
-                            const Profile& profile) {
+                            const Profile& profile, const RunAnalysis& analysis) {
   nlohmann::json phases = nlohmann::json::object();
   for (int k = 0; k < static_cast<int>(Phase::count); ++k)
     phases[std::string(kPhaseNames[k])] = profile.seconds(static_cast<Phase>(k));
@@ -96,6 +167,7 @@ nlohmann::json summary_json(const Params& p, const RunInfo& run, const Observabl
       {"steps_per_second", run.wall_seconds > 0 ? run.steps / run.wall_seconds : 0.0},
       {"profile_seconds", phases},
       {"final", observables_json(final_obs)},
+      {"analysis", analysis_json(analysis)},
   };
 }
 

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "analysis/observables.hpp"
+#include "analysis/run_analysis.hpp"
 #include "core/model.hpp"
 #include "core/profile.hpp"
 
@@ -32,8 +33,12 @@ nlohmann::json constraints_json(const Params& p);
 
 nlohmann::json observables_json(const Observables& o);
 
+/// Window means, classification with its numbers and thresholds, dominant mode, growth fits and
+/// linear theory.
+nlohmann::json analysis_json(const RunAnalysis& a);
+
 /// The whole summary.
 nlohmann::json summary_json(const Params& p, const RunInfo& run, const Observables& final_obs,
-                            const Profile& profile);
+                            const Profile& profile, const RunAnalysis& analysis);
 
 }  // namespace boidloop::io

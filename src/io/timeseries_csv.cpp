@@ -12,19 +12,30 @@ void put(std::string& out, double v) {
 }  // namespace
 
 std::string timeseries_header() {
-  return "step,t,mean_speed,polarization,boid_tangential,node_tangential,perimeter,area,escaped";
+  return "step,t,mean_speed,polarization,boid_tangential,node_tangential,angular_momentum,"
+         "dispersion,perimeter,area,border_fraction,max_spring_strain,escaped,band_3_7,"
+         "band_10_20,dominant_m,dominant_relative";
 }
 
 std::string timeseries_to_csv(const TimeSeries& ts) {
   std::string out = timeseries_header() + "\n";
-  for (const Sample& s : ts.samples()) {
+  for (const ClassifySample& s : ts.samples()) {
+    const Observables& o = s.obs;
+    const DominantMode d = dominant_mode(s.modes, 2);
     out += std::to_string(s.step);
-    for (double v : {s.t, s.obs.mean_speed, s.obs.polarization, s.obs.boid_tangential,
-                     s.obs.node_tangential, s.obs.perimeter, s.obs.area}) {
+    for (double v : {s.t, o.mean_speed, o.polarization, o.boid_tangential, o.node_tangential,
+                     o.angular_momentum, o.dispersion, o.perimeter, o.area, o.border_fraction,
+                     o.max_spring_strain}) {
       out += ',';
       put(out, v);
     }
-    out += ',' + std::to_string(s.obs.escaped) + '\n';
+    out += ',' + std::to_string(o.escaped) + ',';
+    put(out, band_sum(s.modes, 3, 7));
+    out += ',';
+    put(out, band_sum(s.modes, 10, 20));
+    out += ',' + std::to_string(d.m) + ',';
+    put(out, d.relative);
+    out += '\n';
   }
   return out;
 }

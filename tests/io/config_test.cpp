@@ -117,7 +117,7 @@ TEST(Config, MisspeltTableSuggestsTheClosest) {
   EXPECT_EQ(config_error("# header\n\n[modle]\nd_align = 0.3\n"),
             "config.toml:3: unknown table [modle]; did you mean [model]?");
   EXPECT_EQ(config_error("[zzzzzzzz]\n"),
-            "config.toml:1: unknown table [zzzzzzzz]; the tables are [model] and [run]");
+            "config.toml:1: unknown table [zzzzzzzz]; the tables are [model], [run] and [analysis]");
 }
 
 TEST(Config, KeyInTheWrongTable) {
@@ -385,15 +385,19 @@ TEST(ToToml, Layout) {
   const std::string text = to_toml(Params{});
   const auto model = text.find("[model]\n");
   const auto run = text.find("[run]\n");
+  const auto analysis = text.find("[analysis]\n");
   ASSERT_NE(model, std::string::npos);
   ASSERT_NE(run, std::string::npos);
+  ASSERT_NE(analysis, std::string::npos);
   EXPECT_LT(model, run);
+  EXPECT_LT(run, analysis);
   for (const KeySpec& s : key_specs()) {
     std::string needle(1, '\n');
     needle.append(s.name).append(" = ");
     const auto at = text.find(needle);
     ASSERT_NE(at, std::string::npos) << s.name;
-    EXPECT_EQ(at > run, s.table == "run") << s.name;
+    const std::string_view table = at > analysis ? "analysis" : at > run ? "run" : "model";
+    EXPECT_EQ(table, s.table) << s.name;
     const std::string line = text.substr(at + 1, text.find('\n', at + 1) - at - 1);
     EXPECT_TRUE(Contains(line, "  # ")) << s.name;
     EXPECT_TRUE(Contains(line, s.meaning)) << s.name;
