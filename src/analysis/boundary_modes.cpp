@@ -1,4 +1,5 @@
 #include "analysis/boundary_modes.hpp"
+#include "analysis/norm.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -38,19 +39,31 @@ BoundaryModes boundary_modes(const State& s, int m_max, ModeAverage avg) {
   std::vector<double> r(static_cast<std::size_t>(nn)), theta(static_cast<std::size_t>(nn));
   for (int i = 0; i < nn; ++i) {
     const double dx = s.nx[i] - modes.cx, dy = s.ny[i] - modes.cy;
-    r[i] = std::hypot(dx, dy);
+    r[i] = norm(dx, dy);
     theta[i] = std::atan2(dy, dx);
   }
   const std::vector<double> w =
       avg == ModeAverage::angle ? angle_weights(theta) : std::vector<double>(r.size(), 1.0 / nn);
   for (int i = 0; i < nn; ++i) modes.amplitude[0] += w[i] * r[i];
+  // w_i r_i e^{i m theta_i} for m = 1, 2, ... by repeated multiplication with e^{i theta_i}
+  // = (dx + i dy)/r: no trigonometric call inside the loop over modes.
+  std::vector<double> zr(r.size()), zi(r.size()), pr(r.size()), pi(r.size());
+  for (int i = 0; i < nn; ++i) {
+    const double dx = s.nx[i] - modes.cx, dy = s.ny[i] - modes.cy;
+    zr[i] = r[i] > 0 ? dx / r[i] : 1.0;
+    zi[i] = r[i] > 0 ? dy / r[i] : 0.0;
+    pr[i] = w[i] * r[i], pi[i] = 0.0;
+  }
   for (int m = 1; m <= m_max; ++m) {
     double re = 0, im = 0;
     for (int i = 0; i < nn; ++i) {
-      re += w[i] * r[i] * std::cos(m * theta[i]);
-      im += w[i] * r[i] * std::sin(m * theta[i]);
+      const double a = pr[i] * zr[i] - pi[i] * zi[i];
+      pi[i] = pr[i] * zi[i] + pi[i] * zr[i];
+      pr[i] = a;
+      re += pr[i];
+      im += pi[i];
     }
-    modes.amplitude[m] = 2 * std::hypot(re, im);
+    modes.amplitude[m] = 2 * norm(re, im);
     modes.phase[m] = -std::atan2(im, re);
   }
   return modes;

@@ -1,4 +1,5 @@
 #include "analysis/loop_band.hpp"
+#include "analysis/norm.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -26,7 +27,7 @@ LoopBand::LoopBand(const State& s, double band)
   double length = 0;
   for (int i = 0; i < n; ++i) {
     const int j = (i + 1) % n;
-    length += std::hypot(px_[j] - px_[i], py_[j] - py_[i]);
+    length += norm(px_[j] - px_[i], py_[j] - py_[i]);
   }
   // Cells about a band or a segment wide, at most 512 a side.
   const double h = std::max({band, length / n, w / 512, hgt / 512});

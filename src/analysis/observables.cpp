@@ -1,4 +1,5 @@
 #include "analysis/observables.hpp"
+#include "analysis/norm.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -28,7 +29,7 @@ double mean_tangential(const std::vector<double>& x, const std::vector<double>& 
   double t = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
     const double dx = x[i] - cx, dy = y[i] - cy;
-    const double r = std::hypot(dx, dy);
+    const double r = norm(dx, dy);
     if (r > 0) t += (dx * vy[i] - dy * vx[i]) / r;
   }
   return t / static_cast<double>(x.size());
@@ -52,7 +53,7 @@ void add_boid_measures(const State& s, double cx, double cy, Observables& o) {
     mx += s.vx[i], my += s.vy[i];
     const double dx = s.x[i] - cx, dy = s.y[i] - cy;
     l += dx * s.vy[i] - dy * s.vx[i];
-    l_norm += std::hypot(dx, dy) * std::hypot(s.vx[i], s.vy[i]);
+    l_norm += norm(dx, dy) * norm(s.vx[i], s.vy[i]);
   }
   mx /= nb, my /= nb;
   double var = 0;
@@ -80,7 +81,7 @@ double max_spring_strain(const State& s) {
   double worst = 0;
   for (int i = 0; i < nn; ++i) {
     const int j = (i + 1) % nn;
-    const double r = std::hypot(s.nx[j] - s.nx[i], s.ny[j] - s.ny[i]);
+    const double r = norm(s.nx[j] - s.nx[i], s.ny[j] - s.ny[i]);
     worst = std::max(worst, std::fabs(r - ds) / ds);
   }
   return worst;
@@ -120,18 +121,18 @@ Observables observe(const State& s, const ObserveOptions& opt) {
   double sx = 0, sy = 0, speed = 0;
   for (int i = 0; i < nb; ++i) {
     sx += s.vx[i], sy += s.vy[i];
-    speed += std::hypot(s.vx[i], s.vy[i]);
+    speed += norm(s.vx[i], s.vy[i]);
   }
   if (nb > 0) {
     o.mean_speed = speed / nb;
-    o.polarization = std::hypot(sx, sy) / nb;
+    o.polarization = norm(sx, sy) / nb;
   }
   o.boid_tangential = mean_tangential(s.x, s.y, s.vx, s.vy, cx, cy);
   o.node_tangential = mean_tangential(s.nx, s.ny, s.ux, s.uy, cx, cy);
   const int nn = s.n_nodes();
   for (int i = 0; i < nn; ++i) {
     const int j = (i + 1) % nn;
-    o.perimeter += std::hypot(s.nx[j] - s.nx[i], s.ny[j] - s.ny[i]);
+    o.perimeter += norm(s.nx[j] - s.nx[i], s.ny[j] - s.ny[i]);
   }
   o.area = 0.5 * std::fabs(twice_signed_area(s));
   o.escaped = count_escaped(s);
@@ -159,10 +160,10 @@ SwimPressure swim_pressure(const Model& m, const State& s) {
   for (int i = 0; i < nn; ++i) {
     const int prev = (i + nn - 1) % nn, next = (i + 1) % nn;
     const double tx = s.nx[next] - s.nx[prev], ty = s.ny[next] - s.ny[prev];
-    const double t = std::hypot(tx, ty);
+    const double t = norm(tx, ty);
     const double normal_force = t > 0 ? turn * (f.nx[i] * ty - f.ny[i] * tx) / t : 0.0;
-    const double length = 0.5 * (std::hypot(s.nx[i] - s.nx[prev], s.ny[i] - s.ny[prev]) +
-                                 std::hypot(s.nx[next] - s.nx[i], s.ny[next] - s.ny[i]));
+    const double length = 0.5 * (norm(s.nx[i] - s.nx[prev], s.ny[i] - s.ny[prev]) +
+                                 norm(s.nx[next] - s.nx[i], s.ny[next] - s.ny[i]));
     p.profile[i] = length > 0 ? normal_force / length : 0.0;
     p.outward_force += normal_force;
     perimeter += length;

@@ -1,0 +1,69 @@
+// The cost of recording: a default run's steps alone, with the time series recorded every 10
+// steps (observables and 40 boundary modes), and with a GSD frame every 100 steps.
+// Run: build/release/bench/record_bench --benchmark_repetitions=5
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+
+#include "analysis/timeseries.hpp"
+#include "core/simulation.hpp"
+#include "io/gsd.hpp"
+
+namespace {
+
+using boidloop::Params;
+using boidloop::Simulation;
+
+constexpr int kBlock = 100;  // steps per benchmark iteration
+
+Simulation warmed() {
+  Simulation sim{Params{}};
+  sim.advance(1000);
+  return sim;
+}
+
+void BM_Steps(benchmark::State& st) {
+  Simulation sim = warmed();
+  for (auto _ : st) sim.advance(kBlock);
+  st.counters["us_per_step"] =
+      benchmark::Counter(kBlock * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_StepsAndTimeSeries(benchmark::State& st) {
+  Simulation sim = warmed();
+  boidloop::TimeSeries ts;
+  for (auto _ : st)
+    for (int k = 0; k < kBlock; ++k) {
+      sim.step();
+      if (sim.state().step % 10 == 0) ts.record(sim.state(), sim.params().dt);
+    }
+  st.counters["us_per_step"] =
+      benchmark::Counter(kBlock * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+void BM_StepsAndGsd(benchmark::State& st) {
+  Simulation sim = warmed();
+  const auto path = std::filesystem::temp_directory_path() / "boidloop_record_bench.gsd";
+  {
+    boidloop::io::GsdWriter gsd(path.string());
+    for (auto _ : st) {
+      sim.advance(kBlock);
+      gsd.write_frame(sim.state(), sim.time(), {{"mean_speed", 1.0}});
+    }
+  }
+  std::filesystem::remove(path);
+  st.counters["us_per_step"] =
+      benchmark::Counter(kBlock * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+BENCHMARK(BM_Steps)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepsAndTimeSeries)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepsAndGsd)->Unit(benchmark::kMillisecond);
+
+BENCHMARK_MAIN();
