@@ -432,3 +432,14 @@ TEST(SuggestKey, NothingBeyondDistanceThree) {
 
 }  // namespace
 }  // namespace boidloop::io
+
+namespace boidloop::io {
+namespace {
+
+// The shipped default config is the defaults, key for key: it cannot drift from Params.
+TEST(DefaultConfig, IsTheDefaults) {
+  EXPECT_EQ(load_config(BOIDLOOP_SOURCE_DIR "/configs/default.toml"), Params{});
+}
+
+}  // namespace
+}  // namespace boidloop::io
