@@ -7,6 +7,7 @@
 
 #include "cli/analyze_command.hpp"
 #include "cli/info_command.hpp"
+#include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 
 int main(int argc, char** argv) {
@@ -27,9 +28,11 @@ int main(int argc, char** argv) {
   RunOptions run;
   InfoOptions info;
   AnalyzeOptions analyze;
+  RenderOptions render;
   CLI::App* run_cmd = add_run_command(app, run);
   CLI::App* info_cmd = add_info_command(app, info);
   CLI::App* analyze_cmd = add_analyze_command(app, analyze);
+  CLI::App* render_cmd = add_render_command(app, render);
 
   try {
     app.parse(argc, argv);
@@ -41,6 +44,7 @@ int main(int argc, char** argv) {
     if (run_cmd->parsed()) return run_command(run);
     if (info_cmd->parsed()) return info_command(info);
     if (analyze_cmd->parsed()) return analyze_command(analyze);
+    if (render_cmd->parsed()) return render_command(render);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "boidloop: error: %s\n", e.what());
     return 2;
