@@ -32,7 +32,7 @@ namespace boidloop {
 
 struct ClassifyThresholds {
   double bullet_dispersion = 0.1;  // v0
-  double bullet_polarization = 0.9;
+  double bullet_polarization = 0.4;
   double circulating_tangential = 0.2;  // v0
   double circle_max = 0.02;             // A_m / A_0
   double sprocket_min = 0.07;           // A_m / A_0

@@ -57,10 +57,10 @@ constexpr std::array<KeySpec, 30> kSpecs{{
      KeyType::real, 0, kInf, false, ""},
     {"border_band", "analysis", "R", "band along the loop counted as near the boundary",
      KeyType::real, 0, kInf, false, ""},
-    {"bullet_dispersion", "analysis", "v0", "bullet: velocity dispersion below this",
-     KeyType::real, 0, kInf, false, ""},
-    {"bullet_polarization", "analysis", "-", "bullet: polarization above this", KeyType::real, 0,
-     1, true, ""},
+    {"bullet_dispersion", "analysis", "v0", "bullet: velocity dispersion below this", KeyType::real,
+     0, kInf, false, ""},
+    {"bullet_polarization", "analysis", "-", "bullet: polarization above this", KeyType::real, 0, 1,
+     true, ""},
     {"circulating_tangential", "analysis", "v0",
      "circulating: |mean tangential boid velocity| above this", KeyType::real, 0, kInf, true, ""},
     {"circle_max", "analysis", "A_m/A_0", "circle: every mode m >= 2 below this", KeyType::real, 0,
@@ -70,8 +70,8 @@ constexpr std::array<KeySpec, 30> kSpecs{{
     {"sprocket_dominance", "analysis", "-", "sprocket: dominant mode over the second largest",
      KeyType::real, 1, kInf, true, ""},
     {"rotating_tangential", "analysis", "v0",
-     "boundary rotating: |mean tangential node velocity| above this", KeyType::real, 0, kInf,
-     true, ""},
+     "boundary rotating: |mean tangential node velocity| above this", KeyType::real, 0, kInf, true,
+     ""},
 }};
 
 struct Field {

@@ -41,15 +41,15 @@ struct Params {
 
   // [analysis] -- time averages and the state classifier (analysis/classify.hpp); defaults
   // calibrated in docs/classification.md.
-  double window = 10.0;                  // time averages over the last `window` t_R
-  double border_band = 0.1;              // R; "near the boundary" for border_fraction
-  double bullet_dispersion = 0.1;        // v0; bullet below this velocity dispersion ...
-  double bullet_polarization = 0.9;      // ... and above this polarization
-  double circulating_tangential = 0.2;   // v0; circulating above this |mean tangential velocity|
-  double circle_max = 0.02;              // circle if every A_m/A_0 (m >= 2) is below this
-  double sprocket_min = 0.07;            // sprocket if the dominant m >= 3 has A_m/A_0 above this
-  double sprocket_dominance = 1.5;       // ... and is this many times the second largest
-  double rotating_tangential = 0.03;     // v0; the boundary rotates above this
+  double window = 10.0;                 // time averages over the last `window` t_R
+  double border_band = 0.1;             // R; "near the boundary" for border_fraction
+  double bullet_dispersion = 0.1;       // v0; bullet below this velocity dispersion ...
+  double bullet_polarization = 0.4;     // ... and above this polarization
+  double circulating_tangential = 0.2;  // v0; circulating above this |mean tangential velocity|
+  double circle_max = 0.02;             // circle if every A_m/A_0 (m >= 2) is below this
+  double sprocket_min = 0.07;           // sprocket if the dominant m >= 3 has A_m/A_0 above this
+  double sprocket_dominance = 1.5;      // ... and is this many times the second largest
+  double rotating_tangential = 0.03;    // v0; the boundary rotates above this
   bool operator==(const Params&) const = default;
 };
 

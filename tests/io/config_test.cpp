@@ -116,8 +116,9 @@ TEST(Config, UnknownKeyWithoutCloseMatch) {
 TEST(Config, MisspeltTableSuggestsTheClosest) {
   EXPECT_EQ(config_error("# header\n\n[modle]\nd_align = 0.3\n"),
             "config.toml:3: unknown table [modle]; did you mean [model]?");
-  EXPECT_EQ(config_error("[zzzzzzzz]\n"),
-            "config.toml:1: unknown table [zzzzzzzz]; the tables are [model], [run] and [analysis]");
+  EXPECT_EQ(
+      config_error("[zzzzzzzz]\n"),
+      "config.toml:1: unknown table [zzzzzzzz]; the tables are [model], [run] and [analysis]");
 }
 
 TEST(Config, KeyInTheWrongTable) {
