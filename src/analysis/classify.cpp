@@ -15,6 +15,7 @@ ClassifyThresholds thresholds_from(const Params& p) {
   th.bullet_dispersion = p.bullet_dispersion;
   th.bullet_polarization = p.bullet_polarization;
   th.circulating_tangential = p.circulating_tangential;
+  th.circulating_border = p.circulating_border;
   th.circle_max = p.circle_max;
   th.sprocket_min = p.sprocket_min;
   th.sprocket_dominance = p.sprocket_dominance;
@@ -55,14 +56,14 @@ bool take_means(std::span<const ClassifySample> w, Classification& c, std::vecto
     const Observables& o = s.obs;
     c.polarization += o.polarization, c.dispersion += o.dispersion;
     c.boid_tangential += o.boid_tangential, c.angular_momentum += o.angular_momentum;
-    c.node_tangential += o.node_tangential;
+    c.node_tangential += o.node_tangential, c.border_fraction += o.border_fraction;
     c.max_escaped = std::max(c.max_escaped, o.escaped);
     const double a0 = s.modes.amplitude.empty() ? 0.0 : s.modes.amplitude[0];
     for (int m = 2; m <= m_max; ++m) a[m] += s.modes.amplitude[m] / a0;
   }
   const double n = static_cast<double>(w.size());
   for (double* v : {&c.polarization, &c.dispersion, &c.boid_tangential, &c.angular_momentum,
-                    &c.node_tangential}) {
+                    &c.node_tangential, &c.border_fraction}) {
     *v /= n;
     finite = finite && std::isfinite(*v);
   }
@@ -76,7 +77,8 @@ bool take_means(std::span<const ClassifySample> w, Classification& c, std::vecto
 void label_flock(Classification& c, const ClassifyThresholds& th) {
   if (c.dispersion < th.bullet_dispersion && c.polarization > th.bullet_polarization)
     c.flock = "bullet";
-  else if (std::fabs(c.boid_tangential) > th.circulating_tangential)
+  else if (std::fabs(c.boid_tangential) > th.circulating_tangential &&
+           c.border_fraction > th.circulating_border)
     c.flock = "circulating";
   else
     c.flock = "gas";

@@ -7,7 +7,9 @@
 //
 // Rules, on window means (<.>) of the samples:
 //   flock    bullet       <dispersion> < bullet_dispersion and <polarization> > bullet_polarization
-//            circulating  otherwise, if |<boid_tangential>| > circulating_tangential
+//            circulating  otherwise, if |<boid_tangential>| > circulating_tangential and
+//                         <border_fraction> > circulating_border (a circulating flock is pressed
+//                         against the loop; a gas that drifts round fills the disc)
 //            gas          otherwise
 //   boundary from the window mean a_m = <A_m / A_0> of each mode m >= 2 (amplitudes, so a shape
 //            that turns keeps its spectrum), with m* the largest and a_2nd the next largest:
@@ -34,6 +36,7 @@ struct ClassifyThresholds {
   double bullet_dispersion = 0.1;  // v0
   double bullet_polarization = 0.4;
   double circulating_tangential = 0.2;  // v0
+  double circulating_border = 0.25;     // fraction of boids within border_band of the loop
   double circle_max = 0.02;             // A_m / A_0
   double sprocket_min = 0.07;           // A_m / A_0
   double sprocket_dominance = 1.5;      // A_m* / (second largest A_m)
@@ -73,7 +76,7 @@ struct Classification {
   int n_samples = 0;
   int max_escaped = 0;  // largest number of escaped boids in a sample
   double polarization = 0, dispersion = 0, boid_tangential = 0, angular_momentum = 0;
-  double node_tangential = 0;
+  double node_tangential = 0, border_fraction = 0;
   int dominant_m = 0;            // m* (0 when no mode m >= 2 is measured)
   double dominant_relative = 0;  // a_m*
   double second_relative = 0;    // a_2nd

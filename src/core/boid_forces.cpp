@@ -8,46 +8,46 @@ namespace boidloop {
 namespace {
 
 // Eq. (4) for pairs [lo, hi): force / r, zero beyond 2 d_repel (those pairs only align). No
-// branch, so the loop vectorises; r is clamped where the pair is masked anyway.
+// branch, so the loop vectorises; r is clamped where the pair is masked anyway. kAllNear: every
+// listed pair repels (d_align <= 2 d_repel, as at Table I), so there is nothing to mask; the bits
+// are the same either way.
+template <bool kAllNear>
 void repel_range(const RepelLaw& law_in, const double* __restrict r2, double* __restrict k, int lo,
                  int hi) {
   const RepelLaw law = law_in;  // a local copy: the stores to k cannot alias it
   for (int p = lo; p < hi; ++p) {
-    const bool near = r2[p] < law.cut2;
-    const double v = law.over_r(std::sqrt(near ? r2[p] : law.cut2));
-    k[p] = near ? v : 0.0;
+    if constexpr (kAllNear) {
+      k[p] = law.over_r(std::sqrt(r2[p]));
+    } else {
+      const bool near = r2[p] < law.cut2;
+      const double v = law.over_r(std::sqrt(near ? r2[p] : law.cut2));
+      k[p] = near ? v : 0.0;
+    }
   }
 }
 
+template <bool kAllNear>
 void repel_kernel(const RepelLaw& law, PairList& pairs, int threads) {
   const int n = pairs.size();
   pairs.k.resize(static_cast<std::size_t>(n));
   // Chunks of 4096 pairs: long enough to vectorise, many enough to share among threads.
   constexpr int chunk = 4096;
   const int n_chunks = (n + chunk - 1) / chunk;
-  if (!go_parallel(threads, n)) return repel_range(law, pairs.r2.data(), pairs.k.data(), 0, n);
+  if (!go_parallel(threads, n))
+    return repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), 0, n);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int c = 0; c < n_chunks; ++c)
-    repel_range(law, pairs.r2.data(), pairs.k.data(), c * chunk, std::min((c + 1) * chunk, n));
+    repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), c * chunk,
+                          std::min((c + 1) * chunk, n));
 }
 
-}  // namespace
-
-void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Forces& f,
-                     int threads) {
-  const RepelLaw law(m);
-  const double align2 = m.d_align * m.d_align;
-  const double cut = m.cut_boid();
-  PairList& pairs = s.boid_pairs;
-  find_boid_pairs(g, cut * cut, pairs);
-  repel_kernel(law, pairs, threads);
-
-  // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay
-  // in registers; the partner j receives its share at once. Every boid thus receives its
-  // contributions in pair order, the same for any thread count.
+// Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay in
+// registers; the partner j receives its share at once. Every boid thus receives its contributions
+// in pair order, the same for any thread count. kAllAlign: every listed pair aligns
+// (d_align >= 2 d_repel, as at Table I); the bits are the same either way.
+template <bool kAllAlign>
+void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, BoidSums* sums) {
   const int nb = static_cast<int>(g.bx.size());
-  s.sums.assign(static_cast<std::size_t>(nb), BoidSums{0, 0, 0, 0, 0});
-  BoidSums* sums = s.sums.data();
   const double* vx = g.bvx.data();
   const double* vy = g.bvy.data();
   const double* x = g.bx.data();
@@ -62,19 +62,50 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
       const int j = partner[p];
       // The same subtraction as in find_boid_pairs, so the same bits as the r2 it measured.
       const double fx = k[p] * (xi - x[j]), fy = k[p] * (yi - y[j]);
-      // Eq. (7): j != i and 0 < r < d_align. A 0/1 weight keeps the loop free of branches.
-      const bool aligned = r2[p] < align2;
-      const double w = aligned ? 1.0 : 0.0;
-      own.fx += fx, own.fy += fy;
-      own.wx += w * vx[j], own.wy += w * vy[j], own.n_align += aligned;
       BoidSums& other = sums[j];
+      own.fx += fx, own.fy += fy;
       other.fx -= fx, other.fy -= fy;
-      other.wx += w * vxi, other.wy += w * vyi, other.n_align += aligned;
+      if constexpr (kAllAlign) {
+        own.wx += vx[j], own.wy += vy[j], ++own.n_align;
+        other.wx += vxi, other.wy += vyi, ++other.n_align;
+      } else {
+        // Eq. (7): j != i and 0 < r < d_align. A 0/1 weight keeps the loop free of branches.
+        const bool aligned = r2[p] < align2;
+        const double w = aligned ? 1.0 : 0.0;
+        own.wx += w * vx[j], own.wy += w * vy[j], own.n_align += aligned;
+        other.wx += w * vxi, other.wy += w * vyi, other.n_align += aligned;
+      }
     }
     BoidSums& mine = sums[i];
     mine.fx += own.fx, mine.fy += own.fy, mine.wx += own.wx, mine.wy += own.wy;
     mine.n_align += own.n_align;
   }
+}
+
+}  // namespace
+
+void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Forces& f,
+                     int threads) {
+  const RepelLaw law(m);
+  const double align2 = m.d_align * m.d_align;
+  const double cut = m.cut_boid();
+  PairList& pairs = s.boid_pairs;
+  find_boid_pairs(g, cut * cut, pairs);
+  if (law.cut2 >= cut * cut)
+    repel_kernel<true>(law, pairs, threads);
+  else
+    repel_kernel<false>(law, pairs, threads);
+
+  const int nb = static_cast<int>(g.bx.size());
+  s.sums.assign(static_cast<std::size_t>(nb), BoidSums{0, 0, 0, 0, 0});
+  BoidSums* sums = s.sums.data();
+  if (align2 >= cut * cut)
+    accumulate<true>(g, pairs, align2, sums);
+  else
+    accumulate<false>(g, pairs, align2, sums);
+
+  const double* vx = g.bvx.data();
+  const double* vy = g.bvy.data();
   parallel_for(threads, nb, [&](int i) {
     double ax, ay;
     align_force(m, vx[i], vy[i], sums[i].wx, sums[i].wy, sums[i].n_align > 0, ax, ay);

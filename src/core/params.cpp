@@ -13,7 +13,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // name, table, symbol, meaning, type, min, max, min_inclusive, choices
-constexpr std::array<KeySpec, 30> kSpecs{{
+constexpr std::array<KeySpec, 31> kSpecs{{
     {"n_boids", "model", "N_boids", "number of boids", KeyType::integer, 1, 1e7, true, ""},
     {"n_nodes", "model", "N_nodes", "number of boundary nodes", KeyType::integer, 5, 1e7, true, ""},
     {"mass_ratio", "model", "M_nodes/M_boids", "boundary to boid mass ratio", KeyType::real, 0,
@@ -63,6 +63,9 @@ constexpr std::array<KeySpec, 30> kSpecs{{
      true, ""},
     {"circulating_tangential", "analysis", "v0",
      "circulating: |mean tangential boid velocity| above this", KeyType::real, 0, kInf, true, ""},
+    {"circulating_border", "analysis", "-",
+     "circulating: fraction of boids within border_band of the loop above this", KeyType::real, 0,
+     1, true, ""},
     {"circle_max", "analysis", "A_m/A_0", "circle: every mode m >= 2 below this", KeyType::real, 0,
      kInf, false, ""},
     {"sprocket_min", "analysis", "A_m/A_0", "sprocket: dominant mode m >= 3 above this",
@@ -81,7 +84,7 @@ struct Field {
 };
 
 // The numeric keys and where they live in Params (choices and seed are handled by name).
-constexpr std::array<Field, 27> kFields{{
+constexpr std::array<Field, 28> kFields{{
     {"n_boids", nullptr, &Params::n_boids},
     {"n_nodes", nullptr, &Params::n_nodes},
     {"mass_ratio", &Params::mass_ratio},
@@ -105,6 +108,7 @@ constexpr std::array<Field, 27> kFields{{
     {"bullet_dispersion", &Params::bullet_dispersion},
     {"bullet_polarization", &Params::bullet_polarization},
     {"circulating_tangential", &Params::circulating_tangential},
+    {"circulating_border", &Params::circulating_border},
     {"circle_max", &Params::circle_max},
     {"sprocket_min", &Params::sprocket_min},
     {"sprocket_dominance", &Params::sprocket_dominance},

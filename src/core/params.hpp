@@ -46,6 +46,7 @@ struct Params {
   double bullet_dispersion = 0.1;       // v0; bullet below this velocity dispersion ...
   double bullet_polarization = 0.4;     // ... and above this polarization
   double circulating_tangential = 0.2;  // v0; circulating above this |mean tangential velocity|
+  double circulating_border = 0.25;     // ... with more than this fraction of boids at the loop
   double circle_max = 0.02;             // circle if every A_m/A_0 (m >= 2) is below this
   double sprocket_min = 0.07;           // sprocket if the dominant m >= 3 has A_m/A_0 above this
   double sprocket_dominance = 1.5;      // ... and is this many times the second largest

@@ -41,22 +41,44 @@ void rotate(State& s) {
   testing::rotate_boids(s, 1.0);
 }
 
+// Rigid rotation of boids pressed against a round loop: the annulus 0.8 < r < 0.97, as a
+// circulating flock is (r -> the area-preserving map of the disc r < 0.8 onto the annulus).
+void circulate(State& s, double omega = 1.0) {
+  for (int i = 0; i < s.n_boids(); ++i) {
+    const double r = std::hypot(s.x[i], s.y[i]), u = r * r / 0.64;
+    const double r_new = std::sqrt(0.64 + (0.9409 - 0.64) * u);
+    s.x[i] *= r_new / r, s.y[i] *= r_new / r;
+  }
+  testing::rotate_boids(s, omega);
+}
+
+void circulate_forward(State& s) {
+  circulate(s);
+}
+
+// The shape tests below are about the boundary: they take out the flock's border criterion.
+ClassifyThresholds any_border() {
+  ClassifyThresholds th;
+  th.circulating_border = -1;  // every flock is "at the loop"
+  return th;
+}
+
 TEST(Classify, RigidRotationInACircleIsCirculating) {
-  const Classification c = classify(run(round_shape, rotate));
+  const Classification c = classify(run(round_shape, circulate_forward));
+  EXPECT_GT(c.border_fraction, c.thresholds.circulating_border);
   EXPECT_TRUE(c.reason.empty()) << c.reason;
   EXPECT_EQ(c.flock, "circulating");
   EXPECT_EQ(c.boundary, "circle");
   EXPECT_FALSE(c.boundary_rotating);
   EXPECT_EQ(c.sprocket_m, 0);
   EXPECT_NEAR(c.angular_momentum, 1.0, 1e-12);
-  EXPECT_GT(c.boid_tangential, 0.5);  // omega <r> = 2/3 0.8 for a uniform disc
+  EXPECT_GT(c.boid_tangential, 0.8);  // omega <r> for the annulus 0.8 < r < 0.97
   EXPECT_EQ(c.n_samples, 21);
   EXPECT_EQ(c.t_start, 0.0);
   EXPECT_EQ(c.t_end, 10.0);
   EXPECT_EQ(c.thresholds.circulating_tangential, ClassifyThresholds{}.circulating_tangential);
 
-  const Classification back =
-      classify(run(round_shape, [](State& s) { testing::rotate_boids(s, -1.0); }));
+  const Classification back = classify(run(round_shape, [](State& s) { circulate(s, -1.0); }));
   EXPECT_EQ(back.flock, "circulating");
   EXPECT_LT(back.boid_tangential, -0.5);
 }
@@ -85,10 +107,18 @@ TEST(Classify, ModeTwoIsAnOval) {
   EXPECT_NEAR(c.dominant_relative, 0.05, 1e-6);
 }
 
+TEST(Classify, ARotatingDiscThatFillsTheLoopIsNoCirculatingFlock) {
+  // Boids uniform in r < 0.8 turning rigidly: fast enough, but not at the loop.
+  const Classification c = classify(run(round_shape, rotate));
+  EXPECT_GT(std::fabs(c.boid_tangential), c.thresholds.circulating_tangential);
+  EXPECT_LT(c.border_fraction, c.thresholds.circulating_border);
+  EXPECT_EQ(c.flock, "gas");
+}
+
 TEST(Classify, ModeEightIsASprocket) {
   const Shape eight = [](double th) { return 1 + 0.1 * std::cos(8 * th); };
   for (double spin : {0.0, 0.3}) {  // a turning sprocket keeps its amplitudes
-    const Classification c = classify(run(eight, rotate, 10, spin));
+    const Classification c = classify(run(eight, rotate, 10, spin), any_border());
     EXPECT_EQ(c.flock, "circulating");
     EXPECT_EQ(c.boundary, "sprocket");
     EXPECT_EQ(c.sprocket_m, 8);

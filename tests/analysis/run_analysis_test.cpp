@@ -33,6 +33,7 @@ std::vector<ClassifySample> growing_sprocket() {
 
 TEST(RunAnalysis, AveragesClassifiesAndFitsTheGrowth) {
   Params p;
+  p.circulating_border = -1;  // any flock: the constructed boids fill the disc
   const auto samples = growing_sprocket();
   const RunAnalysis a = analyze_run(p, samples);
   EXPECT_NEAR(a.means.t_end - a.means.t_start, 10.0, 1e-9);
