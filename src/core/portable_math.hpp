@@ -41,39 +41,43 @@ inline double pow2(std::int64_t k) {
 }  // namespace detail
 
 namespace detail {
-// 2^(j/8), j = 0..7, correctly rounded.
-inline constexpr double exp2_eighths[8] = {
-    0x1.0000000000000p+0, 0x1.172b83c7d517bp+0, 0x1.306fe0a31b715p+0, 0x1.4bfdad5362a27p+0,
-    0x1.6a09e667f3bcdp+0, 0x1.8ace5422aa0dbp+0, 0x1.ae89f995ad3adp+0, 0x1.d5818dcfba487p+0};
+// 2^(j/32), j = 0..31, correctly rounded.
+inline constexpr double exp2_32nds[32] = {
+    0x1.0000000000000p+0, 0x1.059b0d3158574p+0, 0x1.0b5586cf9890fp+0, 0x1.11301d0125b51p+0,
+    0x1.172b83c7d517bp+0, 0x1.1d4873168b9aap+0, 0x1.2387a6e756238p+0, 0x1.29e9df51fdee1p+0,
+    0x1.306fe0a31b715p+0, 0x1.371a7373aa9cbp+0, 0x1.3dea64c123422p+0, 0x1.44e086061892dp+0,
+    0x1.4bfdad5362a27p+0, 0x1.5342b569d4f82p+0, 0x1.5ab07dd485429p+0, 0x1.6247eb03a5585p+0,
+    0x1.6a09e667f3bcdp+0, 0x1.71f75e8ec5f74p+0, 0x1.7a11473eb0187p+0, 0x1.82589994cce13p+0,
+    0x1.8ace5422aa0dbp+0, 0x1.93737b0cdc5e5p+0, 0x1.9c49182a3f090p+0, 0x1.a5503b23e255dp+0,
+    0x1.ae89f995ad3adp+0, 0x1.b7f76f2fb5e47p+0, 0x1.c199bdd85529cp+0, 0x1.cb720dcef9069p+0,
+    0x1.d5818dcfba487p+0, 0x1.dfc97337b9b5fp+0, 0x1.ea4afa2a490dap+0, 0x1.f50765b6e4540p+0};
 }  // namespace detail
 
 /// e^x for -700 <= x <= 0 (the range of every force law here) without branches, inline so that
-/// force loops vectorise; within 2 ulp. x = (8q + j) ln2/8 + r with |r| <= ln2/16, so
-/// e^x = 2^q 2^(j/8) e^r with a degree-8 Taylor series for e^r (truncation below 2e-18).
+/// force loops vectorise; within 2 ulp. x = (32q + j) ln2/32 + r with |r| <= ln2/64, so
+/// e^x = 2^q 2^(j/32) e^r with a degree-6 Taylor series for e^r (truncation below 4e-18).
 inline double exp_negative(double x) {
-  // Round 8x/ln2 to the nearest integer n by adding and removing 1.5 * 2^52: exact under IEEE
-  // round-to-nearest for |8x/ln2| < 2^51, with no call to floor. The sum's low mantissa bits are
-  // then n itself, which gives 2^q and j by integer arithmetic alone (no float-to-int conversion,
-  // which SSE2 cannot vectorise).
+  // Round 32x/ln2 to the nearest integer n by adding and removing 1.5 * 2^52: exact under IEEE
+  // round-to-nearest for |32x/ln2| < 2^51, with no call to floor. The sum's low mantissa bits
+  // are then n itself, which gives 2^q and j by integer arithmetic alone (no float-to-int
+  // conversion, which SSE2 cannot vectorise).
   constexpr double shifter = 6755399441055744.0;
-  constexpr double eight_over_ln2 = 11.541560327111707;
-  const double t = x * eight_over_ln2 + shifter;
+  constexpr double k32_over_ln2 = 46.16624130844683;
+  const double t = x * k32_over_ln2 + shifter;
   const double n = t - shifter;
-  // ln2_hi/8 and ln2_lo/8 are exact, and n ln2_hi/8 is exact for |n| < 2^21.
-  const double r = (x - n * (detail::ln2_hi / 8)) - n * (detail::ln2_lo / 8);
+  // ln2_hi/32 and ln2_lo/32 are exact, and n ln2_hi/32 is exact for |n| < 2^21.
+  const double r = (x - n * (detail::ln2_hi / 32)) - n * (detail::ln2_lo / 32);
   const auto bits = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(t) -
                                               std::bit_cast<std::uint64_t>(shifter));
-  const double two_q = std::bit_cast<double>(static_cast<std::uint64_t>((bits >> 3) + 1023) << 52);
-  double p = 1.0 / 40320.0;
-  p = p * r + 1.0 / 5040.0;
-  p = p * r + 1.0 / 720.0;
+  const double two_q = std::bit_cast<double>(static_cast<std::uint64_t>((bits >> 5) + 1023) << 52);
+  double p = 1.0 / 720.0;
   p = p * r + 1.0 / 120.0;
   p = p * r + 1.0 / 24.0;
   p = p * r + 1.0 / 6.0;
   p = p * r + 0.5;
   p = p * r + 1.0;
   const double er = 1.0 + r * p;
-  return detail::exp2_eighths[bits & 7] * er * two_q;
+  return detail::exp2_32nds[bits & 31] * er * two_q;
 }
 
 /// e^x, within 2 ulp of the true value for every finite x (Cody-Waite reduction, degree-13 Taylor).

@@ -141,7 +141,7 @@ TEST(Simulation, OneAndTwoThreadsGiveTheSameBitsAfterAThousandSteps) {
   EXPECT_EQ(hash(one.state()), hash(two.state()));
   // Golden hash: the default run after 1000 steps. It changes only when the physics, the
   // initial conditions or the floating-point order of a force sum change (docs/determinism.md).
-  EXPECT_EQ(hash(one.state()), 0x8a0830cab5586bafULL) << std::hex << hash(one.state());
+  EXPECT_EQ(hash(one.state()), 0x68b36bb830aa5087ULL) << std::hex << hash(one.state());
 }
 
 TEST(Simulation, SameSeedSameBits) {
