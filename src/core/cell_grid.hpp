@@ -48,8 +48,8 @@ struct CellList {
 
 /// The neighbour structure a step needs, with copies of the coordinates in cell order so that the
 /// inner loops read memory in sequence. Two grids over the same extent: a coarse one with cells
-/// of half the boid-boid cutoff (reach 2), and a fine one with cells of the node-boid cutoff (3 d_interact is
-/// several times smaller than d_align, and only boids at the wall meet nodes).
+/// of half the boid-boid cutoff (reach 2), and a fine one with cells of the node-boid cutoff (3
+/// d_interact is several times smaller than d_align, and only boids at the wall meet nodes).
 struct NeighbourGrid {
   GridGeometry geometry;  // coarse: cell >= max(d_align, 2 d_repel)
   CellList boids;
