@@ -16,8 +16,9 @@
 #
 # Columns: the labels of summary.json's analysis.classification (boundary "(m)" for a sprocket,
 # ",rot" when it rotates) and its window means: polarization, dispersion, boid and node
-# tangential velocity, the dominant mode m* >= 2 of the node-average spectrum with a_m* = A_m/A_0
-# and the second largest a_2nd, area/(pi R^2); then, from final_state.csv alone, k_curv, the
+# tangential velocity, border (border_fraction, the fraction of boids within border_band of the
+# loop), the dominant mode m* >= 2 of the node-average spectrum with a_m* = A_m/A_0 and the
+# second largest a_2nd, area/(pi R^2); then, from final_state.csv alone, k_curv, the
 # dominant index of the turning-angle series along the loop, and c_curv, its amplitude over the
 # mean turning angle 2 pi/N_nodes (above 1 that mode makes the loop locally concave; below about
 # 0.5 the loop is smooth and k_curv is noise).
@@ -85,11 +86,11 @@ for name in sorted(os.listdir(out)):
     rows.append([name, "%.4g" % value if value is not None else "-", c["flock"], boundary,
                  "%.3f" % n["polarization"], "%.3f" % n["dispersion"],
                  "%+.3f" % n["boid_tangential"], "%+.3f" % n["node_tangential"],
-                 "%d" % n["dominant_m"], "%.3f" % n["dominant_relative"],
+                 "%.3f" % n["border_fraction"], "%d" % n["dominant_m"], "%.3f" % n["dominant_relative"],
                  "%.3f" % n["second_relative"], "%.3f" % a["area_over_piR2"],
                  "%d" % peak[0] if peak else "-", "%.2f" % peak[1] if peak else "-",
                  c["reason"] or "-"])
-head = ["run", "value", "flock", "boundary", "polar", "disp", "boid_tan", "node_tan", "m*",
+head = ["run", "value", "flock", "boundary", "polar", "disp", "boid_tan", "node_tan", "border", "m*",
         "a_m*", "a_2nd", "area/piR2", "k_curv", "c_curv", "reason"]
 width = [max(len(r[i]) for r in rows + [head]) for i in range(len(head))]
 for r in [head] + rows:

@@ -51,7 +51,7 @@ struct CellList {
 /// of half the boid-boid cutoff (reach 2), and a fine one with cells of the node-boid cutoff (3
 /// d_interact is several times smaller than d_align, and only boids at the wall meet nodes).
 struct NeighbourGrid {
-  GridGeometry geometry;  // coarse: cell >= max(d_align, 2 d_repel)
+  GridGeometry geometry;  // coarse: cell >= max(d_align, 2 d_repel) / 2
   CellList boids;
   std::vector<double> bx, by, bvx, bvy;  // boids in coarse cell order
 
