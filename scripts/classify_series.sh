@@ -86,12 +86,13 @@ for name in sorted(os.listdir(out)):
     rows.append([name, "%.4g" % value if value is not None else "-", c["flock"], boundary,
                  "%.3f" % n["polarization"], "%.3f" % n["dispersion"],
                  "%+.3f" % n["boid_tangential"], "%+.3f" % n["node_tangential"],
-                 "%.3f" % n["border_fraction"], "%d" % n["dominant_m"], "%.3f" % n["dominant_relative"],
-                 "%.3f" % n["second_relative"], "%.3f" % a["area_over_piR2"],
+                 "%.3f" % n["border_fraction"], "%d" % n["dominant_m"],
+                 "%.3f" % n["dominant_relative"], "%.3f" % n["second_relative"],
+                 "%.3f" % a["area_over_piR2"],
                  "%d" % peak[0] if peak else "-", "%.2f" % peak[1] if peak else "-",
                  c["reason"] or "-"])
-head = ["run", "value", "flock", "boundary", "polar", "disp", "boid_tan", "node_tan", "border", "m*",
-        "a_m*", "a_2nd", "area/piR2", "k_curv", "c_curv", "reason"]
+head = ["run", "value", "flock", "boundary", "polar", "disp", "boid_tan", "node_tan", "border",
+        "m*", "a_m*", "a_2nd", "area/piR2", "k_curv", "c_curv", "reason"]
 width = [max(len(r[i]) for r in rows + [head]) for i in range(len(head))]
 for r in [head] + rows:
     print("  ".join(x.ljust(w) for x, w in zip(r, width)).rstrip())
