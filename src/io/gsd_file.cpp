@@ -11,6 +11,7 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "io/checkpoint.hpp"
@@ -670,46 +671,55 @@ std::string GsdFileReader::read_raw(const GsdChunkInfo& chunk) const {
   return out;
 }
 
-std::vector<double> GsdFileReader::read_doubles(const GsdChunkInfo& chunk) const {
-  const std::string raw = read_raw(chunk);
-  const std::size_t count = static_cast<std::size_t>(chunk.n * chunk.m);
-  std::vector<double> out(count);
-  const char* p = raw.data();
+namespace {
+
+// Calls f(i, v) for each element of a chunk's data, v of the type the chunk stores.
+template <class F>
+void decode_each(GsdType type, const char* p, std::size_t count, F&& f) {
   for (std::size_t i = 0; i < count; ++i) {
-    switch (chunk.type) {
+    switch (type) {
       case GsdType::uint8:
       case GsdType::character:
-        out[i] = get_le<std::uint8_t>(p + i);
+        f(i, get_le<std::uint8_t>(p + i));
         break;
       case GsdType::int8:
-        out[i] = static_cast<std::int8_t>(get_le<std::uint8_t>(p + i));
+        f(i, static_cast<std::int8_t>(get_le<std::uint8_t>(p + i)));
         break;
       case GsdType::uint16:
-        out[i] = get_le<std::uint16_t>(p + 2 * i);
+        f(i, get_le<std::uint16_t>(p + 2 * i));
         break;
       case GsdType::int16:
-        out[i] = static_cast<std::int16_t>(get_le<std::uint16_t>(p + 2 * i));
+        f(i, static_cast<std::int16_t>(get_le<std::uint16_t>(p + 2 * i)));
         break;
       case GsdType::uint32:
-        out[i] = get_le<std::uint32_t>(p + 4 * i);
+        f(i, get_le<std::uint32_t>(p + 4 * i));
         break;
       case GsdType::int32:
-        out[i] = static_cast<std::int32_t>(get_le<std::uint32_t>(p + 4 * i));
+        f(i, static_cast<std::int32_t>(get_le<std::uint32_t>(p + 4 * i)));
         break;
       case GsdType::uint64:
-        out[i] = static_cast<double>(get_le<std::uint64_t>(p + 8 * i));
+        f(i, get_le<std::uint64_t>(p + 8 * i));
         break;
       case GsdType::int64:
-        out[i] = static_cast<double>(static_cast<std::int64_t>(get_le<std::uint64_t>(p + 8 * i)));
+        f(i, static_cast<std::int64_t>(get_le<std::uint64_t>(p + 8 * i)));
         break;
       case GsdType::float32:
-        out[i] = std::bit_cast<float>(get_le<std::uint32_t>(p + 4 * i));
+        f(i, std::bit_cast<float>(get_le<std::uint32_t>(p + 4 * i)));
         break;
       case GsdType::float64:
-        out[i] = std::bit_cast<double>(get_le<std::uint64_t>(p + 8 * i));
+        f(i, std::bit_cast<double>(get_le<std::uint64_t>(p + 8 * i)));
         break;
     }
   }
+}
+
+}  // namespace
+
+std::vector<double> GsdFileReader::read_doubles(const GsdChunkInfo& chunk) const {
+  const std::string raw = read_raw(chunk);
+  std::vector<double> out(static_cast<std::size_t>(chunk.n * chunk.m));
+  decode_each(chunk.type, raw.data(), out.size(),
+              [&](std::size_t i, auto v) { out[i] = static_cast<double>(v); });
   return out;
 }
 
@@ -718,43 +728,17 @@ std::vector<std::int64_t> GsdFileReader::read_integers(const GsdChunkInfo& chunk
       chunk.type == GsdType::character)
     fail_chunk(chunk, "holds no integers");
   const std::string raw = read_raw(chunk);
-  const std::size_t count = static_cast<std::size_t>(chunk.n * chunk.m);
-  std::vector<std::int64_t> out(count);
-  const char* p = raw.data();
-  for (std::size_t i = 0; i < count; ++i) {
-    switch (chunk.type) {
-      case GsdType::uint8:
-        out[i] = get_le<std::uint8_t>(p + i);
-        break;
-      case GsdType::int8:
-        out[i] = static_cast<std::int8_t>(get_le<std::uint8_t>(p + i));
-        break;
-      case GsdType::uint16:
-        out[i] = get_le<std::uint16_t>(p + 2 * i);
-        break;
-      case GsdType::int16:
-        out[i] = static_cast<std::int16_t>(get_le<std::uint16_t>(p + 2 * i));
-        break;
-      case GsdType::uint32:
-        out[i] = get_le<std::uint32_t>(p + 4 * i);
-        break;
-      case GsdType::int32:
-        out[i] = static_cast<std::int32_t>(get_le<std::uint32_t>(p + 4 * i));
-        break;
-      case GsdType::uint64: {
-        const auto v = get_le<std::uint64_t>(p + 8 * i);
+  std::vector<std::int64_t> out(static_cast<std::size_t>(chunk.n * chunk.m));
+  decode_each(chunk.type, raw.data(), out.size(), [&](std::size_t i, auto v) {
+    using T = decltype(v);
+    if constexpr (std::is_integral_v<T>) {
+      if constexpr (std::is_same_v<T, std::uint64_t>) {
         if (v > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max()))
           fail_chunk(chunk, "value " + std::to_string(v) + " is too large");
-        out[i] = static_cast<std::int64_t>(v);
-        break;
       }
-      case GsdType::int64:
-        out[i] = static_cast<std::int64_t>(get_le<std::uint64_t>(p + 8 * i));
-        break;
-      default:
-        break;
+      out[i] = static_cast<std::int64_t>(v);
     }
-  }
+  });
   return out;
 }
 

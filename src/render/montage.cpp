@@ -1,4 +1,5 @@
 #include "render/montage.hpp"
+#include "render/cairo_handles.hpp"
 
 #include <cairo-svg.h>
 
@@ -105,20 +106,6 @@ void draw_panel(cairo_t* cr, const MontagePanel& p, const PixelRect& box,
 [[noreturn]] void fail(const std::string& path, const std::string& why) {
   throw std::runtime_error("cannot write " + path + ": " + why);
 }
-
-void remove_quietly(const std::filesystem::path& p) {
-  std::error_code ec;
-  std::filesystem::remove(p, ec);
-}
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
 
 cairo_status_t draw_on(cairo_surface_t* surface, const std::vector<MontageRow>& rows,
                        const MontageStyle& style) {

@@ -1,4 +1,5 @@
 #include "render/movie.hpp"
+#include "render/cairo_handles.hpp"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -67,11 +68,6 @@ int write_all(int fd, const unsigned char* data, std::size_t n) {
   }
   pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   return err;
-}
-
-void remove_quietly(const std::string& p) {
-  std::error_code ec;
-  fs::remove(p, ec);
 }
 
 void close_fd(int& fd) {

@@ -1,4 +1,5 @@
 #include "render/snapshot.hpp"
+#include "render/cairo_handles.hpp"
 
 #include <cairo-svg.h>
 
@@ -97,20 +98,6 @@ void add_label(cairo_t* cr, const std::string& label, double height_px) {
 [[noreturn]] void fail(const std::string& path, cairo_status_t status) {
   throw std::runtime_error("cannot write " + path + ": " + cairo_status_to_string(status));
 }
-
-void remove_quietly(const std::filesystem::path& p) {
-  std::error_code ec;
-  std::filesystem::remove(p, ec);
-}
-
-struct SurfaceDeleter {
-  void operator()(cairo_surface_t* s) const { cairo_surface_destroy(s); }
-};
-struct ContextDeleter {
-  void operator()(cairo_t* c) const { cairo_destroy(c); }
-};
-using SurfacePtr = std::unique_ptr<cairo_surface_t, SurfaceDeleter>;
-using ContextPtr = std::unique_ptr<cairo_t, ContextDeleter>;
 
 // Draws onto `surface`; returns the first error met, from the context or the surface.
 cairo_status_t draw_on(cairo_surface_t* surface, const State& s, const SnapshotStyle& style) {
