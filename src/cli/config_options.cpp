@@ -8,13 +8,15 @@ namespace boidloop::cli {
 
 void add_config_options(CLI::App& app, ConfigOptions& o) {
   app.add_option("config", o.config,
-                 "TOML file with [model] and [run] tables (see `boidloop info` for every key); "
+                 "TOML file with [model], [run] and [analysis] tables (`boidloop info` lists every "
+                 "key); "
                  "omitted: Table I defaults");
   app.add_option("--set", o.sets,
                  "override one key, e.g. --set d_align=0.5 --set start=still (repeatable; "
                  "applied after the file)")
       ->type_name("KEY=VALUE");
-  app.add_option("--seed", o.seed, "seed of the initial conditions (same as --set seed=N)");
+  app.add_option("--seed", o.seed, "seed of the initial conditions (same as --set seed=N)")
+      ->type_name("N");
 }
 
 Params resolve_params(const ConfigOptions& o) {
