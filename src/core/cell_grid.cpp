@@ -64,17 +64,20 @@ void CellList::build(const GridGeometry& g, const std::vector<double>& x,
   const int nc = g.n_cells();
   start.assign(static_cast<std::size_t>(nc) + 1, 0);
   index.resize(static_cast<std::size_t>(n));
-  cell.resize(static_cast<std::size_t>(n));  // first: the cell of each particle
+  fill.resize(static_cast<std::size_t>(n));  // the cell of each particle
   for (int i = 0; i < n; ++i) {
-    cell[i] = g.cy(y[i]) * g.nx + g.cx(x[i]);
-    ++start[cell[i] + 1];
+    fill[i] = g.cy(y[i]) * g.nx + g.cx(x[i]);
+    ++start[fill[i] + 1];
   }
   for (int c = 0; c < nc; ++c) start[c + 1] += start[c];
-  fill.assign(start.begin(), start.end() - 1);  // the next free slot of each cell
-  for (int i = 0; i < n; ++i) index[fill[cell[i]]++] = i;
+  // Scatter with start[c] as the cursor of cell c, which leaves start[c] = end of c; one shift
+  // restores the starts.
+  for (int i = 0; i < n; ++i) index[start[fill[i]]++] = i;
+  for (int c = nc; c > 0; --c) start[c] = start[c - 1];
+  start[0] = 0;
   if (!with_cells) return;
-  for (int c = 0; c < nc; ++c)  // then: the cell of each sorted position
-    for (int k = start[c]; k < start[c + 1]; ++k) cell[k] = c;
+  cell.resize(static_cast<std::size_t>(n));
+  for (int k = 0; k < n; ++k) cell[k] = fill[index[k]];
 }
 
 namespace {

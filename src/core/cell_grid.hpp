@@ -40,8 +40,8 @@ inline GridGeometry make_geometry(const State& s, double cutoff, int max_cells, 
 struct CellList {
   std::vector<int> start;  // n_cells + 1
   std::vector<int> index;  // particle index at each sorted position
-  std::vector<int> cell;   // with_cells: the cell of each sorted position; else scratch
-  std::vector<int> fill;   // scratch of the sort
+  std::vector<int> cell;   // the cell of each sorted position (only when built with_cells)
+  std::vector<int> fill;   // scratch of the sort: the cell of each particle
   void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y,
              bool with_cells = false);
 };

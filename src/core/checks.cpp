@@ -8,10 +8,15 @@
 namespace boidloop {
 
 namespace {
+// The sum of v in four interleaved partial sums: four independent chains of additions instead of
+// one (any order would do: only finiteness is asked).
 double sum(const std::vector<double>& v) {
-  double t = 0;
-  for (double a : v) t += a;
-  return t;
+  double t[4] = {0, 0, 0, 0};
+  const std::size_t n = v.size(), n4 = n - n % 4;
+  for (std::size_t i = 0; i < n4; i += 4)
+    t[0] += v[i], t[1] += v[i + 1], t[2] += v[i + 2], t[3] += v[i + 3];
+  for (std::size_t i = n4; i < n; ++i) t[0] += v[i];
+  return (t[0] + t[1]) + (t[2] + t[3]);
 }
 }  // namespace
 
