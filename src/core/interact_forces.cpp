@@ -12,7 +12,8 @@ void add_interact_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s
   pairs.k.resize(static_cast<std::size_t>(n));
   const double* __restrict r2 = pairs.r2.data();
   double* __restrict k = pairs.k.data();
-  parallel_for(threads, n, [&](int p) { k[p] = law.over_r(std::sqrt(r2[p])); });
+  const InteractLaw local = law;  // a copy the stores to k cannot alias, so the loop vectorises
+  parallel_for(threads, n, [k, r2, local](int p) { k[p] = local.over_r(std::sqrt(r2[p])); });
   // Pair order fixes the order of every particle's sum, for any thread count. Pairs come
   // grouped by node, whose sum stays in registers.
   const int n_nodes = static_cast<int>(g.nodes.index.size());

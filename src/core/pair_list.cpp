@@ -34,10 +34,11 @@ inline void scan(PairList& out, double xa, double ya, int lo, int hi, const doub
 }  // namespace
 
 void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
+  constexpr int kMaxReach = 8;
   out.n = 0;
   out.first.resize(g.bx.size() + 1);
   const GridGeometry& geo = g.geometry;
-  const int reach = geo.reach;
+  const int reach = std::min(geo.reach, kMaxReach);
   const int* start = g.boids.start.data();
   const double* x = g.bx.data();
   const double* y = g.by.data();
@@ -49,15 +50,18 @@ void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
       const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, geo.nx - 1);
       const int east_hi = start[cy * geo.nx + x1 + 1];
       const int y1 = std::min(cy + reach, geo.ny - 1);
+      // The rows north, found once per cell; room for every candidate of the cell at once.
+      int lo[kMaxReach], hi[kMaxReach];
+      int rows = 0, per_boid = east_hi - start[c];
+      for (int ny = cy + 1; ny <= y1; ++ny, ++rows) {
+        lo[rows] = start[ny * geo.nx + x0], hi[rows] = start[ny * geo.nx + x1 + 1];
+        per_boid += hi[rows] - lo[rows];
+      }
+      reserve_more(out, (start[c + 1] - start[c]) * per_boid);
       for (int i = start[c]; i < start[c + 1]; ++i) {
         out.first[i] = out.n;
-        reserve_more(out, east_hi - i);
         scan(out, x[i], y[i], i + 1, east_hi, x, y, cut2);
-        for (int ny = cy + 1; ny <= y1; ++ny) {
-          const int lo = start[ny * geo.nx + x0], hi = start[ny * geo.nx + x1 + 1];
-          reserve_more(out, hi - lo);
-          scan(out, x[i], y[i], lo, hi, x, y, cut2);
-        }
+        for (int r = 0; r < rows; ++r) scan(out, x[i], y[i], lo[r], hi[r], x, y, cut2);
       }
     }
   }
