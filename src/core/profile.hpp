@@ -20,21 +20,21 @@ struct Profile {
   double total_seconds() const;
 };
 
-/// Times one phase: construct before it, call stop() after it.
-class PhaseTimer {
+/// Times consecutive phases with one clock reading between each two: construct at the start of
+/// the first, call lap(phase) at the end of each.
+class PhaseClock {
  public:
-  PhaseTimer(Profile& p, Phase phase)
-      : profile_(p), phase_(phase), start_(std::chrono::steady_clock::now()) {}
-  void stop() {
+  explicit PhaseClock(Profile& p) : profile_(p), last_(std::chrono::steady_clock::now()) {}
+  void lap(Phase phase) {
     const auto now = std::chrono::steady_clock::now();
-    profile_.ns[static_cast<int>(phase_)] +=
-        std::chrono::duration_cast<std::chrono::nanoseconds>(now - start_).count();
+    profile_.ns[static_cast<int>(phase)] +=
+        std::chrono::duration_cast<std::chrono::nanoseconds>(now - last_).count();
+    last_ = now;
   }
 
  private:
   Profile& profile_;
-  Phase phase_;
-  std::chrono::steady_clock::time_point start_;
+  std::chrono::steady_clock::time_point last_;
 };
 
 }  // namespace boidloop

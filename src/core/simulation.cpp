@@ -57,30 +57,25 @@ void Simulation::set_params(const Params& p) {
 }
 
 void Simulation::step() {
-  PhaseTimer t_grid(profile_, Phase::grid);
+  PhaseClock clock(profile_);
   grid_.build(model_, state_);
   forces_.reset(state_.n_boids(), state_.n_nodes());
-  t_grid.stop();
+  clock.lap(Phase::grid);
 
-  PhaseTimer t_boid(profile_, Phase::boid_forces);
   add_boid_forces(model_, grid_, scratch_, forces_, threads_);  // Eqs. (4)-(7)
-  t_boid.stop();
+  clock.lap(Phase::boid_forces);
 
-  PhaseTimer t_boundary(profile_, Phase::boundary_forces);
   add_boundary_forces(model_, state_, forces_, threads_);  // Eqs. (15), (18), (19)
-  t_boundary.stop();
+  clock.lap(Phase::boundary_forces);
 
-  PhaseTimer t_interact(profile_, Phase::interact_forces);
   add_interact_forces(model_, grid_, scratch_, forces_, threads_);  // Eq. (20)
-  t_interact.stop();
+  clock.lap(Phase::interact_forces);
 
-  PhaseTimer t_integrate(profile_, Phase::integrate);
   integrate(model_, forces_, state_, threads_);
-  t_integrate.stop();
+  clock.lap(Phase::integrate);
 
-  PhaseTimer t_check(profile_, Phase::check);
   auto err = check_finite(state_, model_.dt);
-  t_check.stop();
+  clock.lap(Phase::check);
   ++profile_.steps;
   if (err) throw NonFiniteError(*err);
 }
