@@ -17,7 +17,8 @@ class LoopBand {
   bool near(double x, double y) const;
 
  private:
-  std::vector<double> px_, py_;  // nodes
+  // Segment i runs from (ax_[i], ay_[i]) along (ex_[i], ey_[i]); inv_e2_ = 1/|e|^2 (0 if empty).
+  std::vector<double> ax_, ay_, ex_, ey_, inv_e2_;
   double band_, x0_, y0_, inv_h_;
   int cols_ = 0, rows_ = 0;
   std::vector<int> first_, segments_;  // cell c holds segments_[first_[c] .. first_[c + 1])
