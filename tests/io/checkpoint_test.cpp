@@ -1,7 +1,9 @@
 #include "io/checkpoint.hpp"
 
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include "io_test_support.hpp"
 
 #include <bit>
 #include <cmath>
@@ -21,10 +23,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using testing::Contains;
 
 // A new file each time (rewriting a file in place can make the file system flush it to disk).
 void spit(const fs::path& p, std::string_view bytes) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io_test_support.hpp"
+
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -18,10 +20,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using testing::Contains;
 
 // The message of the ConfigError that parsing `text` as "config.toml" throws.
 std::string config_error(std::string_view text) {

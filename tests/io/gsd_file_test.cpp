@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io_test_support.hpp"
+
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
@@ -16,10 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using testing::Contains;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -1,9 +1,11 @@
 #include "io/gsd.hpp"
 
 #include <gtest/gtest.h>
+
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "io_test_support.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -25,10 +27,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using testing::Contains;
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io_test_support.hpp"
+
 #include <algorithm>
 #include <array>
 #include <bit>
@@ -22,10 +24,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
-  if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
-}
+using testing::Contains;
 
 std::string csv_error(std::string_view text) {
   try {
