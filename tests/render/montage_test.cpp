@@ -2,7 +2,9 @@
 
 #include <cairo.h>
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include "render_test_support.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -67,63 +69,12 @@ MontageStyle test_style() {
   return style;
 }
 
-struct Rgb {
-  int r, g, b;
-};
-
-bool navy(Rgb c) {
-  return c.b > 100 && c.r < 80 && c.g < 80 && c.b - c.r > 50;
-}
-bool red(Rgb c) {
-  return c.r > 200 && c.g < 60 && c.b < 60;
-}
-bool white(Rgb c) {
-  return c.r > 245 && c.g > 245 && c.b > 245;
-}
-bool dark(Rgb c) {
-  return c.r < 100 && c.g < 100 && c.b < 100;
-}
-
-class Image {
- public:
-  explicit Image(const fs::path& png)
-      : surface_(cairo_image_surface_create_from_png(png.c_str())) {}
-  ~Image() { cairo_surface_destroy(surface_); }
-  Image(const Image&) = delete;
-  Image& operator=(const Image&) = delete;
-
-  bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(surface_); }
-  int height() const { return cairo_image_surface_get_height(surface_); }
-
-  Rgb at(double px, double py) const {
-    const int i = static_cast<int>(std::floor(px)), j = static_cast<int>(std::floor(py));
-    if (i < 0 || i >= width() || j < 0 || j >= height()) {
-      ADD_FAILURE() << "pixel " << i << ", " << j << " outside the image";
-      return {-1, -1, -1};
-    }
-    cairo_surface_flush(surface_);
-    const unsigned char* row =
-        cairo_image_surface_get_data(surface_) + j * cairo_image_surface_get_stride(surface_);
-    std::uint32_t p;
-    std::memcpy(&p, row + 4 * i, sizeof p);
-    return {static_cast<int>((p >> 16) & 0xff), static_cast<int>((p >> 8) & 0xff),
-            static_cast<int>(p & 0xff)};
-  }
-
-  // How many pixels of the rectangle pass `test`.
-  template <class Test>
-  int count(const PixelRect& r, Test test) const {
-    int n = 0;
-    for (int j = static_cast<int>(r.y); j < static_cast<int>(r.y + r.h); ++j)
-      for (int i = static_cast<int>(r.x); i < static_cast<int>(r.x + r.w); ++i)
-        n += test(at(i + 0.5, j + 0.5)) ? 1 : 0;
-    return n;
-  }
-
- private:
-  cairo_surface_t* surface_;
-};
+using testing::dark;
+using testing::Image;
+using testing::navy;
+using testing::red;
+using testing::Rgb;
+using testing::white;
 
 class Montage : public ::testing::Test {
  protected:

@@ -2,7 +2,9 @@
 
 #include <cairo.h>
 #include <gtest/gtest.h>
+
 #include <unistd.h>
+#include "render_test_support.hpp"
 
 #include <cmath>
 #include <cstdint>
@@ -41,54 +43,13 @@ State known_state() {
   return s;
 }
 
-struct Rgb {
-  int r, g, b;
-};
-
-bool navy(Rgb c) {
-  return c.b > 100 && c.r < 80 && c.g < 80 && c.b - c.r > 50;
-}
-bool red(Rgb c) {
-  return c.r > 200 && c.g < 60 && c.b < 60;
-}
-bool white(Rgb c) {
-  return c.r > 245 && c.g > 245 && c.b > 245;
-}
-
-class Image {
- public:
-  explicit Image(const fs::path& png)
-      : surface_(cairo_image_surface_create_from_png(png.c_str())) {}
-  ~Image() { cairo_surface_destroy(surface_); }
-  Image(const Image&) = delete;
-  Image& operator=(const Image&) = delete;
-
-  bool ok() const { return cairo_surface_status(surface_) == CAIRO_STATUS_SUCCESS; }
-  int width() const { return cairo_image_surface_get_width(surface_); }
-  int height() const { return cairo_image_surface_get_height(surface_); }
-
-  // The pixel whose square [i, i + 1) x [j, j + 1) holds the point (px, py).
-  Rgb at(double px, double py) const {
-    const int i = static_cast<int>(std::floor(px)), j = static_cast<int>(std::floor(py));
-    EXPECT_TRUE(i >= 0 && i < width() && j >= 0 && j < height()) << i << ", " << j;
-    if (i < 0 || i >= width() || j < 0 || j >= height()) return {-1, -1, -1};
-    cairo_surface_flush(surface_);
-    const unsigned char* row =
-        cairo_image_surface_get_data(surface_) + j * cairo_image_surface_get_stride(surface_);
-    std::uint32_t p;
-    std::memcpy(&p, row + 4 * i, sizeof p);
-    return {static_cast<int>((p >> 16) & 0xff), static_cast<int>((p >> 8) & 0xff),
-            static_cast<int>(p & 0xff)};
-  }
-
- private:
-  cairo_surface_t* surface_;
-};
-
-std::string describe(Rgb c) {
-  return "rgb(" + std::to_string(c.r) + ", " + std::to_string(c.g) + ", " + std::to_string(c.b) +
-         ")";
-}
+using testing::dark;
+using testing::describe;
+using testing::Image;
+using testing::navy;
+using testing::red;
+using testing::Rgb;
+using testing::white;
 
 class SnapshotTest : public ::testing::Test {
  protected:
