@@ -43,42 +43,46 @@ void repel_kernel(const RepelLaw& law, PairList& pairs, int threads) {
 
 // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay in
 // registers; the partner j receives its share at once. Every boid thus receives its contributions
-// in pair order, the same for any thread count. kAllAlign: every listed pair aligns
-// (d_align >= 2 d_repel, as at Table I); the bits are the same either way.
+// in pair order, the same for any thread count. The four sums (fx, fy, wx, wy) of a boid travel as
+// one vector, lane by lane the same operations as four scalars. kAllAlign: every listed pair
+// aligns (d_align >= 2 d_repel, as at Table I); the bits are the same either way.
 template <bool kAllAlign>
-void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, BoidSums* sums) {
-  const int nb = static_cast<int>(g.bx.size());
-  const double* vx = g.bvx.data();
-  const double* vy = g.bvy.data();
-  const double* x = g.bx.data();
-  const double* y = g.by.data();
+void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, BoidSums* sums,
+                unsigned char* __restrict aligns) {
+  const int nb = g.n_boids();
+  const v2d* pos = g.bp.data();
+  const v2d* vel = g.bv.data();
+  const int* first = pairs.first.data();
   const int* partner = pairs.b.data();
   const double* k = pairs.k.data();
   const double* r2 = pairs.r2.data();
   for (int i = 0; i < nb; ++i) {
-    BoidSums own{0, 0, 0, 0, 0};
-    const double xi = x[i], yi = y[i], vxi = vx[i], vyi = vy[i];
-    for (int p = pairs.first[i]; p < pairs.first[i + 1]; ++p) {
+    v2d own_f{0, 0}, own_w{0, 0};
+    unsigned char own_aligns = 0;
+    const v2d pi = pos[i], vi = vel[i];
+    const int lo = first[i], hi = first[i + 1];
+    for (int p = lo; p < hi; ++p) {
       const int j = partner[p];
       // The same subtraction as in find_boid_pairs, so the same bits as the r2 it measured.
-      const double fx = k[p] * (xi - x[j]), fy = k[p] * (yi - y[j]);
-      BoidSums& other = sums[j];
-      own.fx += fx, own.fy += fy;
-      other.fx -= fx, other.fy -= fy;
+      const v2d f = k[p] * (pi - pos[j]);
+      own_f += f;
       if constexpr (kAllAlign) {
-        own.wx += vx[j], own.wy += vy[j], ++own.n_align;
-        other.wx += vxi, other.wy += vyi, ++other.n_align;
+        own_w += vel[j];
+        sums[j].fw += concat(-f, vi);  // a - b is a + (-b), bit for bit
+        aligns[j] = 1;
       } else {
         // Eq. (7): j != i and 0 < r < d_align. A 0/1 weight keeps the loop free of branches.
         const bool aligned = r2[p] < align2;
         const double w = aligned ? 1.0 : 0.0;
-        own.wx += w * vx[j], own.wy += w * vy[j], own.n_align += aligned;
-        other.wx += w * vxi, other.wy += w * vyi, other.n_align += aligned;
+        own_w += w * vel[j];
+        sums[j].fw += concat(-f, w * vi);
+        aligns[j] |= aligned;
+        own_aligns |= aligned;
       }
     }
-    BoidSums& mine = sums[i];
-    mine.fx += own.fx, mine.fy += own.fy, mine.wx += own.wx, mine.wy += own.wy;
-    mine.n_align += own.n_align;
+    sums[i].fw += concat(own_f, own_w);
+    if constexpr (kAllAlign) own_aligns = hi > lo;
+    aligns[i] |= own_aligns;
   }
 }
 
@@ -96,22 +100,24 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
   else
     repel_kernel<false>(law, pairs, threads);
 
-  const int nb = static_cast<int>(g.bx.size());
-  s.sums.assign(static_cast<std::size_t>(nb), BoidSums{0, 0, 0, 0, 0});
+  const int nb = g.n_boids();
+  s.sums.assign(static_cast<std::size_t>(nb), BoidSums{v4d{0, 0, 0, 0}});
+  s.aligns.assign(static_cast<std::size_t>(nb), 0);
   BoidSums* sums = s.sums.data();
+  const unsigned char* aligns = s.aligns.data();
   if (align2 >= cut * cut)
-    accumulate<true>(g, pairs, align2, sums);
+    accumulate<true>(g, pairs, align2, sums, s.aligns.data());
   else
-    accumulate<false>(g, pairs, align2, sums);
+    accumulate<false>(g, pairs, align2, sums, s.aligns.data());
 
-  const double* vx = g.bvx.data();
-  const double* vy = g.bvy.data();
+  const v2d* vel = g.bv.data();
   parallel_for(threads, nb, [&](int i) {
     double ax, ay;
-    align_force(m, vx[i], vy[i], sums[i].wx, sums[i].wy, sums[i].n_align > 0, ax, ay);
+    const v4d fw = sums[i].fw;
+    align_force(m, vel[i][0], vel[i][1], fw[2], fw[3], aligns[i] != 0, ax, ay);
     const int orig = g.boids.index[i];
-    f.bx[orig] += ax + sums[i].fx;
-    f.by[orig] += ay + sums[i].fy;
+    f.bx[orig] += ax + fw[0];
+    f.by[orig] += ay + fw[1];
   });
 }
 

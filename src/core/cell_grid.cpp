@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace boidloop {
 
@@ -86,6 +87,20 @@ void gather(const CellList& cl, const std::vector<double>& v, std::vector<double
   out.resize(v.size());
   for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[cl.index[k]];
 }
+
+// Copies v in the order of `cl`, followed by kScanPadding entries no pair search can find.
+void gather_padded(const CellList& cl, const std::vector<double>& v, std::vector<double>& out) {
+  out.resize(v.size() + kScanPadding);
+  for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[cl.index[k]];
+  std::fill(out.end() - kScanPadding, out.end(), std::numeric_limits<double>::infinity());
+}
+
+// Copies (x, y) in the order of `cl`, as pairs.
+void gather_pairs(const CellList& cl, const std::vector<double>& x, const std::vector<double>& y,
+                  std::vector<v2d>& out) {
+  out.resize(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) out[k] = v2d{x[cl.index[k]], y[cl.index[k]]};
+}
 }  // namespace
 
 void NeighbourGrid::build(const Model& m, const State& s) {
@@ -93,13 +108,13 @@ void NeighbourGrid::build(const Model& m, const State& s) {
   const Extent e = extent_of(s);
   geometry = make_geometry(e, m.cut_boid(), max_cells, 2);
   boids.build(geometry, s.x, s.y);
-  gather(boids, s.x, bx), gather(boids, s.y, by);
-  gather(boids, s.vx, bvx), gather(boids, s.vy, bvy);
+  gather_padded(boids, s.x, bx), gather_padded(boids, s.y, by);
+  gather_pairs(boids, s.x, s.y, bp), gather_pairs(boids, s.vx, s.vy, bv);
 
   fine = make_geometry(e, m.cut_interact(), max_cells, 1);
   fine_boids.build(fine, s.x, s.y);
   nodes.build(fine, s.nx, s.ny, true);
-  gather(fine_boids, s.x, fbx), gather(fine_boids, s.y, fby);
+  gather_padded(fine_boids, s.x, fbx), gather_padded(fine_boids, s.y, fby);
   gather(nodes, s.nx, nx), gather(nodes, s.ny, ny);
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "core/model.hpp"
+#include "core/simd.hpp"
 #include "core/state.hpp"
 
 namespace boidloop {
@@ -46,6 +47,10 @@ struct CellList {
              bool with_cells = false);
 };
 
+/// Entries past the end of the cell-ordered coordinate copies (bx, by, fbx, fby), far from every
+/// particle, so that the pair search may read a few lanes past a range and find nothing there.
+inline constexpr int kScanPadding = 4;
+
 /// The neighbour structure a step needs, with copies of the coordinates in cell order so that the
 /// inner loops read memory in sequence. Two grids over the same extent: a coarse one with cells
 /// of half the boid-boid cutoff (reach 2), and a fine one with cells of the node-boid cutoff (3
@@ -53,14 +58,16 @@ struct CellList {
 struct NeighbourGrid {
   GridGeometry geometry;  // coarse: cell >= max(d_align, 2 d_repel) / 2
   CellList boids;
-  std::vector<double> bx, by, bvx, bvy;  // boids in coarse cell order
+  std::vector<double> bx, by;  // boids in coarse cell order (+ padding): for the pair search,
+  std::vector<v2d> bp, bv;     // and positions and velocities as (x, y) pairs for the pair sums
 
   GridGeometry fine;             // fine: cell >= 3 d_interact
   CellList fine_boids, nodes;    // fine_boids.index: original boid indices
-  std::vector<double> fbx, fby;  // boids in fine cell order
+  std::vector<double> fbx, fby;  // boids in fine cell order (+ padding)
   std::vector<double> nx, ny;    // nodes in fine cell order
 
   void build(const Model& m, const State& s);
+  int n_boids() const { return static_cast<int>(bp.size()); }
 };
 
 }  // namespace boidloop

@@ -11,6 +11,7 @@
 #include "core/model.hpp"
 #include "core/pair_list.hpp"
 #include "core/portable_math.hpp"
+#include "core/simd.hpp"
 #include "core/state.hpp"
 
 namespace boidloop {
@@ -21,18 +22,18 @@ struct Forces {
   void reset(int n_boids, int n_nodes);  // resize and zero
 };
 
-/// Scratch of the pair forces, kept between steps to avoid allocation.
-/// What each boid (in cell order) gathers from its pairs: the repel force and the velocity sum w
-/// of Eq. (7) with its count. One record per boid, so a pair updates one cache line per partner.
+/// What each boid (in cell order) gathers from its pairs: the repel force (fx, fy) and the
+/// velocity sum w of Eq. (7) (wx, wy), as one vector, so that a pair updates its partner with one
+/// load, one add and one store.
 struct BoidSums {
-  double fx, fy, wx, wy;
-  int n_align;
+  v4d fw;  // fx, fy, wx, wy
 };
 
 /// Scratch of the pair forces, kept between steps to avoid allocation.
 struct ForceScratch {
   PairList boid_pairs, node_pairs;
   std::vector<BoidSums> sums;
+  std::vector<unsigned char> aligns;  // 1 where a boid has a neighbour within d_align (Eq. 7)
 };
 
 /// The repel law of Eq. (4) between boids at separation 0 < r < 2 d_repel, as force / r:

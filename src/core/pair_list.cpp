@@ -2,32 +2,76 @@
 
 #include <algorithm>
 
+#ifdef __AVX2__
+#include <immintrin.h>
+#endif
+
 namespace boidloop {
 
 namespace {
 
-// Makes room for `more` pairs beyond out.n.
+// Makes room for `more` pairs beyond out.n, and for the 4-wide stores of scan() past the end.
 inline void reserve_more(PairList& out, int more) {
-  const std::size_t need = static_cast<std::size_t>(out.n) + static_cast<std::size_t>(more);
+  const std::size_t need = static_cast<std::size_t>(out.n) + static_cast<std::size_t>(more) + 4;
   if (need <= out.b.size()) return;
   const std::size_t cap = std::max(need, 2 * out.b.size());
   out.b.resize(cap), out.r2.resize(cap);
 }
 
+#ifdef __AVX2__
+// For each 4-bit mask of kept lanes, the permutation that moves the kept lanes to the front in
+// order: as 32-bit halves of the four doubles (for _mm256_permutevar8x32_ps) and as lane numbers.
+struct CompressTables {
+  alignas(32) int halves[16][8] = {};
+  alignas(16) int lanes[16][4] = {};
+  constexpr CompressTables() {
+    for (int mask = 0; mask < 16; ++mask)
+      for (int lane = 0, slot = 0; lane < 4; ++lane)
+        if (mask & (1 << lane)) {
+          halves[mask][2 * slot] = 2 * lane, halves[mask][2 * slot + 1] = 2 * lane + 1;
+          lanes[mask][slot++] = lane;
+        }
+  }
+};
+inline constexpr CompressTables kCompress{};
+#endif
+
 // Tests candidates b in [lo, hi) against the particle at (xa, ya), appending the close ones
 // without a branch: each is written, and kept by advancing n only when it is close (mispredicted
-// branches cost more than the stores).
+// branches cost more than the stores). With AVX2, four candidates at a time: the same r2, the
+// same pairs in the same order, compressed to the front by a table of permutations.
 inline void scan(PairList& out, double xa, double ya, int lo, int hi, const double* x,
                  const double* y, double cut2) {
   int n = out.n;
   int* b = out.b.data();
   double* r2s = out.r2.data();
+#ifdef __AVX2__
+  const __m256d vxa = _mm256_set1_pd(xa), vya = _mm256_set1_pd(ya);
+  const __m256d vcut2 = _mm256_set1_pd(cut2), zero = _mm256_setzero_pd();
+  for (int j = lo; j < hi; j += 4) {
+    // Lanes past hi read the grid's padding (kScanPadding) and are masked off.
+    const __m256d dx = _mm256_sub_pd(vxa, _mm256_loadu_pd(x + j));
+    const __m256d dy = _mm256_sub_pd(vya, _mm256_loadu_pd(y + j));
+    const __m256d r2 = _mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy));
+    const __m256d keep =
+        _mm256_and_pd(_mm256_cmp_pd(r2, vcut2, _CMP_LT_OQ), _mm256_cmp_pd(r2, zero, _CMP_GT_OQ));
+    const int mask = _mm256_movemask_pd(keep) & ((1 << std::min(hi - j, 4)) - 1);
+    const __m256i halves =
+        _mm256_load_si256(reinterpret_cast<const __m256i*>(kCompress.halves[mask]));
+    const __m128i lanes = _mm_load_si128(reinterpret_cast<const __m128i*>(kCompress.lanes[mask]));
+    _mm256_storeu_pd(r2s + n,
+                     _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(r2), halves)));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(b + n), _mm_add_epi32(_mm_set1_epi32(j), lanes));
+    n += __builtin_popcount(static_cast<unsigned>(mask));
+  }
+#else
   for (int j = lo; j < hi; ++j) {
     const double dx = xa - x[j], dy = ya - y[j];
     const double r2 = dx * dx + dy * dy;
     b[n] = j, r2s[n] = r2;
     n += (r2 < cut2) & (r2 > 0);
   }
+#endif
   out.n = n;
 }
 
@@ -36,7 +80,8 @@ inline void scan(PairList& out, double xa, double ya, int lo, int hi, const doub
 void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
   constexpr int kMaxReach = 8;
   out.n = 0;
-  out.first.resize(g.bx.size() + 1);
+  const int nb = g.n_boids();
+  out.first.resize(static_cast<std::size_t>(nb) + 1);
   const GridGeometry& geo = g.geometry;
   const int reach = std::min(geo.reach, kMaxReach);
   const int* start = g.boids.start.data();
@@ -65,7 +110,7 @@ void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
       }
     }
   }
-  out.first[g.bx.size()] = out.n;
+  out.first[nb] = out.n;
 }
 
 void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {

@@ -59,8 +59,13 @@ TEST(CellGrid, NeighbourGridCopiesBoidsInCellOrder) {
   NeighbourGrid ng;
   ng.build(m, s);
   for (int k = 0; k < 200; ++k) {
-    EXPECT_EQ(ng.bx[k], s.x[ng.boids.index[k]]);
-    EXPECT_EQ(ng.bvy[k], s.vy[ng.boids.index[k]]);
+    const int i = ng.boids.index[k];
+    EXPECT_EQ(ng.bx[k], s.x[i]);
+    EXPECT_EQ(ng.by[k], s.y[i]);
+    EXPECT_EQ(ng.bp[k][0], s.x[i]);
+    EXPECT_EQ(ng.bp[k][1], s.y[i]);
+    EXPECT_EQ(ng.bv[k][0], s.vx[i]);
+    EXPECT_EQ(ng.bv[k][1], s.vy[i]);
   }
   for (int k = 0; k < 100; ++k) EXPECT_EQ(ng.ny[k], s.ny[ng.nodes.index[k]]);
   for (int k = 0; k < 200; ++k) EXPECT_EQ(ng.fbx[k], s.x[ng.fine_boids.index[k]]);
