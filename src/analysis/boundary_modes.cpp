@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "analysis/observables.hpp"
+#include "core/simd.hpp"
 
 namespace boidloop {
 
@@ -36,35 +37,39 @@ BoundaryModes boundary_modes(const State& s, int m_max, ModeAverage avg) {
   modes.phase.assign(static_cast<std::size_t>(m_max) + 1, 0.0);
   if (nn == 0) return modes;
   node_centroid(s, modes.cx, modes.cy);
-  std::vector<double> r(static_cast<std::size_t>(nn)), theta(static_cast<std::size_t>(nn));
-  for (int i = 0; i < nn; ++i) {
-    const double dx = s.nx[i] - modes.cx, dy = s.ny[i] - modes.cy;
-    r[i] = norm(dx, dy);
-    theta[i] = std::atan2(dy, dx);
+  // Node i as w_i r_i e^{i theta_i}, with e^{i theta_i} = (dx + i dy)/r, in blocks of four
+  // lanes (the padding has weight 0), so that the sums over nodes run four at a time.
+  const int blocks = (nn + 3) / 4;
+  std::vector<v4d> zr(blocks), zi(blocks), pr(blocks), pi(blocks);
+  std::vector<double> r(static_cast<std::size_t>(nn)), theta;
+  for (int i = 0; i < nn; ++i) r[i] = norm(s.nx[i] - modes.cx, s.ny[i] - modes.cy);
+  if (avg == ModeAverage::angle) {
+    theta.resize(r.size());
+    for (int i = 0; i < nn; ++i) theta[i] = std::atan2(s.ny[i] - modes.cy, s.nx[i] - modes.cx);
   }
   const std::vector<double> w =
       avg == ModeAverage::angle ? angle_weights(theta) : std::vector<double>(r.size(), 1.0 / nn);
-  for (int i = 0; i < nn; ++i) modes.amplitude[0] += w[i] * r[i];
-  // w_i r_i e^{i m theta_i} for m = 1, 2, ... by repeated multiplication with e^{i theta_i}
-  // = (dx + i dy)/r: no trigonometric call inside the loop over modes.
-  std::vector<double> zr(r.size()), zi(r.size()), pr(r.size()), pi(r.size());
   for (int i = 0; i < nn; ++i) {
     const double dx = s.nx[i] - modes.cx, dy = s.ny[i] - modes.cy;
-    zr[i] = r[i] > 0 ? dx / r[i] : 1.0;
-    zi[i] = r[i] > 0 ? dy / r[i] : 0.0;
-    pr[i] = w[i] * r[i], pi[i] = 0.0;
+    modes.amplitude[0] += w[i] * r[i];
+    zr[i / 4][i % 4] = r[i] > 0 ? dx / r[i] : 1.0;
+    zi[i / 4][i % 4] = r[i] > 0 ? dy / r[i] : 0.0;
+    pr[i / 4][i % 4] = w[i] * r[i];
   }
+  // m = 1, 2, ... by repeated multiplication with e^{i theta_i}: no trigonometric call here.
   for (int m = 1; m <= m_max; ++m) {
-    double re = 0, im = 0;
-    for (int i = 0; i < nn; ++i) {
-      const double a = pr[i] * zr[i] - pi[i] * zi[i];
-      pi[i] = pr[i] * zi[i] + pi[i] * zr[i];
-      pr[i] = a;
-      re += pr[i];
-      im += pi[i];
+    v4d re = {}, im = {};
+    for (int k = 0; k < blocks; ++k) {
+      const v4d a = pr[k] * zr[k] - pi[k] * zi[k];
+      pi[k] = pr[k] * zi[k] + pi[k] * zr[k];
+      pr[k] = a;
+      re += pr[k];
+      im += pi[k];
     }
-    modes.amplitude[m] = 2 * norm(re, im);
-    modes.phase[m] = -std::atan2(im, re);
+    const double sum_re = (re[0] + re[1]) + (re[2] + re[3]);
+    const double sum_im = (im[0] + im[1]) + (im[2] + im[3]);
+    modes.amplitude[m] = 2 * norm(sum_re, sum_im);
+    modes.phase[m] = -std::atan2(sum_im, sum_re);
   }
   return modes;
 }

@@ -17,11 +17,14 @@ class LoopBand {
   bool near(double x, double y) const;
 
  private:
-  // Segment i runs from (ax_[i], ay_[i]) along (ex_[i], ey_[i]); inv_e2_ = 1/|e|^2 (0 if empty).
-  std::vector<double> ax_, ay_, ex_, ey_, inv_e2_;
+  // A segment runs from (ax, ay) along (ex, ey); inv_e2 = 1/|e|^2 (0 if empty).
+  struct Segment {
+    double ax, ay, ex, ey, inv_e2;
+  };
   double band_, x0_, y0_, inv_h_;
   int cols_ = 0, rows_ = 0;
-  std::vector<int> first_, segments_;  // cell c holds segments_[first_[c] .. first_[c + 1])
+  std::vector<int> first_;         // cell c holds segments_[first_[c] .. first_[c + 1])
+  std::vector<Segment> segments_;  // a copy per cell that the segment's grown box covers
 };
 
 }  // namespace boidloop

@@ -45,16 +45,26 @@ double segment_distance2(double x, double y, double ax, double ay, double bx, do
   return dx * dx + dy * dy;
 }
 
+// Mean speed, polarization, mean tangential velocity, angular momentum and dispersion, with
+// each boid's |r| and |v| found once.
 void add_boid_measures(const State& s, double cx, double cy, Observables& o) {
   const int nb = s.n_boids();
   if (nb == 0) return;
-  double mx = 0, my = 0, l = 0, l_norm = 0;
+  double mx = 0, my = 0, speed = 0, tangential = 0, l = 0, l_norm = 0;
   for (int i = 0; i < nb; ++i) {
     mx += s.vx[i], my += s.vy[i];
     const double dx = s.x[i] - cx, dy = s.y[i] - cy;
-    l += dx * s.vy[i] - dy * s.vx[i];
-    l_norm += norm(dx, dy) * norm(s.vx[i], s.vy[i]);
+    const double r = norm(dx, dy), v = norm(s.vx[i], s.vy[i]);
+    const double r_cross_v = dx * s.vy[i] - dy * s.vx[i];
+    speed += v;
+    if (r > 0) tangential += r_cross_v / r;
+    l += r_cross_v;
+    l_norm += r * v;
   }
+  o.mean_speed = speed / nb;
+  o.polarization = norm(mx, my) / nb;
+  o.boid_tangential = tangential / nb;
+  o.angular_momentum = l_norm > 0 ? l / l_norm : 0.0;
   mx /= nb, my /= nb;
   double var = 0;
   for (int i = 0; i < nb; ++i) {
@@ -62,7 +72,6 @@ void add_boid_measures(const State& s, double cx, double cy, Observables& o) {
     var += dx * dx + dy * dy;
   }
   o.dispersion = std::sqrt(var / nb);
-  o.angular_momentum = l_norm > 0 ? l / l_norm : 0.0;
 }
 
 double border_fraction(const State& s, double band) {
@@ -117,17 +126,7 @@ Observables observe(const State& s, const ObserveOptions& opt) {
   Observables o;
   double cx, cy;
   node_centroid(s, cx, cy);
-  const int nb = s.n_boids();
-  double sx = 0, sy = 0, speed = 0;
-  for (int i = 0; i < nb; ++i) {
-    sx += s.vx[i], sy += s.vy[i];
-    speed += norm(s.vx[i], s.vy[i]);
-  }
-  if (nb > 0) {
-    o.mean_speed = speed / nb;
-    o.polarization = norm(sx, sy) / nb;
-  }
-  o.boid_tangential = mean_tangential(s.x, s.y, s.vx, s.vy, cx, cy);
+  add_boid_measures(s, cx, cy, o);
   o.node_tangential = mean_tangential(s.nx, s.ny, s.ux, s.uy, cx, cy);
   const int nn = s.n_nodes();
   for (int i = 0; i < nn; ++i) {
@@ -138,7 +137,6 @@ Observables observe(const State& s, const ObserveOptions& opt) {
   o.escaped = count_escaped(s);
 
   o.rotation = (o.boid_tangential > 0) - (o.boid_tangential < 0);
-  add_boid_measures(s, cx, cy, o);
   o.area_ratio = o.area / std::numbers::pi;
   o.perimeter_ratio = o.perimeter / (2 * std::numbers::pi);
   o.border_fraction = border_fraction(s, opt.band);
