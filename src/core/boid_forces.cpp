@@ -1,5 +1,6 @@
 #include "core/boid_forces.hpp"
 #include "core/parallel.hpp"
+#include "core/row_blocks.hpp"
 
 #include <algorithm>
 
@@ -26,41 +27,28 @@ void repel_range(const RepelLaw& law_in, const double* __restrict r2, double* __
   }
 }
 
-template <bool kAllNear>
-void repel_kernel(const RepelLaw& law, PairList& pairs, int threads) {
-  const int n = pairs.size();
-  pairs.k.resize(static_cast<std::size_t>(n));
-  // Chunks of 4096 pairs: long enough to vectorise, many enough to share among threads.
-  constexpr int chunk = 4096;
-  const int n_chunks = (n + chunk - 1) / chunk;
-  if (!go_parallel(threads, n))
-    return repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), 0, n);
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int c = 0; c < n_chunks; ++c)
-    repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), c * chunk,
-                          std::min((c + 1) * chunk, n));
-}
-
 // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay in
-// registers; the partner j receives its share at once. Every boid thus receives its contributions
-// in pair order, the same for any thread count. The four sums (fx, fy, wx, wy) of a boid travel as
-// one vector, lane by lane the same operations as four scalars. kAllAlign: every listed pair
-// aligns (d_align >= 2 d_repel, as at Table I); the bits are the same either way.
+// registers; the partner j receives its share at once, unless it lies beyond j_end, in the next
+// block, which gathers that share itself (pull_from_below). Every boid thus receives its
+// contributions in pair order, the same for any thread count. The four sums (fx, fy, wx, wy) of a
+// boid travel as one vector, lane by lane the same operations as four scalars. kAllAlign: every
+// listed pair aligns (d_align >= 2 d_repel, as at Table I); the bits are the same either way.
 template <bool kAllAlign>
-void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, BoidSums* sums,
-                unsigned char* __restrict aligns) {
-  const int nb = g.n_boids();
+void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, int j_end,
+                BoidSums* sums, unsigned char* __restrict aligns) {
   const v2d* pos = g.bp.data();
   const v2d* vel = g.bv.data();
   const int* first = pairs.first.data();
   const int* partner = pairs.b.data();
   const double* k = pairs.k.data();
   const double* r2 = pairs.r2.data();
-  for (int i = 0; i < nb; ++i) {
+  const int n_first = static_cast<int>(pairs.first.size()) - 1;
+  for (int l = 0; l < n_first; ++l) {
+    const int i = pairs.a0 + l;
     v2d own_f{0, 0}, own_w{0, 0};
     unsigned char own_aligns = 0;
     const v2d pi = pos[i], vi = vel[i];
-    const int lo = first[i], hi = first[i + 1];
+    const int lo = first[l], hi = first[l + 1];
     for (int p = lo; p < hi; ++p) {
       const int j = partner[p];
       // The same subtraction as in find_boid_pairs, so the same bits as the r2 it measured.
@@ -68,16 +56,20 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, Bo
       own_f += f;
       if constexpr (kAllAlign) {
         own_w += vel[j];
-        sums[j].fw += concat(-f, vi);  // a - b is a + (-b), bit for bit
-        aligns[j] = 1;
+        if (j < j_end) {
+          sums[j].fw += concat(-f, vi);  // a - b is a + (-b), bit for bit
+          aligns[j] = 1;
+        }
       } else {
         // Eq. (7): j != i and 0 < r < d_align. A 0/1 weight keeps the loop free of branches.
         const bool aligned = r2[p] < align2;
         const double w = aligned ? 1.0 : 0.0;
         own_w += w * vel[j];
-        sums[j].fw += concat(-f, w * vi);
-        aligns[j] |= aligned;
         own_aligns |= aligned;
+        if (j < j_end) {
+          sums[j].fw += concat(-f, w * vi);
+          aligns[j] |= aligned;
+        }
       }
     }
     sums[i].fw += concat(own_f, own_w);
@@ -86,30 +78,102 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, Bo
   }
 }
 
+// The shares that the boids of the block's first `reach` rows receive from pairs whose first boid
+// lies in the rows below the block: what accumulate() would have added, found again from this
+// side (the mirror of the half stencil), with the same r^2, the same force and the same order of
+// addition (rows upwards, boids in cell order), before the block's own pairs add theirs.
+template <bool kAllNear, bool kAllAlign>
+void pull_from_below(const NeighbourGrid& g, const RepelLaw& law, double cut2, double align2,
+                     int row_lo, int row_hi, BoidSums* sums, unsigned char* __restrict aligns) {
+  const GridGeometry& geo = g.geometry;
+  const int* start = g.boids.start.data();
+  const double* x = g.bx.data();
+  const double* y = g.by.data();
+  const v2d* pos = g.bp.data();
+  const v2d* vel = g.bv.data();
+  const int reach = geo.reach;
+  for (int cy = row_lo; cy < std::min(row_lo + reach, row_hi); ++cy)
+    for (int cx = 0; cx < geo.nx; ++cx) {
+      const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, geo.nx - 1);
+      const int c = cy * geo.nx + cx;
+      for (int j = start[c]; j < start[c + 1]; ++j) {
+        v4d in = sums[j].fw;
+        unsigned char in_aligns = aligns[j];
+        for (int row = std::max(cy - reach, 0); row < row_lo; ++row)
+          for (int i = start[row * geo.nx + x0]; i < start[row * geo.nx + x1 + 1]; ++i) {
+            const double dx = x[i] - x[j], dy = y[i] - y[j];
+            const double r2 = dx * dx + dy * dy;
+            if (!(r2 < cut2 && r2 > 0)) continue;
+            const double k =
+                kAllNear || r2 < law.cut2 ? law.over_r(std::sqrt(r2)) : 0.0;  // as repel_range
+            const v2d f = k * (pos[i] - pos[j]);
+            if constexpr (kAllAlign) {
+              in += concat(-f, vel[i]);
+              in_aligns = 1;
+            } else {
+              const bool aligned = r2 < align2;
+              in += concat(-f, (aligned ? 1.0 : 0.0) * vel[i]);
+              in_aligns |= aligned;
+            }
+          }
+        sums[j].fw = in, aligns[j] = in_aligns;
+      }
+    }
+}
+
+// Everything the boids of rows [row_lo, row_hi) receive from boid-boid pairs.
+template <bool kAllNear, bool kAllAlign>
+void block_forces(const NeighbourGrid& g, const RepelLaw& law, double cut2, double align2,
+                  int row_lo, int row_hi, PairList& pairs, BoidSums* sums, unsigned char* aligns) {
+  find_boid_pairs(g, cut2, row_lo, row_hi, pairs);
+  pairs.k.resize(static_cast<std::size_t>(pairs.n));
+  repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), 0, pairs.n);
+  if (row_lo > 0)
+    pull_from_below<kAllNear, kAllAlign>(g, law, cut2, align2, row_lo, row_hi, sums, aligns);
+  const int j_end = g.boids.start[row_hi * g.geometry.nx];
+  accumulate<kAllAlign>(g, pairs, align2, j_end, sums, aligns);
+}
+
+template <bool kAllNear, bool kAllAlign>
+void all_blocks(const NeighbourGrid& g, const RepelLaw& law, double cut2, double align2,
+                ForceScratch& s, int threads, int block_boids) {
+  const std::vector<int> rows = row_blocks(g, block_boids);
+  const int n_blocks = static_cast<int>(rows.size()) - 1;
+  if (static_cast<int>(s.boid_pairs.size()) < n_blocks) s.boid_pairs.resize(n_blocks);
+  auto one = [&](int b) {
+    block_forces<kAllNear, kAllAlign>(g, law, cut2, align2, rows[b], rows[b + 1], s.boid_pairs[b],
+                                      s.sums.data(), s.aligns.data());
+  };
+  if (threads > 1 && n_blocks > 1) {
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+    for (int b = 0; b < n_blocks; ++b) one(b);
+  } else {
+    for (int b = 0; b < n_blocks; ++b) one(b);
+  }
+}
+
 }  // namespace
 
 void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Forces& f,
-                     int threads) {
+                     int threads, int block_boids) {
   const RepelLaw law(m);
   const double align2 = m.d_align * m.d_align;
-  const double cut = m.cut_boid();
-  PairList& pairs = s.boid_pairs;
-  find_boid_pairs(g, cut * cut, pairs);
-  if (law.cut2 >= cut * cut)
-    repel_kernel<true>(law, pairs, threads);
-  else
-    repel_kernel<false>(law, pairs, threads);
-
+  const double cut = m.cut_boid(), cut2 = cut * cut;
   const int nb = g.n_boids();
   s.sums.assign(static_cast<std::size_t>(nb), BoidSums{v4d{0, 0, 0, 0}});
   s.aligns.assign(static_cast<std::size_t>(nb), 0);
-  BoidSums* sums = s.sums.data();
-  const unsigned char* aligns = s.aligns.data();
-  if (align2 >= cut * cut)
-    accumulate<true>(g, pairs, align2, sums, s.aligns.data());
+  const bool all_near = law.cut2 >= cut2, all_align = align2 >= cut2;
+  if (all_near && all_align)
+    all_blocks<true, true>(g, law, cut2, align2, s, threads, block_boids);
+  else if (all_near)
+    all_blocks<true, false>(g, law, cut2, align2, s, threads, block_boids);
+  else if (all_align)
+    all_blocks<false, true>(g, law, cut2, align2, s, threads, block_boids);
   else
-    accumulate<false>(g, pairs, align2, sums, s.aligns.data());
+    all_blocks<false, false>(g, law, cut2, align2, s, threads, block_boids);
 
+  const BoidSums* sums = s.sums.data();
+  const unsigned char* aligns = s.aligns.data();
   const v2d* vel = g.bv.data();
   parallel_for(threads, nb, [&](int i) {
     double ax, ay;

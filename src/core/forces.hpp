@@ -31,7 +31,8 @@ struct BoidSums {
 
 /// Scratch of the pair forces, kept between steps to avoid allocation.
 struct ForceScratch {
-  PairList boid_pairs, node_pairs;
+  std::vector<PairList> boid_pairs;  // one list per block of rows (row_blocks)
+  PairList node_pairs;
   std::vector<BoidSums> sums;
   std::vector<unsigned char> aligns;  // 1 where a boid has a neighbour within d_align (Eq. 7)
 };

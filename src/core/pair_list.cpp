@@ -77,17 +77,18 @@ inline void scan(PairList& out, double xa, double ya, int lo, int hi, const doub
 
 }  // namespace
 
-void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
+void find_boid_pairs(const NeighbourGrid& g, double cut2, int row_lo, int row_hi, PairList& out) {
   constexpr int kMaxReach = 8;
-  out.n = 0;
-  const int nb = g.n_boids();
-  out.first.resize(static_cast<std::size_t>(nb) + 1);
   const GridGeometry& geo = g.geometry;
-  const int reach = std::min(geo.reach, kMaxReach);
   const int* start = g.boids.start.data();
+  const int a0 = start[row_lo * geo.nx], a1 = start[row_hi * geo.nx];
+  out.n = 0;
+  out.a0 = a0;
+  out.first.resize(static_cast<std::size_t>(a1 - a0) + 1);
+  const int reach = std::min(geo.reach, kMaxReach);
   const double* x = g.bx.data();
   const double* y = g.by.data();
-  for (int cy = 0; cy < geo.ny; ++cy) {
+  for (int cy = row_lo; cy < row_hi; ++cy) {
     for (int cx = 0; cx < geo.nx; ++cx) {
       const int c = cy * geo.nx + cx;
       // Half the stencil: this row from the cell itself to `reach` cells east, then the `reach`
@@ -104,13 +105,13 @@ void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
       }
       reserve_more(out, (start[c + 1] - start[c]) * per_boid);
       for (int i = start[c]; i < start[c + 1]; ++i) {
-        out.first[i] = out.n;
+        out.first[i - a0] = out.n;
         scan(out, x[i], y[i], i + 1, east_hi, x, y, cut2);
         for (int r = 0; r < rows; ++r) scan(out, x[i], y[i], lo[r], hi[r], x, y, cut2);
       }
     }
   }
-  out.first[nb] = out.n;
+  out.first[a1 - a0] = out.n;
 }
 
 void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {

@@ -16,14 +16,20 @@ struct PairList {
   std::vector<int> a, b;
   std::vector<double> r2;
   std::vector<double> k;   // force / r of the pair, filled by the force kernel
-  std::vector<int> first;  // pairs of a = i are first[i] .. first[i+1]: pairs come grouped by a
+  std::vector<int> first;  // pairs of a = a0 + i are first[i] .. first[i+1]: grouped by a
+  int a0 = 0;              // the first a of the list
   int n = 0;
   int size() const { return n; }
 };
 
 /// Boid-boid pairs with 0 < r^2 < cut2, each unordered pair once (half stencil: the rest of the
-/// own row up to `reach` cells east, then the `reach` rows north), in cell order.
-void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out);
+/// own row up to `reach` cells east, then the `reach` rows north), in cell order: those whose
+/// first boid lies in the coarse grid's rows [row_lo, row_hi), or in every row. The lists of
+/// consecutive row ranges, one after the other, are the list of their union.
+void find_boid_pairs(const NeighbourGrid& g, double cut2, int row_lo, int row_hi, PairList& out);
+inline void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
+  find_boid_pairs(g, cut2, 0, g.geometry.ny, out);
+}
 
 /// Node-boid pairs (a = node, b = boid, positions in the fine grid's order) with 0 < r^2 < cut2,
 /// in node cell order.

@@ -9,13 +9,13 @@
 namespace boidloop {
 namespace {
 
-Forces grid_forces(const Model& m, const State& s) {
+Forces grid_forces(const Model& m, const State& s, int threads = 1, int block_boids = kBlockBoids) {
   NeighbourGrid g;
   g.build(m, s);
   Forces f;
   f.reset(s.n_boids(), s.n_nodes());
   ForceScratch scratch;
-  add_boid_forces(m, g, scratch, f, 1);
+  add_boid_forces(m, g, scratch, f, threads, block_boids);
   return f;
 }
 
@@ -64,6 +64,30 @@ TEST(BoidForces, GridEqualsAllPairs) {
     for (int i = 0; i < 300; ++i) {
       EXPECT_NEAR(a.bx[i], b.bx[i], 1e-13) << "d_align " << d_align << " boid " << i;
       EXPECT_NEAR(a.by[i], b.by[i], 1e-13) << "d_align " << d_align << " boid " << i;
+    }
+  }
+}
+
+// Blocks of rows change who finds a pair, never the order in which a boid adds its shares: one
+// block, many small ones, one thread or two all give the same bits, for each of the kernels
+// (every pair repels and aligns; some only repel; some only align).
+TEST(BoidForces, BlocksAndThreadsGiveTheSameBits) {
+  for (double d_align : {0.2, 0.01, 1.1}) {
+    Params p;
+    p.d_align = d_align;
+    p.d_repel = d_align > 1 ? 0.4 : 0.1;
+    const Model m = derive(p);
+    const State s = testing::random_state(3000, 150, 14);
+    const Forces one = grid_forces(m, s, 1, 1 << 30);
+    struct Cut {
+      int threads, block_boids;
+    };
+    for (const Cut c : {Cut{1, 64}, Cut{2, 64}, Cut{2, 700}, Cut{2, 1 << 30}}) {
+      const Forces f = grid_forces(m, s, c.threads, c.block_boids);
+      int differ = 0;
+      for (int i = 0; i < 3000; ++i) differ += f.bx[i] != one.bx[i] || f.by[i] != one.by[i];
+      EXPECT_EQ(differ, 0) << "d_align " << d_align << ", " << c.threads << " threads, blocks of "
+                           << c.block_boids;
     }
   }
 }
