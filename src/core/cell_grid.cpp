@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace boidloop {
@@ -60,7 +61,7 @@ GridGeometry make_geometry(const Extent& e, double cutoff, int max_cells, int re
 }
 
 void CellList::build(const GridGeometry& g, const std::vector<double>& x,
-                     const std::vector<double>& y, bool with_cells) {
+                     const std::vector<double>& y) {
   const int n = static_cast<int>(x.size());
   const int nc = g.n_cells();
   start.assign(static_cast<std::size_t>(nc) + 1, 0);
@@ -76,14 +77,25 @@ void CellList::build(const GridGeometry& g, const std::vector<double>& x,
   for (int i = 0; i < n; ++i) index[start[fill[i]]++] = i;
   for (int c = nc; c > 0; --c) start[c] = start[c - 1];
   start[0] = 0;
-  if (!with_cells) return;
+}
+
+void SortedByCell::build(const GridGeometry& g, const std::vector<double>& x,
+                         const std::vector<double>& y) {
+  const int n = static_cast<int>(x.size());
+  index.resize(static_cast<std::size_t>(n));
   cell.resize(static_cast<std::size_t>(n));
-  for (int k = 0; k < n; ++k) cell[k] = fill[index[k]];
+  std::vector<std::int64_t> keys(static_cast<std::size_t>(n));  // cell, then index: unique
+  for (int i = 0; i < n; ++i)
+    keys[i] = static_cast<std::int64_t>(g.cy(y[i]) * g.nx + g.cx(x[i])) * n + i;
+  std::sort(keys.begin(), keys.end());
+  for (int k = 0; k < n; ++k)
+    index[k] = static_cast<int>(keys[k] % n), cell[k] = static_cast<int>(keys[k] / n);
 }
 
 namespace {
-// Copies v in the order of `cl`.
-void gather(const CellList& cl, const std::vector<double>& v, std::vector<double>& out) {
+// Copies v in the order of `sorted` (a CellList or a SortedByCell).
+template <class Sorted>
+void gather(const Sorted& cl, const std::vector<double>& v, std::vector<double>& out) {
   out.resize(v.size());
   for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[cl.index[k]];
 }
@@ -112,9 +124,7 @@ void NeighbourGrid::build(const Model& m, const State& s) {
   gather_pairs(boids, s.x, s.y, bp), gather_pairs(boids, s.vx, s.vy, bv);
 
   fine = make_geometry(e, m.cut_interact(), max_cells, 1);
-  fine_boids.build(fine, s.x, s.y);
-  nodes.build(fine, s.nx, s.ny, true);
-  gather_padded(fine_boids, s.x, fbx), gather_padded(fine_boids, s.y, fby);
+  nodes.build(fine, s.nx, s.ny);
   gather(nodes, s.nx, nx), gather(nodes, s.ny, ny);
 }
 

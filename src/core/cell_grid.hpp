@@ -41,30 +41,36 @@ inline GridGeometry make_geometry(const State& s, double cutoff, int max_cells, 
 struct CellList {
   std::vector<int> start;  // n_cells + 1
   std::vector<int> index;  // particle index at each sorted position
-  std::vector<int> cell;   // the cell of each sorted position (only when built with_cells)
   std::vector<int> fill;   // scratch of the sort: the cell of each particle
-  void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y,
-             bool with_cells = false);
+  void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y);
 };
 
-/// Entries past the end of the cell-ordered coordinate copies (bx, by, fbx, fby), far from every
-/// particle, so that the pair search may read a few lanes past a range and find nothing there.
+/// Entries past the end of the cell-ordered coordinate copies (bx, by), far from every particle,
+/// so that the pair search may read a few lanes past a range and find nothing there.
 inline constexpr int kScanPadding = 4;
 
+/// Particles in the order of their cells, cell by cell and by index within a cell (the order of
+/// CellList::index), without the per-cell ranges: for the few nodes on a fine grid whose cells
+/// outnumber them.
+struct SortedByCell {
+  std::vector<int> index;  // particle index at each sorted position
+  std::vector<int> cell;   // the cell of each sorted position
+  void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y);
+};
+
 /// The neighbour structure a step needs, with copies of the coordinates in cell order so that the
-/// inner loops read memory in sequence. Two grids over the same extent: a coarse one with cells
-/// of half the boid-boid cutoff (reach 2), and a fine one with cells of the node-boid cutoff (3
-/// d_interact is several times smaller than d_align, and only boids at the wall meet nodes).
+/// inner loops read memory in sequence: a grid with cells of half the boid-boid cutoff (reach 2)
+/// for every pair search, and the nodes in the order of a fine grid with cells of the node-boid
+/// cutoff, 3 d_interact, which fixes the order of the node-boid pairs.
 struct NeighbourGrid {
-  GridGeometry geometry;  // coarse: cell >= max(d_align, 2 d_repel) / 2
+  GridGeometry geometry;  // cell >= max(d_align, 2 d_repel) / 2
   CellList boids;
-  std::vector<double> bx, by;  // boids in coarse cell order (+ padding): for the pair search,
+  std::vector<double> bx, by;  // boids in cell order (+ padding): for the pair search,
   std::vector<v2d> bp, bv;     // and positions and velocities as (x, y) pairs for the pair sums
 
-  GridGeometry fine;             // fine: cell >= 3 d_interact
-  CellList fine_boids, nodes;    // fine_boids.index: original boid indices
-  std::vector<double> fbx, fby;  // boids in fine cell order (+ padding)
-  std::vector<double> nx, ny;    // nodes in fine cell order
+  GridGeometry fine;           // cell >= 3 d_interact
+  SortedByCell nodes;          // nodes in fine cell order
+  std::vector<double> nx, ny;  // their positions in that order
 
   void build(const Model& m, const State& s);
   int n_boids() const { return static_cast<int>(bp.size()); }

@@ -20,9 +20,9 @@ void add_interact_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s
   for (int a = 0; a < n_nodes; ++a) {
     double fxa = 0, fya = 0;
     for (int p = pairs.first[a]; p < pairs.first[a + 1]; ++p) {
-      const int b = pairs.b[p], boid = g.fine_boids.index[b];
-      const double fx = k[p] * (g.nx[a] - g.fbx[b]);  // node - boid: pushes both apart
-      const double fy = k[p] * (g.ny[a] - g.fby[b]);
+      const int b = pairs.b[p], boid = g.boids.index[b];
+      const double fx = k[p] * (g.nx[a] - g.bx[b]);  // node - boid: pushes both apart
+      const double fy = k[p] * (g.ny[a] - g.by[b]);
       fxa += fx, fya += fy;
       f.bx[boid] -= fx, f.by[boid] -= fy;
     }

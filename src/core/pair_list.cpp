@@ -1,6 +1,8 @@
 #include "core/pair_list.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
 
 #ifdef __AVX2__
 #include <immintrin.h>
@@ -116,21 +118,46 @@ void find_boid_pairs(const NeighbourGrid& g, double cut2, int row_lo, int row_hi
 
 void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
   out.n = 0;
-  const GridGeometry& geo = g.fine;
-  const int* bstart = g.fine_boids.start.data();
+  out.a0 = 0;
+  const GridGeometry& geo = g.geometry;
+  const GridGeometry& fine = g.fine;
+  const int* start = g.boids.start.data();
+  const double* x = g.bx.data();
+  const double* y = g.by.data();
   const int n_nodes = static_cast<int>(g.nodes.index.size());
   out.first.resize(static_cast<std::size_t>(n_nodes) + 1);
+  const double cut = std::sqrt(cut2);
+  std::vector<std::int64_t>& keys = out.sort_keys;
   for (int k = 0; k < n_nodes; ++k) {
-    out.first[k] = out.n;
-    const int c = g.nodes.cell[k];
-    const int cx = c % geo.nx, cy = c / geo.nx;
-    const int x0 = std::max(cx - geo.reach, 0), x1 = std::min(cx + geo.reach, geo.nx - 1);
-    const int y0 = std::max(cy - geo.reach, 0), y1 = std::min(cy + geo.reach, geo.ny - 1);
+    const int first = out.first[k] = out.n;
+    // The cells that the square of side 2 cut about the node touches: one or two a side, as the
+    // cutoff is smaller than a cell at Table I. (A boid within the cutoff lies in the square, and
+    // the cell of a coordinate never decreases as the coordinate grows.)
+    const int x0 = geo.cx(g.nx[k] - cut), x1 = geo.cx(g.nx[k] + cut);
+    const int y0 = geo.cy(g.ny[k] - cut), y1 = geo.cy(g.ny[k] + cut);
     for (int ny = y0; ny <= y1; ++ny) {
       // Cells x0..x1 of one row are consecutive, so their boids are one contiguous range.
-      const int lo = bstart[ny * geo.nx + x0], hi = bstart[ny * geo.nx + x1 + 1];
+      const int lo = start[ny * geo.nx + x0], hi = start[ny * geo.nx + x1 + 1];
       reserve_more(out, hi - lo);
-      scan(out, g.nx[k], g.ny[k], lo, hi, g.fbx.data(), g.fby.data(), cut2);
+      scan(out, g.nx[k], g.ny[k], lo, hi, x, y, cut2);
+    }
+    // The node's boids in the order of the fine grid (by fine cell, then by index), which fixes
+    // the order in which each boid adds its nodes' forces, whatever grid found them.
+    const int found = out.n - first;
+    if (found < 2) continue;
+    keys.resize(static_cast<std::size_t>(found));
+    const std::int64_t n_boids = g.n_boids();
+    for (int p = 0; p < found; ++p) {
+      const int b = out.b[first + p];
+      const std::int64_t fine_cell = fine.cy(y[b]) * fine.nx + fine.cx(x[b]);
+      keys[p] = (fine_cell * n_boids + g.boids.index[b]) * found + p;
+    }
+    std::sort(keys.begin(), keys.end());
+    out.scratch_b.assign(out.b.begin() + first, out.b.begin() + out.n);
+    out.scratch_r2.assign(out.r2.begin() + first, out.r2.begin() + out.n);
+    for (int p = 0; p < found; ++p) {
+      const int from = static_cast<int>(keys[p] % found);
+      out.b[first + p] = out.scratch_b[from], out.r2[first + p] = out.scratch_r2[from];
     }
   }
   out.first[n_nodes] = out.n;

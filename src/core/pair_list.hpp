@@ -4,6 +4,7 @@
 // both particles in pair order: Newton's third law holds exactly, and each particle receives its
 // contributions in the same order for any thread count.
 
+#include <cstdint>
 #include <vector>
 
 #include "core/cell_grid.hpp"
@@ -19,6 +20,9 @@ struct PairList {
   std::vector<int> first;  // pairs of a = a0 + i are first[i] .. first[i+1]: grouped by a
   int a0 = 0;              // the first a of the list
   int n = 0;
+  std::vector<std::int64_t> sort_keys;  // scratch of find_node_boid_pairs
+  std::vector<int> scratch_b;
+  std::vector<double> scratch_r2;
   int size() const { return n; }
 };
 
@@ -31,8 +35,9 @@ inline void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) 
   find_boid_pairs(g, cut2, 0, g.geometry.ny, out);
 }
 
-/// Node-boid pairs (a = node, b = boid, positions in the fine grid's order) with 0 < r^2 < cut2,
-/// in node cell order.
+/// Node-boid pairs (a = node, at its position in g.nodes; b = boid, at its position in the grid's
+/// cell order) with 0 < r^2 < cut2, nodes in fine cell order, and each node's boids in fine cell
+/// order too (by fine cell, then by index).
 void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out);
 
 }  // namespace boidloop

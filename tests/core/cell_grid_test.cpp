@@ -13,20 +13,33 @@ TEST(CellGrid, EveryParticleOnceInItsCellInIndexOrder) {
   const State s = testing::random_state(500, 150, 3, 0.01, 5.0, -2.0);
   const GridGeometry g = make_geometry(s, 0.2, 10000);
   CellList cl;
-  cl.build(g, s.x, s.y, true);
+  cl.build(g, s.x, s.y);
   ASSERT_EQ(cl.start.back(), 500);
   std::vector<int> seen(500, 0);
   for (int c = 0; c < g.n_cells(); ++c)
     for (int k = cl.start[c]; k < cl.start[c + 1]; ++k) {
       const int i = cl.index[k];
       ++seen[i];
-      EXPECT_EQ(cl.cell[k], c);
       EXPECT_EQ(g.cy(s.y[i]) * g.nx + g.cx(s.x[i]), c);
       if (k > cl.start[c]) {
         EXPECT_LT(cl.index[k - 1], i);  // stable
       }
     }
   EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int n) { return n == 1; }));
+}
+
+TEST(CellGrid, SortedByCellIsTheOrderOfTheCellList) {
+  const State s = testing::random_state(500, 150, 3, 0.01, 5.0, -2.0);
+  const GridGeometry g = make_geometry(s, 0.05, 10000);
+  CellList cl;
+  cl.build(g, s.x, s.y);
+  SortedByCell sorted;
+  sorted.build(g, s.x, s.y);
+  EXPECT_EQ(sorted.index, cl.index);
+  for (int k = 0; k < 500; ++k) {
+    const int i = sorted.index[k];
+    EXPECT_EQ(sorted.cell[k], g.cy(s.y[i]) * g.nx + g.cx(s.x[i]));
+  }
 }
 
 TEST(CellGrid, GeometryCoversTheExtentWithCellsNoSmallerThanTheCutoff) {
@@ -68,8 +81,7 @@ TEST(CellGrid, NeighbourGridCopiesBoidsInCellOrder) {
     EXPECT_EQ(ng.bv[k][1], s.vy[i]);
   }
   for (int k = 0; k < 100; ++k) EXPECT_EQ(ng.ny[k], s.ny[ng.nodes.index[k]]);
-  for (int k = 0; k < 200; ++k) EXPECT_EQ(ng.fbx[k], s.x[ng.fine_boids.index[k]]);
-  // The fine grid serves the node-boid cutoff, the coarse one the boid-boid cutoffs.
+  // The fine grid orders the nodes at the node-boid cutoff, the coarse one the boid-boid cutoffs.
   EXPECT_GE(ng.fine.cell * ng.fine.reach, m.cut_interact());
   EXPECT_GE(ng.geometry.cell * ng.geometry.reach, m.cut_boid());
   EXPECT_LT(ng.fine.cell * ng.fine.reach, ng.geometry.cell * ng.geometry.reach);

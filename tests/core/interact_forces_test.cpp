@@ -65,9 +65,12 @@ TEST(InteractForces, AreEqualAndOpposite) {
 }
 
 TEST(InteractForces, GridEqualsAllPairs) {
-  for (double d_align : {0.2, 3.3}) {
+  // d_align sets the cell size (with 3.3 the grid is a single cell); d_interact = 0.1 puts the
+  // node-boid cutoff, 0.3, three cells away.
+  for (auto [d_align, d_interact] : {std::pair{0.2, 0.02}, {3.3, 0.02}, {0.2, 0.1}}) {
     Params p;
-    p.d_align = d_align;  // sets the cell size: with 3.3 the grid is a single cell
+    p.d_align = d_align;
+    p.d_interact = d_interact;
     const Model m = derive(p);
     const State s = boids_at_the_wall(33);
     const Forces a = via_grid(m, s);
@@ -75,12 +78,12 @@ TEST(InteractForces, GridEqualsAllPairs) {
     b.reset(s.n_boids(), s.n_nodes());
     add_interact_forces_all_pairs(m, s, b);
     for (int i = 0; i < 300; ++i) {
-      EXPECT_NEAR(a.bx[i], b.bx[i], 1e-13);
-      EXPECT_NEAR(a.by[i], b.by[i], 1e-13);
+      EXPECT_NEAR(a.bx[i], b.bx[i], 1e-13) << "d_interact " << d_interact << " boid " << i;
+      EXPECT_NEAR(a.by[i], b.by[i], 1e-13) << "d_interact " << d_interact << " boid " << i;
     }
     for (int k = 0; k < 150; ++k) {
-      EXPECT_NEAR(a.nx[k], b.nx[k], 1e-13);
-      EXPECT_NEAR(a.ny[k], b.ny[k], 1e-13);
+      EXPECT_NEAR(a.nx[k], b.nx[k], 1e-13) << "d_interact " << d_interact << " node " << k;
+      EXPECT_NEAR(a.ny[k], b.ny[k], 1e-13) << "d_interact " << d_interact << " node " << k;
     }
   }
 }
