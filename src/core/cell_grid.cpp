@@ -1,4 +1,5 @@
 #include "core/cell_grid.hpp"
+#include "core/parallel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,15 +19,22 @@ int GridGeometry::cy(double y) const {
 }
 
 namespace {
-void extend(const std::vector<double>& v, double& lo, double& hi) {
-  for (double a : v) {
-    lo = std::min(lo, a);
-    hi = std::max(hi, a);
+void extend(const std::vector<double>& v, double& lo, double& hi, int threads) {
+  const int n = static_cast<int>(v.size());
+  const double* a = v.data();
+  double l = lo, h = hi;
+  if (go_parallel(threads, n)) {
+    // min and max are exact in any order: the same extent for any thread count.
+#pragma omp parallel for num_threads(threads) reduction(min : l) reduction(max : h)
+    for (int i = 0; i < n; ++i) l = std::min(l, a[i]), h = std::max(h, a[i]);
+  } else {
+    for (int i = 0; i < n; ++i) l = std::min(l, a[i]), h = std::max(h, a[i]);
   }
+  lo = l, hi = h;
 }
 }  // namespace
 
-Extent extent_of(const State& s) {
+Extent extent_of(const State& s, int threads) {
   Extent e;
   if (s.n_nodes() > 0) {
     e.xlo = e.xhi = s.nx[0];
@@ -35,10 +43,10 @@ Extent extent_of(const State& s) {
     e.xlo = e.xhi = s.x[0];
     e.ylo = e.yhi = s.y[0];
   }
-  extend(s.x, e.xlo, e.xhi);
-  extend(s.nx, e.xlo, e.xhi);
-  extend(s.y, e.ylo, e.yhi);
-  extend(s.ny, e.ylo, e.yhi);
+  extend(s.x, e.xlo, e.xhi, threads);
+  extend(s.nx, e.xlo, e.xhi, threads);
+  extend(s.y, e.ylo, e.yhi, threads);
+  extend(s.ny, e.ylo, e.yhi, threads);
   return e;
 }
 
@@ -61,16 +69,15 @@ GridGeometry make_geometry(const Extent& e, double cutoff, int max_cells, int re
 }
 
 void CellList::build(const GridGeometry& g, const std::vector<double>& x,
-                     const std::vector<double>& y) {
+                     const std::vector<double>& y, int threads) {
   const int n = static_cast<int>(x.size());
   const int nc = g.n_cells();
   start.assign(static_cast<std::size_t>(nc) + 1, 0);
   index.resize(static_cast<std::size_t>(n));
   fill.resize(static_cast<std::size_t>(n));  // the cell of each particle
-  for (int i = 0; i < n; ++i) {
-    fill[i] = g.cy(y[i]) * g.nx + g.cx(x[i]);
-    ++start[fill[i] + 1];
-  }
+  int* cell_of = fill.data();
+  parallel_for(threads, n, [&](int i) { cell_of[i] = g.cy(y[i]) * g.nx + g.cx(x[i]); });
+  for (int i = 0; i < n; ++i) ++start[cell_of[i] + 1];
   for (int c = 0; c < nc; ++c) start[c + 1] += start[c];
   // Scatter with start[c] as the cursor of cell c, which leaves start[c] = end of c; one shift
   // restores the starts.
@@ -95,37 +102,40 @@ void SortedByCell::build(const GridGeometry& g, const std::vector<double>& x,
 namespace {
 // Copies v in the order of `sorted` (a CellList or a SortedByCell).
 template <class Sorted>
-void gather(const Sorted& cl, const std::vector<double>& v, std::vector<double>& out) {
+void gather(const Sorted& cl, const std::vector<double>& v, std::vector<double>& out, int threads) {
   out.resize(v.size());
-  for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[cl.index[k]];
+  parallel_for(threads, static_cast<int>(v.size()), [&](int k) { out[k] = v[cl.index[k]]; });
 }
 
 // Copies v in the order of `cl`, followed by kScanPadding entries no pair search can find.
-void gather_padded(const CellList& cl, const std::vector<double>& v, std::vector<double>& out) {
+void gather_padded(const CellList& cl, const std::vector<double>& v, std::vector<double>& out,
+                   int threads) {
   out.resize(v.size() + kScanPadding);
-  for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[cl.index[k]];
+  parallel_for(threads, static_cast<int>(v.size()), [&](int k) { out[k] = v[cl.index[k]]; });
   std::fill(out.end() - kScanPadding, out.end(), std::numeric_limits<double>::infinity());
 }
 
 // Copies (x, y) in the order of `cl`, as pairs.
 void gather_pairs(const CellList& cl, const std::vector<double>& x, const std::vector<double>& y,
-                  std::vector<v2d>& out) {
+                  std::vector<v2d>& out, int threads) {
   out.resize(x.size());
-  for (std::size_t k = 0; k < x.size(); ++k) out[k] = v2d{x[cl.index[k]], y[cl.index[k]]};
+  parallel_for(threads, static_cast<int>(x.size()), [&](int k) {
+    out[k] = v2d{x[cl.index[k]], y[cl.index[k]]};
+  });
 }
 }  // namespace
 
-void NeighbourGrid::build(const Model& m, const State& s) {
+void NeighbourGrid::build(const Model& m, const State& s, int threads) {
   const int max_cells = 4 * (s.n_boids() + s.n_nodes()) + 64;
-  const Extent e = extent_of(s);
+  const Extent e = extent_of(s, threads);
   geometry = make_geometry(e, m.cut_boid(), max_cells, 2);
-  boids.build(geometry, s.x, s.y);
-  gather_padded(boids, s.x, bx), gather_padded(boids, s.y, by);
-  gather_pairs(boids, s.x, s.y, bp), gather_pairs(boids, s.vx, s.vy, bv);
+  boids.build(geometry, s.x, s.y, threads);
+  gather_padded(boids, s.x, bx, threads), gather_padded(boids, s.y, by, threads);
+  gather_pairs(boids, s.x, s.y, bp, threads), gather_pairs(boids, s.vx, s.vy, bv, threads);
 
   fine = make_geometry(e, m.cut_interact(), max_cells, 1);
   nodes.build(fine, s.nx, s.ny);
-  gather(nodes, s.nx, nx), gather(nodes, s.ny, ny);
+  gather(nodes, s.nx, nx, 1), gather(nodes, s.ny, ny, 1);
 }
 
 }  // namespace boidloop

@@ -27,7 +27,7 @@ struct GridGeometry {
 struct Extent {
   double xlo = 0, xhi = 0, ylo = 0, yhi = 0;
 };
-Extent extent_of(const State& s);
+Extent extent_of(const State& s, int threads = 1);
 
 /// The grid of square cells of side >= cutoff / reach covering `e`, with at most `max_cells`
 /// cells (cells grow to respect it).
@@ -42,7 +42,8 @@ struct CellList {
   std::vector<int> start;  // n_cells + 1
   std::vector<int> index;  // particle index at each sorted position
   std::vector<int> fill;   // scratch of the sort: the cell of each particle
-  void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y);
+  void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y,
+             int threads = 1);
 };
 
 /// Entries past the end of the cell-ordered coordinate copies (bx, by), far from every particle,
@@ -72,7 +73,8 @@ struct NeighbourGrid {
   SortedByCell nodes;          // nodes in fine cell order
   std::vector<double> nx, ny;  // their positions in that order
 
-  void build(const Model& m, const State& s);
+  /// Rebuilds everything from `s`; the same result for any thread count.
+  void build(const Model& m, const State& s, int threads = 1);
   int n_boids() const { return static_cast<int>(bp.size()); }
 };
 

@@ -58,7 +58,7 @@ void Simulation::set_params(const Params& p) {
 
 void Simulation::step() {
   PhaseClock clock(profile_);
-  grid_.build(model_, state_);
+  grid_.build(model_, state_, threads_);
   forces_.reset(state_.n_boids(), state_.n_nodes());
   clock.lap(Phase::grid);
 
