@@ -77,6 +77,24 @@ if(BOIDLOOP_APPS)
   target_link_libraries(boidloop PRIVATE boidloop_cli)
 endif()
 
+# The Python module (python/): ON when Debian's pybind11 is found; it needs the io layer. FindPython
+# gets Debian's interpreter (the presets pass it too): the module must match the python3 that has
+# numpy, not whichever python3 comes first on PATH.
+set(_python_default OFF)
+if(BOIDLOOP_APPS AND NOT EMSCRIPTEN)
+  if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python_EXECUTABLE /usr/bin/python3)
+  endif()
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(pybind11 CONFIG QUIET)
+  set(_python_default ${pybind11_FOUND})
+endif()
+option(BOIDLOOP_PYTHON_MODULE "The boidloop Python module (pybind11)" ${_python_default})
+if(BOIDLOOP_PYTHON_MODULE)
+  find_package(pybind11 CONFIG REQUIRED)
+  add_subdirectory(python)
+endif()
+
 if(BOIDLOOP_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -1,0 +1,124 @@
+"""boidloop: boids in a flexible loop (Quillen, Smucker, Peshkov, PRE 101, 052618, 2020).
+
+The C++ simulator and its analysis from Python. Units are the paper's: R = v0 = M_boids = 1, so
+lengths are in R, velocities in v0 and times in t_R = R / v0.
+
+    import boidloop
+    sim = boidloop.Simulation(boidloop.Params(n_boids=200, d_align=0.5), seed=3)
+    sim.run(10.0)                       # to t = 10 t_R, sampling every sample_every steps
+    sim.boid_positions                  # (200, 2) float64 copy
+    ts = sim.timeseries()               # ts["t"], ts["amplitude"][:, m] = A_m(t) / R
+    boidloop.classify(sim)              # {"flock": "circulating", "boundary": ..., ...}
+
+Arrays returned are always new float64 copies; nothing returned aliases a simulation's memory.
+Bad input raises a ValueError: a value out of range names the key, the value and the range; an
+unknown key (naming the closest one) or a value of the wrong type raises ParamsTypeError, also a
+TypeError; a bad config file raises ConfigError with its file and line; an unreadable checkpoint
+or GSD file raises FormatError naming the file.
+"""
+
+from ._boidloop import (  # noqa: F401  (the public API)
+    ConfigError,
+    FormatError,
+    NonFiniteError,
+    Params,
+    ParamsTypeError,
+    Sample,
+    Simulation,
+    State,
+    __version__,
+    linear_theory,
+)
+from . import _boidloop
+
+__all__ = [
+    "ConfigError", "FormatError", "NonFiniteError", "Params", "ParamsTypeError", "Sample",
+    "Simulation", "State",
+    "analyze", "classify", "fourier_modes", "linear_theory", "observables", "sample",
+]
+
+
+def _as_state(source):
+    """A State from a Simulation, a State, or a tuple (boid_positions, boid_velocities,
+    node_positions, node_velocities) of (N, 2) arrays."""
+    if isinstance(source, State):
+        return source
+    if isinstance(source, Simulation):
+        return source.state
+    if isinstance(source, (tuple, list)) and len(source) == 4:
+        return State(*source)
+    raise TypeError(
+        "expected a Simulation, a State or a tuple (boid_positions, boid_velocities, "
+        f"node_positions, node_velocities), not {type(source).__name__}")
+
+
+def observables(source, band=None):
+    """Observables of one state, about the node centroid, as a dict of floats (ints for
+    'escaped' and 'rotation'): mean_speed, polarization, boid_tangential, node_tangential,
+    perimeter, area, escaped, rotation, angular_momentum, dispersion, area_ratio,
+    perimeter_ratio, border_fraction, max_spring_strain.
+
+    source: a Simulation, a State or a tuple of the four (N, 2) arrays. band: the width / R of
+    the band along the loop that border_fraction counts (default: a Simulation's
+    params.border_band, else 0.1).
+    """
+    if band is None:
+        band = source.params.border_band if isinstance(source, Simulation) else 0.1
+    return _boidloop._observables(_as_state(source), band)
+
+
+def fourier_modes(nodes, m_max=40, average="nodes"):
+    """The Fourier modes of the loop's shape about the node centroid: (A, phi), two float64
+    arrays of length m_max + 1 with A[m] = A_m / R and phi[m] = phi_m in [-pi, pi], so that
+    R(theta) = sum_m A_m cos(m theta + phi_m).
+
+    nodes: an (n_nodes, 2) array of node positions in loop order, or a Simulation or State.
+    average: "nodes" (the plain node average of the model's definition) or "angle" (each node
+    weighted by half the angle between its neighbours: the Fourier amplitudes of R(theta) for any
+    node spacing of a star-shaped loop).
+    """
+    if isinstance(nodes, (Simulation, State)):
+        nodes = nodes.node_positions
+    return _boidloop._fourier_modes(nodes, m_max, average)
+
+
+def sample(source, t=None, m_max=40, band=None):
+    """A Sample (observables and modes) of a Simulation (at its time) or of a State at time t."""
+    if isinstance(source, Simulation):
+        t = source.time if t is None else t
+        band = source.params.border_band if band is None else band
+    elif t is None:
+        raise TypeError("sample(state): give the time t of the state")
+    return _boidloop._sample(_as_state(source), t, m_max, 0.1 if band is None else band)
+
+
+def _samples_and_params(source, params):
+    if isinstance(source, Simulation):
+        return source.samples, source.params if params is None else params
+    return list(source), Params() if params is None else params
+
+
+def classify(source, params=None):
+    """The state of the flock and of the boundary over the last params.window t_R of samples, as
+    a dict: flock ("bullet", "circulating", "gas" or "unclassified"), boundary ("circle", "oval",
+    "sprocket", "irregular" or "unclassified"), sprocket_m, boundary_rotating, reason, and the
+    window means behind the labels (docs/classification.md).
+
+    source: a Simulation (its recorded samples and params) or a list of Sample in increasing t.
+    params: the thresholds' Params (default: the simulation's, else Params()).
+    """
+    samples, params = _samples_and_params(source, params)
+    return _boidloop._classify(samples, params)
+
+
+def analyze(source, params=None):
+    """What summary.json's analysis says of the samples: window means, the classification, the
+    dominant mode, the growth fits of the Fig. 4 band sums and the linear theory of the run's
+    parameters, as nested dicts. source and params as for classify()."""
+    samples, params = _samples_and_params(source, params)
+    return _boidloop._analyze(samples, params)
+
+
+def timeseries(samples):
+    """A list of Sample as numpy arrays, like Simulation.timeseries()."""
+    return _boidloop._samples_to_dict(list(samples))

@@ -1,0 +1,56 @@
+#pragma once
+// The parts of the boidloop Python module (_boidloop), one function per concept; module.cpp calls
+// them in order, so a part may use the classes an earlier one registered.
+
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <span>
+#include <string>
+#include <vector>
+
+#include "analysis/classify.hpp"
+#include "core/params.hpp"
+#include "core/state.hpp"
+
+namespace boidloop::python {
+
+namespace py = pybind11;
+
+/// Params with keyword construction, one attribute per config key, to_dict, to_toml, from_file.
+void bind_params(py::module_& m);
+
+/// State: the four (N, 2) arrays and the step; copies in and out.
+void bind_state(py::module_& m);
+
+/// Simulation: step, run with a progress callback, loading from a config, checkpoint or GSD frame.
+void bind_simulation(py::module_& m);
+
+/// Observables, Fourier modes, samples, classification and the linear theory of Sec. III C.
+void bind_analysis(py::module_& m);
+
+/// A (n, 2) float64 array holding (a[i], b[i]) in row i: a copy that owns its memory.
+py::array_t<double> pairs_to_array(std::span<const double> a, std::span<const double> b);
+
+/// Splits an (n, 2) array (any float dtype, any strides) into its columns; ValueError naming
+/// `what` when the shape is not (n, 2) or a value is not finite.
+void array_to_pairs(const py::handle& array, const char* what, std::vector<double>& a,
+                    std::vector<double>& b);
+
+/// Params from keyword arguments: unknown keys and values of the wrong type raise ParamsTypeError
+/// (a TypeError and a ValueError) naming the key (the closest one, for an unknown key), values out
+/// of range ValueError with the key, the value and the range; then validate().
+Params params_from_kwargs(const py::kwargs& kwargs, Params base = {});
+
+/// Sets one key from a Python value (int, float or, for choice keys, str); the errors of
+/// params_from_kwargs.
+void set_key(Params& p, const std::string& name, const py::handle& value);
+
+/// The fields of Observables by name.
+py::dict observables_dict(const Observables& o);
+
+/// Samples as numpy arrays: "step", "t", one array per observable, "amplitude" and "phase"
+/// (n_samples, m_max + 1).
+py::dict samples_to_dict(std::span<const ClassifySample> samples);
+
+}  // namespace boidloop::python

@@ -1,0 +1,21 @@
+// _boidloop: the compiled part of the boidloop package (python/boidloop/__init__.py wraps it).
+
+#include "bindings.hpp"
+#include "core/checks.hpp"
+#include "io/config.hpp"
+#include "io/state_csv.hpp"
+
+PYBIND11_MODULE(_boidloop, m) {
+  namespace py = pybind11;
+  namespace bp = boidloop::python;
+  m.doc() = "boidloop: boids in a flexible loop (Quillen, Smucker, Peshkov, PRE 101, 052618).";
+  m.attr("__version__") = BOIDLOOP_VERSION;
+  // Bad input is a ValueError; a simulation that blew up is a RuntimeError.
+  py::register_exception<boidloop::io::ConfigError>(m, "ConfigError", PyExc_ValueError);
+  py::register_exception<boidloop::io::FormatError>(m, "FormatError", PyExc_ValueError);
+  py::register_exception<boidloop::NonFiniteError>(m, "NonFiniteError", PyExc_RuntimeError);
+  bp::bind_params(m);
+  bp::bind_state(m);
+  bp::bind_analysis(m);
+  bp::bind_simulation(m);
+}

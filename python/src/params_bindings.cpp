@@ -1,0 +1,192 @@
+// boidloop.Params: the config keys of core/params.hpp as keyword arguments and attributes. Every
+// check is the C++ one (set_number, set_choice, validate), so Python and config files give the
+// same messages.
+
+#include <pybind11/operators.h>
+#include <pybind11/stl.h>
+
+#include <string>
+
+#include "bindings.hpp"
+#include "io/config.hpp"
+
+namespace boidloop::python {
+
+namespace {
+
+// ParamsTypeError, made by bind_params; the module keeps it alive.
+PyObject* params_type_error = nullptr;
+
+// An unknown key or a value of the wrong type: a TypeError, as Python's own error for a bad
+// keyword argument, and a ValueError, as every other bad parameter.
+[[noreturn]] void throw_type_error(const std::string& msg) {
+  PyErr_SetString(params_type_error, msg.c_str());
+  throw py::error_already_set();
+}
+
+[[noreturn]] void unknown_key(const std::string& name) {
+  std::string msg = "unknown key '" + name + "'";
+  const std::string near = io::suggest_key(name);
+  if (!near.empty()) msg += ": did you mean '" + near + "'?";
+  msg += " (boidloop.Params.keys() lists every key)";
+  throw_type_error(msg);
+}
+
+// The key's value as the Python type a config file would give it.
+py::object get_key(const Params& p, const KeySpec& spec) {
+  if (spec.type == KeyType::choice) return py::str(get_text(p, spec.name));
+  if (spec.name == "seed") return py::int_(p.seed);
+  if (spec.type == KeyType::integer)
+    return py::int_(static_cast<long long>(get_number(p, spec.name)));
+  return py::float_(get_number(p, spec.name));
+}
+
+std::string describe_value(const py::handle& value) {
+  return py::str(py::repr(value)).cast<std::string>() + " (" +
+         py::str(py::type::of(value).attr("__name__")).cast<std::string>() + ")";
+}
+
+// The value as a double; an int too large for one is out of every range.
+double to_double(const std::string& name, const KeySpec& spec, const py::handle& value) {
+  try {
+    return value.cast<double>();
+  } catch (const py::cast_error&) {
+    throw py::value_error(name + " = " + py::str(value).cast<std::string>() + ": must be " +
+                          describe_range(spec));
+  }
+}
+
+py::dict to_dict(const Params& p) {
+  py::dict d;
+  for (const KeySpec& s : key_specs()) d[py::str(std::string(s.name))] = get_key(p, s);
+  return d;
+}
+
+// "Params(n_boids=200, d_align=0.5)": the keys that differ from the defaults.
+std::string repr(const Params& p) {
+  const Params defaults;
+  std::string out = "Params(";
+  bool first = true;
+  for (const KeySpec& s : key_specs()) {
+    if (get_text(p, s.name) == get_text(defaults, s.name)) continue;
+    if (!first) out += ", ";
+    first = false;
+    out += std::string(s.name) + "=";
+    out += s.type == KeyType::choice ? "'" + get_text(p, s.name) + "'" : get_text(p, s.name);
+  }
+  return out + ")";
+}
+
+py::dict key_table() {
+  py::dict d;
+  for (const KeySpec& s : key_specs()) {
+    py::dict row;
+    row["table"] = std::string(s.table);
+    row["symbol"] = std::string(s.symbol);
+    row["meaning"] = std::string(s.meaning);
+    row["type"] = s.type == KeyType::integer ? "int" : s.type == KeyType::real ? "float" : "str";
+    row["range"] = describe_range(s);
+    d[py::str(std::string(s.name))] = row;
+  }
+  return d;
+}
+
+}  // namespace
+
+void set_key(Params& p, const std::string& name, const py::handle& value) {
+  const KeySpec* spec = find_key(name);
+  if (spec == nullptr) unknown_key(name);
+  std::optional<std::string> err;
+  // bool is an int in Python; no key is a flag, so True is a mistake, not 1.
+  const bool is_bool = py::isinstance<py::bool_>(value);
+  if (spec->type == KeyType::choice) {
+    if (!py::isinstance<py::str>(value))
+      throw_type_error(name + " = " + describe_value(value) + ": must be " + describe_range(*spec) +
+                       " (a str)");
+    err = set_choice(p, name, value.cast<std::string>());
+  } else if (spec->type == KeyType::integer) {
+    if (is_bool || !py::isinstance<py::int_>(value))
+      throw_type_error(name + " = " + describe_value(value) + ": must be " + describe_range(*spec) +
+                       " (an int)");
+    // Through a double: every integer range ends below 2^53, where doubles hold every integer,
+    // and an int too large to be exact rounds to a double that is still out of range.
+    err = set_number(p, name, to_double(name, *spec, value));
+  } else {
+    if (is_bool || !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
+                     py::hasattr(value, "__float__")))
+      throw_type_error(name + " = " + describe_value(value) + ": must be " + describe_range(*spec) +
+                       " (a float)");
+    err = set_number(p, name, to_double(name, *spec, value));
+  }
+  if (err) throw py::value_error(*err);
+}
+
+Params params_from_kwargs(const py::kwargs& kwargs, Params base) {
+  for (const auto& [key, value] : kwargs) set_key(base, key.cast<std::string>(), value);
+  if (auto err = validate(base)) throw py::value_error(*err);
+  return base;
+}
+
+void bind_params(py::module_& m) {
+  py::tuple bases = py::make_tuple(py::handle(PyExc_TypeError), py::handle(PyExc_ValueError));
+  params_type_error = PyErr_NewExceptionWithDoc(
+      "boidloop.ParamsTypeError",
+      "An unknown key, or a value of the wrong type for its key: both a TypeError and a "
+      "ValueError.",
+      bases.ptr(), nullptr);
+  if (params_type_error == nullptr) throw py::error_already_set();
+  m.attr("ParamsTypeError") = py::handle(params_type_error);
+  py::class_<Params> cls(m, "Params",
+                         "Every input of the model (Table I, the [run] and [analysis] keys), in "
+                         "the paper's dimensionless units R = v0 = M_boids = 1.\n\n"
+                         "Params(**keys): the defaults with the given keys replaced, e.g. "
+                         "Params(n_boids=200, d_align=0.5). A value out of range raises ValueError "
+                         "with the key, the value and the range; an unknown key (naming the "
+                         "closest one) or a value of the wrong type raises ParamsTypeError, both "
+                         "a TypeError and a ValueError. Params.keys() describes every key.");
+  cls.def(py::init([](const py::kwargs& kwargs) { return params_from_kwargs(kwargs); }));
+  for (const KeySpec& s : key_specs()) {
+    const std::string name(s.name);
+    const std::string doc = std::string(s.meaning) + " [" + std::string(s.symbol) + "; " +
+                            describe_range(s) + "; table [" + std::string(s.table) + "]]";
+    cls.def_property(
+        name.c_str(), [spec = &s](const Params& p) { return get_key(p, *spec); },
+        // One key at a time, then the cross-key rules, so a Params object is always valid.
+        [name](Params& p, const py::handle& value) {
+          Params changed = p;
+          set_key(changed, name, value);
+          if (auto err = validate(changed)) throw py::value_error(*err);
+          p = changed;
+        },
+        doc.c_str());
+  }
+  cls.def("to_dict", &to_dict, "Every key and its value, in config-file order.");
+  cls.def(
+      "to_toml", [](const Params& p) { return io::to_toml(p); },
+      "The config file of these parameters (what `boidloop run` writes as config.toml); "
+      "Params.from_toml reads it back exactly.");
+  cls.def(
+      "replace",
+      [](const Params& p, const py::kwargs& kwargs) { return params_from_kwargs(kwargs, p); },
+      "A copy with the given keys replaced, checked like Params(**keys).");
+  cls.def_static(
+      "from_file", [](const std::string& path) { return io::load_config(path); }, py::arg("path"),
+      "Reads a TOML config file (as `boidloop run CONFIG`); ConfigError (a ValueError) names the "
+      "file, line, key, value and range.");
+  cls.def_static(
+      "from_toml",
+      [](const std::string& text, const std::string& source) {
+        return io::parse_config(text, source);
+      },
+      py::arg("text"), py::arg("source") = "<string>", "Parses config text (see from_file).");
+  cls.def_static("keys", &key_table,
+                 "Every key: its table, paper symbol, meaning, Python type and allowed range.");
+  cls.def("__repr__", &repr);
+  cls.def(py::self == py::self);
+  cls.def("__copy__", [](const Params& p) { return p; });
+  cls.def("__deepcopy__", [](const Params& p, const py::dict&) { return p; });
+  cls.def(py::pickle([](const Params& p) { return io::to_toml(p); },
+                     [](const std::string& text) { return io::parse_config(text, "<pickle>"); }));
+}
+
+}  // namespace boidloop::python

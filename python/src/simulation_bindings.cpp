@@ -1,0 +1,241 @@
+// boidloop.Simulation: a core Simulation and the samples its runs record. Stepping releases the
+// GIL; between chunks of steps it takes the GIL back to check for Ctrl-C and call the progress
+// callback, so a KeyboardInterrupt stops a run between two steps with a consistent state.
+
+#include <pybind11/functional.h>
+#include <pybind11/stl.h>
+
+#include <algorithm>
+#include <optional>
+#include <string>
+
+#include "analysis/timeseries.hpp"
+#include "bindings.hpp"
+#include "core/simulation.hpp"
+#include "io/checkpoint.hpp"
+#include "io/config.hpp"
+#include "io/gsd.hpp"
+
+namespace boidloop::python {
+
+namespace {
+
+// Steps between two checks for signals: a few milliseconds at the default N.
+constexpr std::int64_t kChunk = 64;
+
+class PySimulation {
+ public:
+  PySimulation(const Params& p, std::optional<State> start, std::optional<int> threads)
+      : sim_(start ? Simulation(p, std::move(*start)) : Simulation(p)),
+        samples_(ObserveOptions{p.border_band}) {
+    set_threads(threads.value_or(max_threads()));
+  }
+
+  Simulation& sim() { return sim_; }
+  const Simulation& sim() const { return sim_; }
+  const State& state() const { return sim_.state(); }
+  std::span<const ClassifySample> samples() const { return samples_.samples(); }
+
+  void set_threads(int n) {
+    if (n < 1) throw py::value_error("threads = " + std::to_string(n) + ": must be >= 1");
+    sim_.set_threads(n);
+  }
+
+  void set_params(const Params& p) {
+    sim_.set_params(p);
+    samples_ = TimeSeries(ObserveOptions{p.border_band});
+  }
+
+  void clear_samples() { samples_ = TimeSeries(ObserveOptions{sim_.params().border_band}); }
+
+  void step(std::int64_t n) {
+    if (n < 0) throw py::value_error("n = " + std::to_string(n) + ": must be >= 0");
+    const std::int64_t end = sim_.state().step + n;
+    while (sim_.state().step < end) {
+      advance(std::min(kChunk, end - sim_.state().step), false);
+      check_signals();
+    }
+  }
+
+  // To step round(t/dt) as `boidloop run` does, recording a sample at the start, every
+  // sample_every steps counted from step 0, and at the end.
+  void run(std::optional<double> t, const std::optional<py::function>& progress,
+           std::optional<std::int64_t> progress_every) {
+    const Params& p = sim_.params();
+    Params with_t = p;
+    if (t) {
+      if (auto err = set_number(with_t, "t_max", *t)) throw py::value_error("t: " + *err);
+    }
+    const std::int64_t end = steps_for(with_t.t_max, p.dt);
+    const std::int64_t first = sim_.state().step;
+    if (first > end)
+      throw py::value_error("t = " + std::to_string(with_t.t_max) +
+                            ": the simulation is already at t = " + std::to_string(sim_.time()));
+    const std::int64_t total = end - first;
+    const std::int64_t every = progress_every.value_or(std::max<std::int64_t>(1, total / 100));
+    if (every < 1)
+      throw py::value_error("progress_every = " + std::to_string(every) + ": must be >= 1");
+    if (samples_.empty() || samples_.samples().back().step != first) record();
+    std::int64_t next_report = first + every;
+    while (sim_.state().step < end) {
+      const std::int64_t s = sim_.state().step;
+      const std::int64_t next_sample = (s / p.sample_every + 1) * p.sample_every;
+      const std::int64_t stop = std::min({end, next_sample, next_report, s + kChunk});
+      advance(stop - s, stop == next_sample || stop == end);
+      if (progress && (stop == next_report || stop == end)) (*progress)(stop - first, total);
+      if (stop == next_report) next_report += every;
+      check_signals();
+    }
+  }
+
+ private:
+  void advance(std::int64_t n, bool sample_after) {
+    py::gil_scoped_release free;
+    sim_.advance(n);
+    if (sample_after) samples_.record(sim_.state(), sim_.params().dt);
+  }
+
+  void record() {
+    py::gil_scoped_release free;
+    samples_.record(sim_.state(), sim_.params().dt);
+  }
+
+  static void check_signals() {
+    if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+  }
+
+  Simulation sim_;
+  TimeSeries samples_;
+};
+
+// Any Python value, so that a seed of the wrong type gets the message of the seed key.
+Params with_seed(Params p, const py::object& seed) {
+  if (!seed.is_none()) {
+    set_key(p, "seed", seed);
+    if (auto err = validate(p)) throw py::value_error(*err);
+  }
+  return p;
+}
+
+PySimulation from_gsd(const std::string& path, std::int64_t frame, std::optional<Params> params,
+                      std::optional<int> threads) {
+  State s = io::GsdReader(path).read_frame(frame).state;
+  Params p = params.value_or(Params{});
+  p.n_boids = s.n_boids();
+  p.n_nodes = s.n_nodes();
+  if (auto err = validate(p)) throw py::value_error(path + ": " + *err);
+  return PySimulation(p, std::move(s), threads);
+}
+
+}  // namespace
+
+void bind_simulation(py::module_& m) {
+  py::class_<PySimulation> cls(
+      m, "Simulation",
+      "The model of the paper: boids inside a loop of nodes joined by springs.\n\n"
+      "Simulation(params=Params(), seed=None, threads=None, state=None) starts from the initial "
+      "conditions of Appendix A1 (seed replaces params.seed, as `boidloop run --seed`), or from "
+      "`state` (a boidloop.State whose sizes set n_boids and n_nodes must match). threads: "
+      "threads inside a step (default: OpenMP's default); the bits are the same for any count.\n\n"
+      "The same Params and seed give the same bits as `boidloop run` after the same steps. Array "
+      "properties return copies. step() and run() release the GIL and stop cleanly on Ctrl-C.");
+  cls.def(
+      py::init([](std::optional<Params> params, const py::object& seed, std::optional<int> threads,
+                  std::optional<State> state) {
+        return PySimulation(with_seed(params.value_or(Params{}), seed), std::move(state), threads);
+      }),
+      py::arg("params") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
+      py::arg("state") = py::none());
+  cls.def_static(
+      "from_config",
+      [](const std::string& path, const py::object& seed, std::optional<int> threads) {
+        return PySimulation(with_seed(io::load_config(path), seed), std::nullopt, threads);
+      },
+      py::arg("path"), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
+      "A new simulation from a TOML config file (as `boidloop run CONFIG --seed N`).");
+  cls.def_static(
+      "from_checkpoint",
+      [](const std::string& path, std::optional<int> threads) {
+        io::Checkpoint c = io::read_checkpoint(path);
+        return PySimulation(c.params, std::move(c.state), threads);
+      },
+      py::arg("path"), py::arg("threads") = py::none(),
+      "The simulation a checkpoint.bin holds, parameters and step included: running it on "
+      "continues the run bit for bit (as `boidloop run --restart`).");
+  cls.def_static("from_gsd", &from_gsd, py::arg("path"), py::arg("frame") = -1,
+                 py::arg("params") = py::none(), py::arg("threads") = py::none(),
+                 "The state of a trajectory frame (negative counts from the end), step included, "
+                 "with `params` (default Params()) whose n_boids and n_nodes come from the file. "
+                 "A boidloop trajectory holds exact doubles, so with the run's params this "
+                 "continues it bit for bit.");
+  cls.def("step", &PySimulation::step, py::arg("n") = 1,
+          "Takes n steps (no samples are recorded).");
+  cls.def("run", &PySimulation::run, py::arg("t") = py::none(), py::arg("progress") = py::none(),
+          py::arg("progress_every") = py::none(),
+          "Steps until time t (default params.t_max), i.e. to step round(t/dt), recording a "
+          "sample (observables and Fourier modes) at the start, every sample_every steps and at "
+          "the end, as `boidloop run` does for timeseries.csv. progress(done, total) is called "
+          "every progress_every steps (default: 1% of the run) and at the end; an exception it "
+          "raises, or Ctrl-C, stops the run between two steps. NonFiniteError when the state "
+          "becomes non-finite: the state is then that of the failed step.");
+  cls.def(
+      "save_checkpoint",
+      [](const PySimulation& s, const std::string& path) {
+        io::write_checkpoint(path, s.sim().params(), s.state());
+      },
+      py::arg("path"),
+      "Writes params and state to a checkpoint (through a temporary file and a rename).");
+  cls.def(
+      "state_hash", [](const PySimulation& s) { return hash(s.state()); },
+      "FNV-1a 64 of every bit of the state, step included (as the golden-hash tests)");
+  cls.def_property(
+      "params", [](const PySimulation& s) { return s.sim().params(); }, &PySimulation::set_params,
+      "A copy of the parameters. Assigning new ones (same n_boids and n_nodes) goes on from "
+      "the current state and starts a new series of samples.");
+  cls.def_property(
+      "threads", [](const PySimulation& s) { return s.sim().threads(); },
+      &PySimulation::set_threads);
+  cls.def_property_readonly(
+      "state", [](const PySimulation& s) { return s.state(); }, "A copy of the state.");
+  cls.def_property_readonly(
+      "boid_positions",
+      [](const PySimulation& s) { return pairs_to_array(s.state().x, s.state().y); },
+      "(n_boids, 2) float64 copy: x, y / R");
+  cls.def_property_readonly(
+      "boid_velocities",
+      [](const PySimulation& s) { return pairs_to_array(s.state().vx, s.state().vy); },
+      "(n_boids, 2) float64 copy: v / v0");
+  cls.def_property_readonly(
+      "node_positions",
+      [](const PySimulation& s) { return pairs_to_array(s.state().nx, s.state().ny); },
+      "(n_nodes, 2) float64 copy, in loop order");
+  cls.def_property_readonly(
+      "node_velocities",
+      [](const PySimulation& s) { return pairs_to_array(s.state().ux, s.state().uy); },
+      "(n_nodes, 2) float64 copy");
+  cls.def_property_readonly("n_boids", [](const PySimulation& s) { return s.state().n_boids(); });
+  cls.def_property_readonly("n_nodes", [](const PySimulation& s) { return s.state().n_nodes(); });
+  cls.def_property_readonly(
+      "step_count", [](const PySimulation& s) { return s.state().step; }, "steps taken");
+  cls.def_property_readonly(
+      "time", [](const PySimulation& s) { return s.sim().time(); }, "step_count * dt, in t_R");
+  cls.def_property_readonly(
+      "samples",
+      [](const PySimulation& s) {
+        return std::vector<ClassifySample>(s.samples().begin(), s.samples().end());
+      },
+      "The samples run() recorded, as a list of Sample (copies).");
+  cls.def(
+      "timeseries", [](const PySimulation& s) { return samples_to_dict(s.samples()); },
+      "The samples run() recorded as numpy arrays: 't', 'step', one array per observable, and "
+      "'amplitude' and 'phase' of shape (n_samples, m_max + 1): A_m / R and phi_m.");
+  cls.def("clear_samples", &PySimulation::clear_samples, "Forgets the recorded samples.");
+  cls.def("__repr__", [](const PySimulation& s) {
+    return "Simulation(n_boids=" + std::to_string(s.state().n_boids()) +
+           ", n_nodes=" + std::to_string(s.state().n_nodes()) +
+           ", step=" + std::to_string(s.state().step) + ", t=" + std::to_string(s.sim().time()) +
+           ")";
+  });
+}
+
+}  // namespace boidloop::python
