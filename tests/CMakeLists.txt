@@ -42,3 +42,17 @@ if(BOIDLOOP_APPS)
     ENVIRONMENT "BOIDLOOP_GSD_FIXTURE=${gsd_fixture_dir};BOIDLOOP_GSD_FIXTURE_EXE=$<TARGET_FILE:gsd_fixture>;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 300)
 endif()
+
+# The Python module's pytest suite (python/tests): boidloop imported from the build tree, the
+# boidloop command for the reference run its states are compared with, and this build tree for
+# the pip install test. Passive OpenMP waits: idle OpenMP threads otherwise spin after each
+# parallel region, and on a machine busy with the other tests they take the cores the stepping
+# thread needs (a two-thread run was tens of times slower than a one-thread run).
+if(BOIDLOOP_PYTHON_MODULE)
+  add_test(NAME python_module
+           COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                   ${PROJECT_SOURCE_DIR}/python/tests)
+  set_tests_properties(python_module PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;BOIDLOOP_EXE=$<TARGET_FILE:boidloop>;BOIDLOOP_BUILD_DIR=${CMAKE_BINARY_DIR};PYTHONDONTWRITEBYTECODE=1;MPLBACKEND=Agg;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive"
+    TIMEOUT 300)
+endif()

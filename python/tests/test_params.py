@@ -1,0 +1,103 @@
+"""boidloop.Params: keyword arguments with the config keys, and the C++ checks as exceptions
+that name the key, the value and the range."""
+
+import pickle
+
+import pytest
+
+import boidloop
+
+
+def test_defaults_are_table_one_and_keys_keep_their_types():
+    p = boidloop.Params()
+    assert p.n_boids == 400 and isinstance(p.n_boids, int)
+    assert p.d_align == 0.2 and isinstance(p.d_align, float)
+    assert p.start == "rotating" and p.integrator == "semi_implicit"
+    assert p.seed == 1
+    assert list(p.to_dict()) == list(boidloop.Params.keys())
+    assert boidloop.Params.keys()["d_align"]["symbol"] == "d_align/R"
+
+
+def test_keywords_and_attributes_set_keys():
+    p = boidloop.Params(n_boids=200, d_align=0.5, start="still", seed=2**53 - 1)
+    assert (p.n_boids, p.d_align, p.start, p.seed) == (200, 0.5, "still", 2**53 - 1)
+    p.k_spring = 1e4
+    assert p.to_dict()["k_spring"] == 1e4
+    assert repr(p) == ("Params(n_boids=200, d_align=0.5, k_spring=10000, start='still', "
+                       "seed=9007199254740991)")
+    assert p.replace(n_boids=100).n_boids == 100 and p.n_boids == 200
+
+
+@pytest.mark.parametrize("key, value, words", [
+    ("d_align", -0.2, ["d_align", "-0.2", "> 0"]),
+    ("n_boids", 0, ["n_boids", "0", "[1, 10000000]"]),
+    ("seed", -1, ["seed", "-1"]),
+    ("start", "spinning", ["start", "spinning", "rotating|still"]),
+    ("dt", float("nan"), ["dt", "nan"]),
+])
+def test_out_of_range_values_raise_value_error_naming_key_value_and_range(key, value, words):
+    with pytest.raises(ValueError) as err:
+        boidloop.Params(**{key: value})
+    for word in words:
+        assert word in str(err.value)
+
+
+def test_cross_key_rules_raise_value_error():
+    with pytest.raises(ValueError, match="inner_radius = 0.95: must be < init_radius = 0.9"):
+        boidloop.Params(inner_radius=0.95)
+
+
+def test_a_rejected_attribute_leaves_the_old_value():
+    p = boidloop.Params()
+    with pytest.raises(ValueError, match="mass_ratio"):
+        p.mass_ratio = -1.0
+    assert p.mass_ratio == 10.0
+
+
+def test_unknown_keys_raise_params_type_error_with_the_closest_key():
+    with pytest.raises(boidloop.ParamsTypeError,
+                       match="unknown key 'n_boid': did you mean 'n_boids'"):
+        boidloop.Params(n_boid=100)
+    with pytest.raises(AttributeError):
+        boidloop.Params().n_boid = 100
+
+
+def test_params_type_error_is_a_type_error_and_a_value_error():
+    for base in (TypeError, ValueError):
+        assert issubclass(boidloop.ParamsTypeError, base)
+        with pytest.raises(base, match="d_algin"):
+            boidloop.Params(d_algin=0.5)
+
+
+@pytest.mark.parametrize("key, value", [
+    ("n_boids", 1.5), ("n_boids", True), ("d_align", "0.5"), ("start", 1)])
+def test_values_of_the_wrong_type_raise_params_type_error_naming_the_key(key, value):
+    with pytest.raises(boidloop.ParamsTypeError, match=key):
+        boidloop.Params(**{key: value})
+
+
+def test_toml_round_trip_is_exact_and_files_name_their_errors(tmp_path):
+    p = boidloop.Params(d_align=0.1 + 0.2, n_nodes=77, integrator="explicit_euler")
+    assert boidloop.Params.from_toml(p.to_toml()) == p
+    path = tmp_path / "c.toml"
+    path.write_text(p.to_toml())
+    assert boidloop.Params.from_file(str(path)) == p
+    path.write_text("[model]\nd_align = -1\n")
+    with pytest.raises(boidloop.ConfigError, match=r"c.toml.*d_align") as err:
+        boidloop.Params.from_file(str(path))
+    assert isinstance(err.value, ValueError)
+
+
+def test_params_pickle_and_compare():
+    p = boidloop.Params(alpha_bend=2e-3)
+    assert pickle.loads(pickle.dumps(p)) == p
+    assert p != boidloop.Params()
+
+
+def test_simulation_rejects_a_bad_seed_naming_it():
+    with pytest.raises(ValueError, match="seed = -5"):
+        boidloop.Simulation(seed=-5)
+    with pytest.raises(boidloop.ParamsTypeError, match="seed = 'x'"):
+        boidloop.Simulation(seed="x")
+    with pytest.raises(ValueError, match="threads"):
+        boidloop.Simulation(threads=0)
