@@ -105,12 +105,14 @@ void set_key(Params& p, const std::string& name, const py::handle& value) {
                        " (a str)");
     err = set_choice(p, name, value.cast<std::string>());
   } else if (spec->type == KeyType::integer) {
-    if (is_bool || !py::isinstance<py::int_>(value))
-      throw_type_error(name + " = " + describe_value(value) + ": must be " + describe_range(*spec) +
-                       " (an int)");
+    // An int, or what has __index__ (numpy.int64 from numpy.arange); never 200.0.
+    if (is_bool || !PyIndex_Check(value.ptr()))
+      throw_type_error(name + " = " + describe_value(value) + ": must be " + describe_range(*spec));
+    const auto exact = py::reinterpret_steal<py::object>(PyNumber_Index(value.ptr()));
+    if (!exact) throw py::error_already_set();
     // Through a double: every integer range ends below 2^53, where doubles hold every integer,
     // and an int too large to be exact rounds to a double that is still out of range.
-    err = set_number(p, name, to_double(name, *spec, value));
+    err = set_number(p, name, to_double(name, *spec, exact));
   } else {
     if (is_bool || !(py::isinstance<py::float_>(value) || py::isinstance<py::int_>(value) ||
                      py::hasattr(value, "__float__")))

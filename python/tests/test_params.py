@@ -3,6 +3,7 @@ that name the key, the value and the range."""
 
 import pickle
 
+import numpy
 import pytest
 
 import boidloop
@@ -40,6 +41,13 @@ def test_out_of_range_values_raise_value_error_naming_key_value_and_range(key, v
         boidloop.Params(**{key: value})
     for word in words:
         assert word in str(err.value)
+
+
+def test_numpy_numbers_are_accepted():
+    p = boidloop.Params(n_boids=numpy.int64(200), d_align=numpy.float64(0.5),
+                        seed=numpy.uint64(2**53 - 1))
+    assert (p.n_boids, p.d_align, p.seed) == (200, 0.5, 2**53 - 1)
+    assert isinstance(p.n_boids, int)
 
 
 def test_cross_key_rules_raise_value_error():
