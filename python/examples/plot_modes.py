@@ -6,6 +6,7 @@ A_m(t) / R for a few modes, as in Fig. 4 of the paper.
 """
 
 import argparse
+import sys
 
 import matplotlib
 import matplotlib.pyplot as plt
@@ -24,13 +25,18 @@ def main():
     args = parser.parse_args()
 
     sim = boidloop.Simulation(boidloop.Params(t_max=args.t_max), seed=args.seed)
-    sim.run(progress=lambda done, total: print(f"\r{done}/{total} steps", end="", flush=True))
-    print()
+    if sys.stdout.isatty():
+        sim.run(progress=lambda done, total: print(f"\r{done}/{total} steps", end="", flush=True))
+        print()
+    else:
+        sim.run()
     ts = sim.timeseries()  # A_m / R of every sample: ts["amplitude"][:, m]
 
     fig, ax = plt.subplots(figsize=(6, 4), constrained_layout=True)
     for m in args.modes:
         ax.semilogy(ts["t"], ts["amplitude"][:, m], label=f"m = {m}")
+    # The loop starts as an exact circle (A_m ~ 1e-16 at t = 0); the growth is what matters.
+    ax.set_ylim(bottom=1e-5)
     ax.set_xlabel("t / t_R")
     ax.set_ylabel("A_m / R")
     c = boidloop.classify(sim)

@@ -15,4 +15,6 @@ def test_plot_modes_writes_a_png(tmp_path):
                    check=True, timeout=120)
     data = out.read_bytes()
     assert data[:8] == b"\x89PNG\r\n\x1a\n"
+    # IHDR: 6 x 4 inches at 120 dpi.
+    assert (int.from_bytes(data[16:20], "big"), int.from_bytes(data[20:24], "big")) == (720, 480)
     assert len(data) > 10000  # axes, labels and five curves, not an empty canvas
