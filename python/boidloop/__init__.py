@@ -35,6 +35,7 @@ __all__ = [
     "ConfigError", "FormatError", "NonFiniteError", "Params", "ParamsTypeError", "Sample",
     "Simulation", "State",
     "analyze", "classify", "fourier_modes", "linear_theory", "observables", "sample",
+    "samples_from_timeseries", "timeseries",
 ]
 
 
@@ -95,6 +96,8 @@ def sample(source, t=None, m_max=40, band=None):
 def _samples_and_params(source, params):
     if isinstance(source, Simulation):
         return source.samples, source.params if params is None else params
+    if isinstance(source, dict):
+        return samples_from_timeseries(source), Params() if params is None else params
     return list(source), Params() if params is None else params
 
 
@@ -104,7 +107,8 @@ def classify(source, params=None):
     "sprocket", "irregular" or "unclassified"), sprocket_m, boundary_rotating, reason, and the
     window means behind the labels (docs/classification.md).
 
-    source: a Simulation (its recorded samples and params) or a list of Sample in increasing t.
+    source: a Simulation (its recorded samples and params), a list of Sample in increasing t, or
+    a dict of numpy arrays as Simulation.timeseries() returns.
     params: the thresholds' Params (default: the simulation's, else Params()).
     """
     samples, params = _samples_and_params(source, params)
@@ -122,3 +126,10 @@ def analyze(source, params=None):
 def timeseries(samples):
     """A list of Sample as numpy arrays, like Simulation.timeseries()."""
     return _boidloop._samples_to_dict(list(samples))
+
+
+def samples_from_timeseries(ts):
+    """A list of Sample from a dict of numpy arrays: "t" and "step" (n,), each observable (n,),
+    "amplitude" and "phase" (n, m_max + 1), as Simulation.timeseries() returns; other keys are
+    ignored. ValueError names a key that is missing or has the wrong shape."""
+    return _boidloop._samples_from_dict(dict(ts))

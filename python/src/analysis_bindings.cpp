@@ -1,5 +1,5 @@
-// The analysis layer from Python: observables, Fourier modes, samples, classification, the run
-// analysis of summary.json and the linear theory of Sec. III C, taking and returning numpy arrays.
+// The analysis layer from Python: observables, Fourier modes, classification, the run analysis of
+// summary.json and the linear theory of Sec. III C, taking and returning numpy arrays.
 
 #include <pybind11/stl.h>
 
@@ -16,26 +16,10 @@ namespace boidloop::python {
 
 namespace {
 
-py::array_t<double> to_array(const std::vector<double>& v) {
-  py::array_t<double> out(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), out.mutable_data());
-  return out;
-}
-
-ObserveOptions observe_options(double band) {
-  if (!(band > 0)) throw py::value_error("band = " + std::to_string(band) + ": must be > 0");
-  return ObserveOptions{band};
-}
-
 ModeAverage mode_average(const std::string& average) {
   if (average == "nodes") return ModeAverage::nodes;
   if (average == "angle") return ModeAverage::angle;
   throw py::value_error("average = '" + average + "': must be 'nodes' or 'angle'");
-}
-
-void check_m_max(int m_max) {
-  if (m_max < 0 || m_max > 100000)
-    throw py::value_error("m_max = " + std::to_string(m_max) + ": must be in [0, 100000]");
 }
 
 py::tuple fourier_modes(const py::handle& node_positions, int m_max, const std::string& average) {
@@ -153,74 +137,6 @@ void bind_linear_theory(py::module_& m) {
 
 }  // namespace
 
-namespace {
-
-// The fields of Observables by name, in the order of the struct.
-struct ObservableField {
-  const char* name;
-  double (*get)(const Observables&);
-  bool integer;
-};
-
-constexpr ObservableField kObservableFields[] = {
-    {"mean_speed", [](const Observables& o) { return o.mean_speed; }, false},
-    {"polarization", [](const Observables& o) { return o.polarization; }, false},
-    {"boid_tangential", [](const Observables& o) { return o.boid_tangential; }, false},
-    {"node_tangential", [](const Observables& o) { return o.node_tangential; }, false},
-    {"perimeter", [](const Observables& o) { return o.perimeter; }, false},
-    {"area", [](const Observables& o) { return o.area; }, false},
-    {"escaped", [](const Observables& o) { return static_cast<double>(o.escaped); }, true},
-    {"rotation", [](const Observables& o) { return static_cast<double>(o.rotation); }, true},
-    {"angular_momentum", [](const Observables& o) { return o.angular_momentum; }, false},
-    {"dispersion", [](const Observables& o) { return o.dispersion; }, false},
-    {"area_ratio", [](const Observables& o) { return o.area_ratio; }, false},
-    {"perimeter_ratio", [](const Observables& o) { return o.perimeter_ratio; }, false},
-    {"border_fraction", [](const Observables& o) { return o.border_fraction; }, false},
-    {"max_spring_strain", [](const Observables& o) { return o.max_spring_strain; }, false},
-};
-
-}  // namespace
-
-py::dict observables_dict(const Observables& o) {
-  py::dict d;
-  for (const auto& f : kObservableFields) {
-    if (f.integer)
-      d[f.name] = static_cast<long long>(f.get(o));
-    else
-      d[f.name] = f.get(o);
-  }
-  return d;
-}
-
-py::dict samples_to_dict(std::span<const ClassifySample> samples) {
-  const auto n = static_cast<py::ssize_t>(samples.size());
-  const py::ssize_t modes = samples.empty() ? 0 : samples.front().modes.m_max() + 1;
-  py::array_t<std::int64_t> step(n);
-  py::array_t<double> t(n), amplitude({n, modes}), phase({n, modes});
-  for (py::ssize_t i = 0; i < n; ++i) {
-    const ClassifySample& s = samples[static_cast<std::size_t>(i)];
-    step.mutable_at(i) = s.step;
-    t.mutable_at(i) = s.t;
-    for (py::ssize_t m = 0; m < modes; ++m) {
-      amplitude.mutable_at(i, m) = s.modes.amplitude[static_cast<std::size_t>(m)];
-      phase.mutable_at(i, m) = s.modes.phase[static_cast<std::size_t>(m)];
-    }
-  }
-  py::dict d;
-  d["step"] = step;
-  d["t"] = t;
-  for (const auto& f : kObservableFields) {
-    // Integer observables too as float64, so that every column can be plotted alike.
-    py::array_t<double> column(n);
-    for (py::ssize_t i = 0; i < n; ++i)
-      column.mutable_at(i) = f.get(samples[static_cast<std::size_t>(i)].obs);
-    d[f.name] = column;
-  }
-  d["amplitude"] = amplitude;
-  d["phase"] = phase;
-  return d;
-}
-
 void bind_analysis(py::module_& m) {
   m.def(
       "_observables",
@@ -231,29 +147,6 @@ void bind_analysis(py::module_& m) {
   m.def("_fourier_modes", &fourier_modes, py::arg("node_positions"), py::arg("m_max") = 40,
         py::arg("average") = "nodes");
 
-  py::class_<ClassifySample>(m, "Sample",
-                             "One sample of a run: its step, time, observables and Fourier "
-                             "modes (what the classifier reads).")
-      .def_readonly("step", &ClassifySample::step)
-      .def_readonly("t", &ClassifySample::t)
-      .def_property_readonly("observables",
-                             [](const ClassifySample& s) { return observables_dict(s.obs); })
-      .def_property_readonly(
-          "amplitude", [](const ClassifySample& s) { return to_array(s.modes.amplitude); },
-          "A_m / R, m = 0..m_max (float64)")
-      .def_property_readonly(
-          "phase", [](const ClassifySample& s) { return to_array(s.modes.phase); },
-          "phi_m in [-pi, pi]")
-      .def("__repr__", [](const ClassifySample& s) {
-        return "Sample(step=" + std::to_string(s.step) + ", t=" + std::to_string(s.t) + ")";
-      });
-  m.def(
-      "_sample",
-      [](const State& s, double t, int m_max, double band) {
-        check_m_max(m_max);
-        return make_sample(s, t, m_max, observe_options(band));
-      },
-      py::arg("state"), py::arg("t"), py::arg("m_max") = 40, py::arg("band") = 0.1);
   m.def(
       "_classify",
       [](const std::vector<ClassifySample>& samples, const Params& p) {
@@ -266,8 +159,6 @@ void bind_analysis(py::module_& m) {
         return analysis_dict(analyze_run(p, samples));
       },
       py::arg("samples"), py::arg("params"));
-  m.def("_samples_to_dict",
-        [](const std::vector<ClassifySample>& samples) { return samples_to_dict(samples); });
   bind_linear_theory(m);
 }
 

@@ -26,7 +26,10 @@ void bind_state(py::module_& m);
 /// Simulation: step, run with a progress callback, loading from a config, checkpoint or GSD frame.
 void bind_simulation(py::module_& m);
 
-/// Observables, Fourier modes, samples, classification and the linear theory of Sec. III C.
+/// Sample, and samples as a dict of numpy columns and back.
+void bind_samples(py::module_& m);
+
+/// Observables, Fourier modes, classification and the linear theory of Sec. III C.
 void bind_analysis(py::module_& m);
 
 /// A (n, 2) float64 array holding (a[i], b[i]) in row i: a copy that owns its memory.
@@ -46,11 +49,24 @@ Params params_from_kwargs(const py::kwargs& kwargs, Params base = {});
 /// params_from_kwargs.
 void set_key(Params& p, const std::string& name, const py::handle& value);
 
+/// The options of observe(); ValueError unless band > 0.
+ObserveOptions observe_options(double band);
+
+/// ValueError unless 0 <= m_max <= 100000.
+void check_m_max(int m_max);
+
+/// A 1-d float64 copy.
+py::array_t<double> to_array(std::span<const double> v);
+
 /// The fields of Observables by name.
 py::dict observables_dict(const Observables& o);
 
 /// Samples as numpy arrays: "step", "t", one array per observable, "amplitude" and "phase"
 /// (n_samples, m_max + 1).
 py::dict samples_to_dict(std::span<const ClassifySample> samples);
+
+/// The inverse of samples_to_dict (other keys are ignored); ValueError naming a key that is
+/// missing or has the wrong shape, or a t that does not increase.
+std::vector<ClassifySample> samples_from_dict(const py::dict& d);
 
 }  // namespace boidloop::python

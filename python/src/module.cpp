@@ -16,6 +16,7 @@ PYBIND11_MODULE(_boidloop, m) {
   py::register_exception<boidloop::NonFiniteError>(m, "NonFiniteError", PyExc_RuntimeError);
   bp::bind_params(m);
   bp::bind_state(m);
+  bp::bind_samples(m);
   bp::bind_analysis(m);
   bp::bind_simulation(m);
 }
