@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <stdexcept>
 #include <string>
 
 #include "analysis/timeseries.hpp"
@@ -31,24 +32,35 @@ class PySimulation {
     set_threads(threads.value_or(max_threads()));
   }
 
-  Simulation& sim() { return sim_; }
-  const Simulation& sim() const { return sim_; }
-  const State& state() const { return sim_.state(); }
-  std::span<const ClassifySample> samples() const { return samples_.samples(); }
+  const Simulation& sim() const {
+    check_idle();
+    return sim_;
+  }
+  const State& state() const { return sim().state(); }
+  std::span<const ClassifySample> samples() const {
+    check_idle();
+    return samples_.samples();
+  }
 
   void set_threads(int n) {
+    check_idle();
     if (n < 1) throw py::value_error("threads = " + std::to_string(n) + ": must be >= 1");
     sim_.set_threads(n);
   }
 
   void set_params(const Params& p) {
+    check_idle();
     sim_.set_params(p);
     samples_ = TimeSeries(ObserveOptions{p.border_band});
   }
 
-  void clear_samples() { samples_ = TimeSeries(ObserveOptions{sim_.params().border_band}); }
+  void clear_samples() {
+    check_idle();
+    samples_ = TimeSeries(ObserveOptions{sim_.params().border_band});
+  }
 
   void step(std::int64_t n) {
+    check_idle();
     if (n < 0) throw py::value_error("n = " + std::to_string(n) + ": must be >= 0");
     const std::int64_t end = sim_.state().step + n;
     while (sim_.state().step < end) {
@@ -61,6 +73,7 @@ class PySimulation {
   // sample_every steps counted from step 0, and at the end.
   void run(std::optional<double> t, const std::optional<py::function>& progress,
            std::optional<std::int64_t> progress_every) {
+    check_idle();
     const Params& p = sim_.params();
     Params with_t = p;
     if (t) {
@@ -89,13 +102,36 @@ class PySimulation {
   }
 
  private:
+  // Set while the GIL is released for stepping. Only code holding the GIL reads or writes it, so
+  // another Python thread that reaches this simulation meanwhile sees it and is refused, instead
+  // of racing with the step.
+  class Busy {
+   public:
+    explicit Busy(bool& flag) : flag_(flag) { flag_ = true; }
+    ~Busy() { flag_ = false; }
+    Busy(const Busy&) = delete;
+    Busy& operator=(const Busy&) = delete;
+
+   private:
+    bool& flag_;
+  };
+
+  void check_idle() const {
+    if (busy_)
+      throw std::runtime_error(
+          "this Simulation is stepping in another thread: wait for its step() or run() to "
+          "return");
+  }
+
   void advance(std::int64_t n, bool sample_after) {
+    Busy busy(busy_);
     py::gil_scoped_release free;
     sim_.advance(n);
     if (sample_after) samples_.record(sim_.state(), sim_.params().dt);
   }
 
   void record() {
+    Busy busy(busy_);
     py::gil_scoped_release free;
     samples_.record(sim_.state(), sim_.params().dt);
   }
@@ -106,6 +142,7 @@ class PySimulation {
 
   Simulation sim_;
   TimeSeries samples_;
+  bool busy_ = false;
 };
 
 // Any Python value, so that a seed of the wrong type gets the message of the seed key.
@@ -138,7 +175,8 @@ void bind_simulation(py::module_& m) {
       "`state` (a boidloop.State whose sizes set n_boids and n_nodes must match). threads: "
       "threads inside a step (default: OpenMP's default); the bits are the same for any count.\n\n"
       "The same Params and seed give the same bits as `boidloop run` after the same steps. Array "
-      "properties return copies. step() and run() release the GIL and stop cleanly on Ctrl-C.");
+      "properties return copies. step() and run() release the GIL and stop cleanly on Ctrl-C; "
+      "another thread that uses the simulation meanwhile gets a RuntimeError.");
   cls.def(
       py::init([](std::optional<Params> params, const py::object& seed, std::optional<int> threads,
                   std::optional<State> state) {

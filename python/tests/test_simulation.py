@@ -2,6 +2,8 @@
 bits, and checkpoints and trajectory frames load the state the command wrote."""
 
 import csv
+import threading
+import time
 
 import numpy
 import pytest
@@ -158,3 +160,31 @@ def test_a_blow_up_raises_non_finite_error():
     with pytest.raises(boidloop.NonFiniteError):
         sim.run()
     assert isinstance(boidloop.NonFiniteError("x"), RuntimeError)
+
+
+def test_another_thread_is_refused_while_the_simulation_steps(reference_params):
+    sim = boidloop.Simulation(reference_params, threads=1)
+    worker = threading.Thread(target=sim.step, args=(4000,))
+    refused = []
+    worker.start()
+    while worker.is_alive():
+        try:
+            sim.boid_positions
+        except RuntimeError as err:
+            refused.append(str(err))
+        time.sleep(0.0005)  # lets the worker take the GIL back between its chunks of steps
+    worker.join()
+    assert refused and all("stepping in another thread" in r for r in refused)
+    assert sim.step_count == 4000
+
+
+def test_new_params_go_on_from_the_state_and_sizes_stay(reference_params):
+    sim = boidloop.Simulation(reference_params, seed=5)
+    sim.run(0.25)
+    before = sim.state
+    sim.params = reference_params.replace(d_align=0.3, seed=5)
+    assert sim.params.d_align == 0.3 and sim.state == before and sim.samples == []
+    with pytest.raises(ValueError, match="n_boids"):
+        sim.params = reference_params.replace(n_boids=100)
+    with pytest.raises(ValueError, match="500"):
+        boidloop.Simulation(reference_params.replace(n_boids=500), state=before)
