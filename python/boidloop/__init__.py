@@ -31,6 +31,21 @@ from ._boidloop import (  # noqa: F401  (the public API)
 )
 from . import _boidloop
 
+# help(), repr() and pickle name the classes where users import them from.
+for _cls in (ConfigError, FormatError, NonFiniteError, Params, ParamsTypeError, Sample,
+             Simulation, State):
+    _cls.__module__ = "boidloop"
+del _cls
+
+
+def _params_from_toml(text):
+    return Params.from_toml(text, "<pickle>")
+
+
+# Params pickle as their config text, which reads back exactly. (A __reduce__, for every
+# protocol: pybind11's own pickling leaves protocols 0 and 1 an instance without a C++ object.)
+Params.__reduce__ = lambda self: (_params_from_toml, (self.to_toml(),))
+
 __all__ = [
     "ConfigError", "FormatError", "NonFiniteError", "Params", "ParamsTypeError", "Sample",
     "Simulation", "State",

@@ -32,6 +32,10 @@ void bind_samples(py::module_& m);
 /// Observables, Fourier modes, classification and the linear theory of Sec. III C.
 void bind_analysis(py::module_& m);
 
+/// A __reduce__ that refuses to pickle, with `advice`: without one, pickle protocols 0 and 1 would
+/// make an instance without a C++ object and abort the interpreter.
+void refuse_pickle(py::handle cls, const std::string& advice);
+
 /// A (n, 2) float64 array holding (a[i], b[i]) in row i: a copy that owns its memory.
 py::array_t<double> pairs_to_array(std::span<const double> a, std::span<const double> b);
 

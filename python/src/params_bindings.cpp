@@ -187,8 +187,7 @@ void bind_params(py::module_& m) {
   cls.def(py::self == py::self);
   cls.def("__copy__", [](const Params& p) { return p; });
   cls.def("__deepcopy__", [](const Params& p, const py::dict&) { return p; });
-  cls.def(py::pickle([](const Params& p) { return io::to_toml(p); },
-                     [](const std::string& text) { return io::parse_config(text, "<pickle>"); }));
+  // Pickled through its config text: boidloop/__init__.py sets __reduce__.
 }
 
 }  // namespace boidloop::python

@@ -154,10 +154,13 @@ std::vector<ClassifySample> samples_from_dict(const py::dict& d) {
 }
 
 void bind_samples(py::module_& m) {
-  py::class_<ClassifySample>(m, "Sample",
-                             "One sample of a run: its step, time, observables and Fourier "
-                             "modes (what the classifier reads).")
-      .def_readonly("step", &ClassifySample::step)
+  py::class_<ClassifySample> cls(m, "Sample",
+                                 "One sample of a run: its step, time, observables and Fourier "
+                                 "modes (what the classifier reads).");
+  refuse_pickle(cls,
+                "boidloop.timeseries(samples) gives numpy arrays that can be, and "
+                "boidloop.samples_from_timeseries() reads them back");
+  cls.def_readonly("step", &ClassifySample::step)
       .def_readonly("t", &ClassifySample::t)
       .def_property_readonly("observables",
                              [](const ClassifySample& s) { return observables_dict(s.obs); })

@@ -177,6 +177,9 @@ void bind_simulation(py::module_& m) {
       "The same Params and seed give the same bits as `boidloop run` after the same steps. Array "
       "properties return copies. step() and run() release the GIL and stop cleanly on Ctrl-C; "
       "another thread that uses the simulation meanwhile gets a RuntimeError.");
+  refuse_pickle(cls,
+                "save_checkpoint() writes its params and state, and "
+                "Simulation.from_checkpoint() continues it bit for bit");
   cls.def(
       py::init([](std::optional<Params> params, const py::object& seed, std::optional<int> threads,
                   std::optional<State> state) {

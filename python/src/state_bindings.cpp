@@ -44,6 +44,15 @@ void array_to_pairs(const py::handle& array, const char* what, std::vector<doubl
   }
 }
 
+void refuse_pickle(py::handle cls, const std::string& advice) {
+  const std::string name = py::str(cls.attr("__name__"));
+  cls.attr("__reduce__") = py::cpp_function(
+      [name, advice](const py::handle&) -> py::object {
+        throw py::type_error("a " + name + " cannot be pickled: " + advice);
+      },
+      py::is_method(cls));
+}
+
 namespace {
 
 State state_from_arrays(const py::handle& boid_positions, const py::handle& boid_velocities,
@@ -94,6 +103,14 @@ void bind_state(py::module_& m) {
           "hash", [](const State& s) { return hash(s); },
           "FNV-1a 64 of every bit of the state, step included (the golden-hash contract)")
       .def(py::self == py::self)
+      // The four arrays and the step (see params_bindings.cpp for why not py::pickle).
+      .def("__reduce__",
+           [](const State& s) {
+             return py::make_tuple(
+                 py::type::of<State>(),
+                 py::make_tuple(pairs_to_array(s.x, s.y), pairs_to_array(s.vx, s.vy),
+                                pairs_to_array(s.nx, s.ny), pairs_to_array(s.ux, s.uy), s.step));
+           })
       .def("__repr__", [](const State& s) {
         return "State(n_boids=" + std::to_string(s.n_boids()) +
                ", n_nodes=" + std::to_string(s.n_nodes()) + ", step=" + std::to_string(s.step) +

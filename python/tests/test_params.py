@@ -96,10 +96,12 @@ def test_toml_round_trip_is_exact_and_files_name_their_errors(tmp_path):
     assert isinstance(err.value, ValueError)
 
 
-def test_params_pickle_and_compare():
-    p = boidloop.Params(alpha_bend=2e-3)
-    assert pickle.loads(pickle.dumps(p)) == p
+@pytest.mark.parametrize("protocol", range(pickle.HIGHEST_PROTOCOL + 1))
+def test_params_pickle_with_every_protocol_and_compare(protocol):
+    p = boidloop.Params(alpha_bend=2e-3, d_align=0.1 + 0.2)
+    assert pickle.loads(pickle.dumps(p, protocol=protocol)) == p
     assert p != boidloop.Params()
+    assert boidloop.Params.__module__ == "boidloop"
 
 
 def test_simulation_rejects_a_bad_seed_naming_it():

@@ -1,5 +1,8 @@
 """boidloop.State: the four (N, 2) arrays in and out, copies, and the checks of their shapes."""
 
+import copy
+import pickle
+
 import numpy
 import pytest
 
@@ -59,3 +62,14 @@ def test_state_names_the_array_that_is_wrong(stepped):
     with pytest.raises(ValueError, match="step = -1"):
         boidloop.State(s.boid_positions, s.boid_velocities, s.node_positions,
                        s.node_velocities, step=-1)
+
+
+@pytest.mark.parametrize("protocol", range(pickle.HIGHEST_PROTOCOL + 1))
+def test_states_pickle_and_simulations_and_samples_refuse_to(stepped, protocol):
+    s = stepped.state
+    back = pickle.loads(pickle.dumps(s, protocol=protocol))
+    assert back == s and back.step == 30 and copy.deepcopy(s) == s
+    with pytest.raises(TypeError, match="save_checkpoint"):
+        pickle.dumps(stepped, protocol=protocol)
+    with pytest.raises(TypeError, match="timeseries"):
+        pickle.dumps(boidloop.sample(stepped), protocol=protocol)
