@@ -8,6 +8,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "core/model.hpp"
 #include "io/config.hpp"
 
 namespace boidloop::python {
@@ -89,6 +90,23 @@ py::dict key_table() {
     d[py::str(std::string(s.name))] = row;
   }
   return d;
+}
+
+// Every constraint of core/model.hpp's check(), as `boidloop info` lists them.
+py::list constraints(const Params& p) {
+  py::list out;
+  for (const Constraint& c : check(p)) {
+    py::dict row;
+    row["id"] = c.id;
+    row["description"] = c.description;
+    row["value"] = c.value;
+    row["limit"] = c.limit;
+    row["upper"] = c.upper;
+    row["severity"] = c.severity == Severity::hard ? "hard" : "soft";
+    row["ok"] = c.ok;
+    out.append(row);
+  }
+  return out;
 }
 
 }  // namespace
@@ -181,6 +199,11 @@ void bind_params(py::module_& m) {
         return io::parse_config(text, source);
       },
       py::arg("text"), py::arg("source") = "<string>", "Parses config text (see from_file).");
+  cls.def("constraints", &constraints,
+          "The constraints of the Appendix (A3-A10) and the stability limits of the integrator, "
+          "as `boidloop info` lists them: dicts with id, description, value, limit, upper (value "
+          "must be < limit; else >=), severity ('hard': Simulation refuses unless "
+          "allow_unstable=True; 'soft': a constraint of the paper) and ok.");
   cls.def_static("keys", &key_table,
                  "Every key: its table, paper symbol, meaning, Python type and allowed range.");
   cls.def("__repr__", &repr);

@@ -7,11 +7,13 @@
 
 #include <algorithm>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "analysis/timeseries.hpp"
 #include "bindings.hpp"
+#include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
@@ -23,12 +25,40 @@ namespace {
 
 // Steps between two checks for signals: a few milliseconds at the default N.
 constexpr std::int64_t kChunk = 64;
+// The range of `boidloop run --threads`.
+constexpr int kMaxThreads = 1024;
+
+// Six significant digits, as `boidloop run` prints the constraints.
+std::string shown(double v) {
+  std::ostringstream out;
+  out << v;
+  return out.str();
+}
+
+// The hard limits of core/model.hpp, as `boidloop run` checks them: a dt that makes the
+// integrator unstable is a ValueError unless allowed. (Soft constraints: Params.constraints().)
+const Params& stable(const Params& p, bool allow_unstable) {
+  if (allow_unstable) return p;
+  std::string broken;
+  for (const Constraint& c : check(p)) {
+    if (c.ok || c.severity != Severity::hard) continue;
+    broken += "; " + c.id + ": " + c.description + ": " + shown(c.value) + " should be " +
+              (c.upper ? "< " : ">= ") + shown(c.limit);
+  }
+  if (broken.empty()) return p;
+  throw py::value_error("dt = " + shown(p.dt) + " breaks the stability limit of " +
+                        std::string(to_string(p.integrator)) + broken + "; use dt < " +
+                        shown(max_stable_dt(p)) + ", or allow_unstable=True to run anyway");
+}
 
 class PySimulation {
  public:
-  PySimulation(const Params& p, std::optional<State> start, std::optional<int> threads)
-      : sim_(start ? Simulation(p, std::move(*start)) : Simulation(p)),
-        samples_(ObserveOptions{p.border_band}) {
+  PySimulation(const Params& p, std::optional<State> start, std::optional<int> threads,
+               bool allow_unstable)
+      : sim_(start ? Simulation(stable(p, allow_unstable), std::move(*start))
+                   : Simulation(stable(p, allow_unstable))),
+        samples_(ObserveOptions{p.border_band}),
+        allow_unstable_(allow_unstable) {
     set_threads(threads.value_or(max_threads()));
   }
 
@@ -44,13 +74,15 @@ class PySimulation {
 
   void set_threads(int n) {
     check_idle();
-    if (n < 1) throw py::value_error("threads = " + std::to_string(n) + ": must be >= 1");
+    if (n < 1 || n > kMaxThreads)
+      throw py::value_error("threads = " + std::to_string(n) + ": must be in [1, " +
+                            std::to_string(kMaxThreads) + "]");
     sim_.set_threads(n);
   }
 
   void set_params(const Params& p) {
     check_idle();
-    sim_.set_params(p);
+    sim_.set_params(stable(p, allow_unstable_));
     samples_ = TimeSeries(ObserveOptions{p.border_band});
   }
 
@@ -142,6 +174,7 @@ class PySimulation {
 
   Simulation sim_;
   TimeSeries samples_;
+  bool allow_unstable_;
   bool busy_ = false;
 };
 
@@ -155,13 +188,13 @@ Params with_seed(Params p, const py::object& seed) {
 }
 
 PySimulation from_gsd(const std::string& path, std::int64_t frame, std::optional<Params> params,
-                      std::optional<int> threads) {
+                      std::optional<int> threads, bool allow_unstable) {
   State s = io::GsdReader(path).read_frame(frame).state;
   Params p = params.value_or(Params{});
   p.n_boids = s.n_boids();
   p.n_nodes = s.n_nodes();
   if (auto err = validate(p)) throw py::value_error(path + ": " + *err);
-  return PySimulation(p, std::move(s), threads);
+  return PySimulation(p, std::move(s), threads, allow_unstable);
 }
 
 }  // namespace
@@ -173,38 +206,45 @@ void bind_simulation(py::module_& m) {
       "Simulation(params=Params(), seed=None, threads=None, state=None) starts from the initial "
       "conditions of Appendix A1 (seed replaces params.seed, as `boidloop run --seed`), or from "
       "`state` (a boidloop.State whose sizes set n_boids and n_nodes must match). threads: "
-      "threads inside a step (default: OpenMP's default); the bits are the same for any count.\n\n"
+      "threads inside a step, 1 to 1024 (default: OpenMP's default); the bits are the same for "
+      "any count. A dt beyond the integrator's stability limit is a ValueError, as in "
+      "`boidloop run`, unless allow_unstable=True (every loading function takes it too).\n\n"
       "The same Params and seed give the same bits as `boidloop run` after the same steps. Array "
       "properties return copies. step() and run() release the GIL and stop cleanly on Ctrl-C; "
       "another thread that uses the simulation meanwhile gets a RuntimeError.");
   refuse_pickle(cls,
                 "save_checkpoint() writes its params and state, and "
                 "Simulation.from_checkpoint() continues it bit for bit");
-  cls.def(
-      py::init([](std::optional<Params> params, const py::object& seed, std::optional<int> threads,
-                  std::optional<State> state) {
-        return PySimulation(with_seed(params.value_or(Params{}), seed), std::move(state), threads);
-      }),
-      py::arg("params") = py::none(), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
-      py::arg("state") = py::none());
+  cls.def(py::init([](std::optional<Params> params, const py::object& seed,
+                      std::optional<int> threads, std::optional<State> state, bool allow_unstable) {
+            return PySimulation(with_seed(params.value_or(Params{}), seed), std::move(state),
+                                threads, allow_unstable);
+          }),
+          py::arg("params") = py::none(), py::arg("seed") = py::none(),
+          py::arg("threads") = py::none(), py::arg("state") = py::none(),
+          py::arg("allow_unstable") = false);
   cls.def_static(
       "from_config",
-      [](const std::string& path, const py::object& seed, std::optional<int> threads) {
-        return PySimulation(with_seed(io::load_config(path), seed), std::nullopt, threads);
+      [](const std::string& path, const py::object& seed, std::optional<int> threads,
+         bool allow_unstable) {
+        return PySimulation(with_seed(io::load_config(path), seed), std::nullopt, threads,
+                            allow_unstable);
       },
       py::arg("path"), py::arg("seed") = py::none(), py::arg("threads") = py::none(),
+      py::arg("allow_unstable") = false,
       "A new simulation from a TOML config file (as `boidloop run CONFIG --seed N`).");
   cls.def_static(
       "from_checkpoint",
-      [](const std::string& path, std::optional<int> threads) {
+      [](const std::string& path, std::optional<int> threads, bool allow_unstable) {
         io::Checkpoint c = io::read_checkpoint(path);
-        return PySimulation(c.params, std::move(c.state), threads);
+        return PySimulation(c.params, std::move(c.state), threads, allow_unstable);
       },
-      py::arg("path"), py::arg("threads") = py::none(),
+      py::arg("path"), py::arg("threads") = py::none(), py::arg("allow_unstable") = false,
       "The simulation a checkpoint.bin holds, parameters and step included: running it on "
       "continues the run bit for bit (as `boidloop run --restart`).");
   cls.def_static("from_gsd", &from_gsd, py::arg("path"), py::arg("frame") = -1,
                  py::arg("params") = py::none(), py::arg("threads") = py::none(),
+                 py::arg("allow_unstable") = false,
                  "The state of a trajectory frame (negative counts from the end), step included, "
                  "with `params` (default Params()) whose n_boids and n_nodes come from the file. "
                  "A boidloop trajectory holds exact doubles, so with the run's params this "

@@ -109,5 +109,17 @@ def test_simulation_rejects_a_bad_seed_naming_it():
         boidloop.Simulation(seed=-5)
     with pytest.raises(boidloop.ParamsTypeError, match="seed = 'x'"):
         boidloop.Simulation(seed="x")
-    with pytest.raises(ValueError, match="threads"):
-        boidloop.Simulation(threads=0)
+    for threads in (0, 1025):
+        with pytest.raises(ValueError, match=f"threads = {threads}: must be in \\[1, 1024\\]"):
+            boidloop.Simulation(threads=threads)
+
+
+def test_constraints_are_those_of_boidloop_info():
+    rows = {c["id"]: c for c in boidloop.Params().constraints()}
+    # The defaults keep every hard limit and break A10 only (as `boidloop info` shows).
+    assert [i for i, c in rows.items() if not c["ok"]] == ["A10"]
+    assert rows["A10"]["severity"] == "soft"
+    springs = rows["stab-springs"]
+    assert springs["severity"] == "hard" and springs["upper"] and springs["value"] == 0.005
+    assert springs["limit"] == pytest.approx(0.00707107, rel=1e-5)  # sqrt(m_node / k_s)
+    assert not {c["id"]: c for c in boidloop.Params(dt=0.01).constraints()}["stab-springs"]["ok"]

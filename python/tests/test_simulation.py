@@ -154,9 +154,19 @@ def test_run_refuses_a_time_already_passed(reference_params):
         sim.run(-1.0)
 
 
+def test_a_dt_beyond_the_stability_limit_is_refused_as_by_the_cli(reference_params):
+    unstable = boidloop.Params(dt=0.2, t_max=100.0)
+    with pytest.raises(ValueError, match=r"dt = 0.2 breaks .*stab-springs.*use dt < 0.00693"):
+        boidloop.Simulation(unstable)
+    sim = boidloop.Simulation(reference_params)
+    with pytest.raises(ValueError, match="allow_unstable=True"):
+        sim.params = reference_params.replace(dt=0.01)
+    assert sim.params == reference_params
+
+
 def test_a_blow_up_raises_non_finite_error():
     # dt far beyond the spring's stability limit (k_spring dt^2 >> 1).
-    sim = boidloop.Simulation(boidloop.Params(dt=0.2, t_max=100.0))
+    sim = boidloop.Simulation(boidloop.Params(dt=0.2, t_max=100.0), allow_unstable=True)
     with pytest.raises(boidloop.NonFiniteError):
         sim.run()
     assert isinstance(boidloop.NonFiniteError("x"), RuntimeError)
