@@ -27,6 +27,22 @@ void repel_range(const RepelLaw& law_in, const double* __restrict r2, double* __
   }
 }
 
+// The kernel over a whole list, in chunks of 4096 pairs shared among threads (each pair's k is
+// its own: the same bits for any count).
+template <bool kAllNear>
+void repel_kernel(const RepelLaw& law, PairList& pairs, int threads) {
+  const int n = pairs.size();
+  pairs.k.resize(static_cast<std::size_t>(n));
+  if (!go_parallel(threads, n))
+    return repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), 0, n);
+  constexpr int chunk = 4096;
+  const int n_chunks = (n + chunk - 1) / chunk;
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int c = 0; c < n_chunks; ++c)
+    repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), c * chunk,
+                          std::min((c + 1) * chunk, n));
+}
+
 // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay in
 // registers; the partner j receives its share at once, unless it lies beyond j_end, in the next
 // block, which gathers that share itself (pull_from_below). Every boid thus receives its
@@ -124,10 +140,10 @@ void pull_from_below(const NeighbourGrid& g, const RepelLaw& law, double cut2, d
 // Everything the boids of rows [row_lo, row_hi) receive from boid-boid pairs.
 template <bool kAllNear, bool kAllAlign>
 void block_forces(const NeighbourGrid& g, const RepelLaw& law, double cut2, double align2,
-                  int row_lo, int row_hi, PairList& pairs, BoidSums* sums, unsigned char* aligns) {
+                  int row_lo, int row_hi, int kernel_threads, PairList& pairs, BoidSums* sums,
+                  unsigned char* aligns) {
   find_boid_pairs(g, cut2, row_lo, row_hi, pairs);
-  pairs.k.resize(static_cast<std::size_t>(pairs.n));
-  repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), 0, pairs.n);
+  repel_kernel<kAllNear>(law, pairs, kernel_threads);
   if (row_lo > 0)
     pull_from_below<kAllNear, kAllAlign>(g, law, cut2, align2, row_lo, row_hi, sums, aligns);
   const int j_end = g.boids.start[row_hi * g.geometry.nx];
@@ -140,9 +156,11 @@ void all_blocks(const NeighbourGrid& g, const RepelLaw& law, double cut2, double
   const std::vector<int> rows = row_blocks(g, block_boids);
   const int n_blocks = static_cast<int>(rows.size()) - 1;
   if (static_cast<int>(s.boid_pairs.size()) < n_blocks) s.boid_pairs.resize(n_blocks);
+  // One block (a small or a dense system) still shares its kernel among the threads.
+  const int kernel_threads = n_blocks == 1 ? threads : 1;
   auto one = [&](int b) {
-    block_forces<kAllNear, kAllAlign>(g, law, cut2, align2, rows[b], rows[b + 1], s.boid_pairs[b],
-                                      s.sums.data(), s.aligns.data());
+    block_forces<kAllNear, kAllAlign>(g, law, cut2, align2, rows[b], rows[b + 1], kernel_threads,
+                                      s.boid_pairs[b], s.sums.data(), s.aligns.data());
   };
   if (threads > 1 && n_blocks > 1) {
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
