@@ -143,10 +143,12 @@ void block_forces(const NeighbourGrid& g, const RepelLaw& law, double cut2, doub
                   int row_lo, int row_hi, int kernel_threads, PairList& pairs, BoidSums* sums,
                   unsigned char* aligns) {
   find_boid_pairs(g, cut2, row_lo, row_hi, pairs);
+  const int j_end = g.boids.start[row_hi * g.geometry.nx];
+  std::fill(sums + pairs.a0, sums + j_end, BoidSums{v4d{0, 0, 0, 0}});  // only this block's
+  std::fill(aligns + pairs.a0, aligns + j_end, 0);
   repel_kernel<kAllNear>(law, pairs, kernel_threads);
   if (row_lo > 0)
     pull_from_below<kAllNear, kAllAlign>(g, law, cut2, align2, row_lo, row_hi, sums, aligns);
-  const int j_end = g.boids.start[row_hi * g.geometry.nx];
   accumulate<kAllAlign>(g, pairs, align2, j_end, sums, aligns);
 }
 
@@ -178,8 +180,8 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
   const double align2 = m.d_align * m.d_align;
   const double cut = m.cut_boid(), cut2 = cut * cut;
   const int nb = g.n_boids();
-  s.sums.assign(static_cast<std::size_t>(nb), BoidSums{v4d{0, 0, 0, 0}});
-  s.aligns.assign(static_cast<std::size_t>(nb), 0);
+  s.sums.resize(static_cast<std::size_t>(nb));  // each block zeroes its own
+  s.aligns.resize(static_cast<std::size_t>(nb));
   const bool all_near = law.cut2 >= cut2, all_align = align2 >= cut2;
   if (all_near && all_align)
     all_blocks<true, true>(g, law, cut2, align2, s, threads, block_boids);
