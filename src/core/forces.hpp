@@ -17,9 +17,9 @@
 namespace boidloop {
 
 struct Forces {
-  std::vector<double> bx, by;            // on boids
-  std::vector<double> nx, ny;            // on nodes
-  void reset(int n_boids, int n_nodes);  // resize and zero
+  std::vector<double> bx, by;                             // on boids
+  std::vector<double> nx, ny;                             // on nodes
+  void reset(int n_boids, int n_nodes, int threads = 1);  // resize and zero
 };
 
 /// What each boid (in cell order) gathers from its pairs: the repel force (fx, fy) and the

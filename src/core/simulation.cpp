@@ -59,7 +59,7 @@ void Simulation::set_params(const Params& p) {
 void Simulation::step() {
   PhaseClock clock(profile_);
   grid_.build(model_, state_, threads_);
-  forces_.reset(state_.n_boids(), state_.n_nodes());
+  forces_.reset(state_.n_boids(), state_.n_nodes(), threads_);
   clock.lap(Phase::grid);
 
   add_boid_forces(model_, grid_, scratch_, forces_, threads_);  // Eqs. (4)-(7)
