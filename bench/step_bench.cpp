@@ -1,5 +1,6 @@
 // One step at the default parameters, per phase: N_boids = 400, 1600, 6400 at R fixed (denser),
-// and at fixed density (R = sqrt(N/400) R_0, Params::similar_at_fixed_density) up to 1e5.
+// and at fixed density (R = sqrt(N/400) R_0, Params::similar_at_fixed_density) up to 1e6.
+// Rates are per second of wall time, which is what more threads shorten.
 // Run: build/release/bench/step_bench [--benchmark_filter=...] [--benchmark_repetitions=5]
 
 #include <benchmark/benchmark.h>
@@ -47,7 +48,7 @@ void BM_StepFixedRadius(benchmark::State& st) {
 
 void BM_StepFixedDensity(benchmark::State& st) {
   const Params p = boidloop::similar_at_fixed_density(Params{}, static_cast<int>(st.range(0)));
-  run(st, p, st.range(0) <= 6400 ? 500 : 50);
+  run(st, p, st.range(0) <= 6400 ? 500 : st.range(0) <= 102400 ? 50 : 10);
 }
 
 }  // namespace
@@ -55,10 +56,12 @@ void BM_StepFixedDensity(benchmark::State& st) {
 BENCHMARK(BM_StepFixedRadius)
     ->ArgsProduct({{400, 1600, 6400}, {1, 2}})
     ->ArgNames({"N", "threads"})
+    ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepFixedDensity)
-    ->ArgsProduct({{400, 1600, 6400, 25600, 102400}, {1, 2}})
+    ->ArgsProduct({{400, 1600, 6400, 25600, 102400, 1000000}, {1, 2}})
     ->ArgNames({"N", "threads"})
+    ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
 
 BENCHMARK_MAIN();
