@@ -49,7 +49,8 @@ void repel_kernel(const RepelLaw& law, PairList& pairs, int threads) {
 // contributions in pair order, the same for any thread count. The four sums (fx, fy, wx, wy) of a
 // boid travel as one vector, lane by lane the same operations as four scalars. kAllAlign: every
 // listed pair aligns (d_align >= 2 d_repel, as at Table I); the bits are the same either way.
-template <bool kAllAlign>
+// kLast: the last block, whose partners all lie within it.
+template <bool kAllAlign, bool kLast>
 void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, int j_end,
                 BoidSums* sums, unsigned char* __restrict aligns) {
   const v2d* pos = g.bp.data();
@@ -72,7 +73,7 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, in
       own_f += f;
       if constexpr (kAllAlign) {
         own_w += vel[j];
-        if (j < j_end) {
+        if (kLast || j < j_end) {
           sums[j].fw += concat(-f, vi);  // a - b is a + (-b), bit for bit
           aligns[j] = 1;
         }
@@ -82,7 +83,7 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, in
         const double w = aligned ? 1.0 : 0.0;
         own_w += w * vel[j];
         own_aligns |= aligned;
-        if (j < j_end) {
+        if (kLast || j < j_end) {
           sums[j].fw += concat(-f, w * vi);
           aligns[j] |= aligned;
         }
@@ -149,7 +150,10 @@ void block_forces(const NeighbourGrid& g, const RepelLaw& law, double cut2, doub
   repel_kernel<kAllNear>(law, pairs, kernel_threads);
   if (row_lo > 0)
     pull_from_below<kAllNear, kAllAlign>(g, law, cut2, align2, row_lo, row_hi, sums, aligns);
-  accumulate<kAllAlign>(g, pairs, align2, j_end, sums, aligns);
+  if (j_end == g.n_boids())
+    accumulate<kAllAlign, true>(g, pairs, align2, j_end, sums, aligns);
+  else
+    accumulate<kAllAlign, false>(g, pairs, align2, j_end, sums, aligns);
 }
 
 template <bool kAllNear, bool kAllAlign>

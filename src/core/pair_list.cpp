@@ -93,6 +93,7 @@ void find_boid_pairs(const NeighbourGrid& g, double cut2, int row_lo, int row_hi
   for (int cy = row_lo; cy < row_hi; ++cy) {
     for (int cx = 0; cx < geo.nx; ++cx) {
       const int c = cy * geo.nx + cx;
+      if (start[c] == start[c + 1]) continue;  // many cells are empty when boids crowd the wall
       // Half the stencil: this row from the cell itself to `reach` cells east, then the `reach`
       // rows above from `reach` cells west to `reach` east; each a contiguous range of boids.
       const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, geo.nx - 1);
