@@ -73,6 +73,8 @@ if(BOIDLOOP_APPS)
   list(FILTER CLI_SOURCES EXCLUDE REGEX "main\\.cpp$")
   add_library(boidloop_cli STATIC ${CLI_SOURCES})
   target_link_libraries(boidloop_cli PUBLIC boidloop_io boidloop_render CLI11::CLI11)
+  # `boidloop paper` finds its presets (configs/paper/) and plotting scripts (scripts/paper/) here.
+  target_compile_definitions(boidloop_cli PRIVATE BOIDLOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(boidloop src/cli/main.cpp)
   target_link_libraries(boidloop PRIVATE boidloop_cli)
 endif()

@@ -42,3 +42,24 @@ if(BOIDLOOP_APPS)
     ENVIRONMENT "BOIDLOOP_GSD_FIXTURE=${gsd_fixture_dir};BOIDLOOP_GSD_FIXTURE_EXE=$<TARGET_FILE:gsd_fixture>;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 300)
 endif()
+
+# The paper's findings on the data of `boidloop paper all --quick` (docs/reproduction.md): the
+# run starts from an empty folder (so that no run of an older binary is reused), then pytest reads
+# its tables.
+if(BOIDLOOP_APPS)
+  set(paper_quick_dir ${CMAKE_CURRENT_BINARY_DIR}/paper_quick)
+  add_test(NAME paper_quick_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${paper_quick_dir})
+  set_tests_properties(paper_quick_clean PROPERTIES FIXTURES_SETUP paper_quick_empty)
+  add_test(NAME paper_quick_run
+           COMMAND $<TARGET_FILE:boidloop> paper all --quick --quiet --out ${paper_quick_dir})
+  set_tests_properties(paper_quick_run PROPERTIES
+    FIXTURES_REQUIRED paper_quick_empty FIXTURES_SETUP paper_quick_data TIMEOUT 600
+    ENVIRONMENT "BOIDLOOP_PYTHON=${BOIDLOOP_PYTHON}")
+  add_test(NAME paper_findings
+           COMMAND ${BOIDLOOP_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_paper_findings.py)
+  set_tests_properties(paper_findings PROPERTIES
+    FIXTURES_REQUIRED paper_quick_data
+    ENVIRONMENT "BOIDLOOP_PAPER_OUT=${paper_quick_dir};PYTHONDONTWRITEBYTECODE=1"
+    TIMEOUT 300)
+endif()

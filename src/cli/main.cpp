@@ -7,6 +7,7 @@
 
 #include "cli/analyze_command.hpp"
 #include "cli/info_command.hpp"
+#include "cli/paper_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 
@@ -29,10 +30,12 @@ int main(int argc, char** argv) {
   InfoOptions info;
   AnalyzeOptions analyze;
   RenderOptions render;
+  PaperOptions paper;
   CLI::App* run_cmd = add_run_command(app, run);
   CLI::App* info_cmd = add_info_command(app, info);
   CLI::App* analyze_cmd = add_analyze_command(app, analyze);
   CLI::App* render_cmd = add_render_command(app, render);
+  CLI::App* paper_cmd = add_paper_command(app, paper);
 
   try {
     app.parse(argc, argv);
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
     if (info_cmd->parsed()) return info_command(info);
     if (analyze_cmd->parsed()) return analyze_command(analyze);
     if (render_cmd->parsed()) return render_command(render);
+    if (paper_cmd->parsed()) return paper_command(paper);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "boidloop: error: %s\n", e.what());
     return 2;

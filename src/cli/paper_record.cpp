@@ -1,0 +1,99 @@
+#include "cli/paper_record.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <stdexcept>
+
+#include "cli/paper_table.hpp"
+#include "io/state_csv.hpp"
+
+namespace boidloop::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path.string() + ": cannot open (is the run finished?)");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw std::runtime_error(path.string() + ": not a JSON object");
+  return j;
+}
+
+// j[a][b]..., or a message naming the file and the path of keys.
+const nlohmann::json& at(const nlohmann::json& j, std::initializer_list<const char*> keys,
+                         const fs::path& file) {
+  const nlohmann::json* cur = &j;
+  std::string where;
+  for (const char* k : keys) {
+    where += where.empty() ? k : std::string(".") + k;
+    if (!cur->is_object() || !cur->contains(k))
+      throw std::runtime_error(file.string() + ": no " + where);
+    cur = &(*cur)[k];
+  }
+  return *cur;
+}
+
+// summary.json writes an undefined number (no fit, no window) as null.
+double number_or_nan(const nlohmann::json& j, const char* key) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_number() ? it->get<double>() : std::nan("");
+}
+
+GrowthRecord growth_of(const nlohmann::json& g) {
+  GrowthRecord r;
+  r.growth = g.value("growth", false);
+  r.gamma = number_or_nan(g, "gamma_tR");
+  r.gamma_err = number_or_nan(g, "gamma_err");
+  r.t_start = number_or_nan(g, "t_start");
+  r.t_end = number_or_nan(g, "t_end");
+  r.reason = g.value("reason", std::string());
+  return r;
+}
+
+}  // namespace
+
+double RunRecord::param(const std::string& key) const {
+  const auto it = params.find(key);
+  if (it == params.end() || !it->is_number())
+    throw std::runtime_error((dir / "summary.json").string() + ": no number params." + key);
+  return it->get<double>();
+}
+
+RunRecord read_run_record(const fs::path& dir) {
+  const fs::path file = dir / "summary.json";
+  const nlohmann::json j = read_json(file);
+  RunRecord r;
+  r.dir = dir;
+  r.status = at(j, {"status"}, file).get<std::string>();
+  if (r.status != "completed")
+    throw std::runtime_error(file.string() + ": the run " + r.status + ": " +
+                             j.value("message", std::string("(no message)")));
+  r.params = at(j, {"params"}, file);
+  const nlohmann::json& c = at(j, {"analysis", "classification"}, file);
+  r.flock = at(c, {"flock"}, file).get<std::string>();
+  r.boundary = at(c, {"boundary"}, file).get<std::string>();
+  r.sprocket_m = c.value("sprocket_m", 0);
+  r.rotating = c.value("boundary_rotating", false);
+  r.numbers = c.value("numbers", nlohmann::json::object());
+  const nlohmann::json& a = at(j, {"analysis"}, file);
+  r.dominant_m = at(a, {"dominant_mode", "m"}, file).get<int>();
+  r.dominant_relative = number_or_nan(at(a, {"dominant_mode"}, file), "relative");
+  r.band_3_7 = number_or_nan(a, "band_3_7");
+  r.band_10_20 = number_or_nan(a, "band_10_20");
+  r.growth_3_7 = growth_of(at(a, {"growth_3_7"}, file));
+  r.growth_10_20 = growth_of(at(a, {"growth_10_20"}, file));
+  r.curvature = dominant_curvature_mode(io::read_state_csv((dir / "final_state.csv").string()));
+  return r;
+}
+
+BandSeries read_band_series(const fs::path& dir) {
+  const auto cols = read_csv_columns(dir / "timeseries.csv", {"t", "band_3_7", "band_10_20"});
+  return {cols[0], cols[1], cols[2]};
+}
+
+}  // namespace boidloop::cli
