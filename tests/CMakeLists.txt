@@ -22,6 +22,7 @@ boidloop_layer_tests(analysis boidloop_analysis)
 if(BOIDLOOP_APPS)
   boidloop_layer_tests(io boidloop_io)
   boidloop_layer_tests(render boidloop_render)
+  boidloop_layer_tests(sweep boidloop_sweep)
   boidloop_layer_tests(cli boidloop_cli)
 endif()
 

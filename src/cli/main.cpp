@@ -9,6 +9,8 @@
 #include "cli/info_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
+#include "cli/sweep_command.hpp"
+#include "sweep/comm.hpp"
 
 int main(int argc, char** argv) {
   using namespace boidloop::cli;
@@ -29,10 +31,12 @@ int main(int argc, char** argv) {
   InfoOptions info;
   AnalyzeOptions analyze;
   RenderOptions render;
+  SweepCommandOptions sweep;
   CLI::App* run_cmd = add_run_command(app, run);
   CLI::App* info_cmd = add_info_command(app, info);
   CLI::App* analyze_cmd = add_analyze_command(app, analyze);
   CLI::App* render_cmd = add_render_command(app, render);
+  CLI::App* sweep_cmd = add_sweep_command(app, sweep);
 
   try {
     app.parse(argc, argv);
@@ -45,8 +49,11 @@ int main(int argc, char** argv) {
     if (info_cmd->parsed()) return info_command(info);
     if (analyze_cmd->parsed()) return analyze_command(analyze);
     if (render_cmd->parsed()) return render_command(render);
+    if (sweep_cmd->parsed()) return sweep_command(sweep);
   } catch (const std::exception& e) {
-    std::fprintf(stderr, "boidloop: error: %s\n", e.what());
+    // Under mpirun every rank reads the same input: one message is enough.
+    if (boidloop::sweep::world_rank_from_environment() == 0)
+      std::fprintf(stderr, "boidloop: error: %s\n", e.what());
     return 2;
   }
   return 0;

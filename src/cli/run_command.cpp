@@ -6,19 +6,14 @@
 #include <filesystem>
 #include <sstream>
 
-#include "analysis/run_analysis.hpp"
-#include "analysis/timeseries.hpp"
 #include "cli/progress.hpp"
 #include "core/checks.hpp"
 #include "core/simulation.hpp"
-#include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/gsd.hpp"
 #include "io/state_csv.hpp"
-#include "io/summary.hpp"
-#include "io/timeseries_csv.hpp"
-#include "render/snapshot.hpp"
+#include "sweep/run_dir.hpp"
 
 namespace boidloop::cli {
 
@@ -88,78 +83,6 @@ bool check_constraints(const Params& p, const RunOptions& o) {
   return false;
 }
 
-struct RunResult {
-  io::RunInfo info;
-  State last_good;  // the state written as final_state.csv and checkpoint.bin
-};
-
-io::GsdLog frame_log(const Observables& o) {
-  return {{"mean_speed", o.mean_speed},
-          {"polarization", o.polarization},
-          {"boid_tangential", o.boid_tangential},
-          {"node_tangential", o.node_tangential},
-          {"perimeter", o.perimeter},
-          {"area", o.area},
-          {"escaped", static_cast<double>(o.escaped)}};
-}
-
-// Steps from the start state to round(t_max/dt); samples and frames fall on multiples of
-// sample_every and gsd_every counted from step 0, so a restarted run records what the
-// uninterrupted one would have.
-RunResult simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const RunOptions& o) {
-  const Params& p = sim.params();
-  const std::int64_t end = steps_for(p.t_max, p.dt);
-  const std::int64_t first = sim.state().step;
-  RunResult r;
-  r.info.threads = sim.threads();
-  ProgressBar bar(end - first, "steps", !o.quiet);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto record = [&](bool last) {
-    const State& s = sim.state();
-    const bool sample = s.step % p.sample_every == 0 || last || s.step == first;
-    const bool frame = gsd && (s.step % p.gsd_every == 0 || last || s.step == first);
-    if (!sample && !frame) return;
-    ts.record(s, p.dt);
-    r.last_good = s;
-    if (frame) gsd->write_frame(s, sim.time(), frame_log(ts.samples().back().obs));
-    bar.update(s.step - first);
-  };
-  record(first == end);
-  try {
-    while (sim.state().step < end) {
-      sim.step();
-      record(sim.state().step == end);
-    }
-  } catch (const NonFiniteError& e) {
-    r.info.status = "failed";
-    r.info.message = e.what();
-  }
-  bar.finish(r.last_good.step - first);
-  r.info.wall_seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.info.steps = sim.state().step - first;
-  r.info.t = static_cast<double>(r.last_good.step) * p.dt;
-  return r;
-}
-
-void write_outputs(const fs::path& dir, const Params& p, const RunResult& r, const TimeSeries& ts,
-                   const Profile& profile) {
-  io::write_file_atomic(dir / "config.toml", io::to_toml(p));
-  io::write_file_atomic(dir / "timeseries.csv", io::timeseries_to_csv(ts));
-  io::write_file_atomic(dir / "final_state.csv", io::state_to_csv(r.last_good));
-  io::write_checkpoint((dir / "checkpoint.bin").string(), p, r.last_good);
-  render::SnapshotStyle style;
-  char label[64];
-  std::snprintf(label, sizeof label, "t = %.1f t_R", r.info.t);
-  style.label = label;
-  render::write_png(r.last_good, style, (dir / "final.png").string());
-  // The summary goes last: its presence marks a finished run directory.
-  const ObserveOptions opt{p.border_band};
-  const auto summary =
-      io::summary_json(p, r.info, observe(r.last_good, opt), profile, analyze_run(p, ts.samples()));
-  io::write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
-}
-
 // A state CSV, or a GSD frame when the file (before an optional :FRAME) ends in .gsd.
 State read_init(const std::string& spec) {
   const std::string path = io::split_frame_spec(spec).first;
@@ -216,28 +139,27 @@ int run_command(const RunOptions& o) {
     return 2;
   }
 
-  Simulation sim = start ? Simulation(p, std::move(*start)) : Simulation(p);
-  sim.set_threads(o.threads > 0 ? o.threads : max_threads());
-  TimeSeries ts(ObserveOptions{p.border_band});
-  std::optional<io::GsdWriter> gsd;
-  if (p.gsd_every > 0) gsd.emplace((dir / "trajectory.gsd").string());
-  RunResult r = simulate(sim, ts, gsd ? &*gsd : nullptr, o);
-  if (gsd) gsd->close();
-  r.info.init = o.restart.empty() ? o.init : o.restart;
-  write_outputs(dir, p, r, ts, sim.profile());
+  sweep::RunDirOptions ro;
+  ro.threads = o.threads > 0 ? o.threads : max_threads();
+  ro.init = o.restart.empty() ? o.init : o.restart;
+  const std::int64_t end = steps_for(p.t_max, p.dt);
+  const std::int64_t first = start ? start->step : 0;
+  ProgressBar bar(end - first, "steps", !o.quiet);
+  ro.progress = [&bar](std::int64_t done) { bar.update(done); };
+  const sweep::RunDirResult r = sweep::run_in_dir(dir, p, std::move(start), ro);
+  bar.finish(r.last_step - r.first_step);
 
   if (r.info.status == "failed") {
     std::fprintf(stderr,
                  "boidloop: error: the simulation became non-finite: %s\n"
                  "  the last finite sample (step %lld) is in %s/final_state.csv\n",
-                 r.info.message.c_str(), static_cast<long long>(r.last_good.step),
-                 dir.string().c_str());
+                 r.info.message.c_str(), static_cast<long long>(r.last_step), dir.string().c_str());
     return 1;
   }
   if (!o.quiet)
     std::fprintf(stderr, "boidloop: %lld steps in %s (%.0f steps/s, %d threads) -> %s\n",
                  static_cast<long long>(r.info.steps), format_duration(r.info.wall_seconds).c_str(),
-                 r.info.steps / std::max(r.info.wall_seconds, 1e-9), sim.threads(),
+                 r.info.steps / std::max(r.info.wall_seconds, 1e-9), r.info.threads,
                  dir.string().c_str());
   return 0;
 }

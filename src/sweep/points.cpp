@@ -1,0 +1,156 @@
+#include "sweep/points.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "core/model.hpp"
+#include "core/rng.hpp"
+#include "io/config.hpp"
+
+namespace boidloop::sweep {
+
+namespace {
+
+// "sweep" in ASCII: the stream of derived seeds, apart from every stream the model draws from.
+constexpr std::uint64_t kSeedStream = 0x7377656570ULL;
+constexpr std::uint64_t kSeedMask = (std::uint64_t{1} << 53) - 1;  // seeds are exact doubles
+
+std::string number_text(const Params& p, const std::string& key) {
+  return get_text(p, key);
+}
+
+// "point 3 (alpha_bend = 0.0017, d_align = 0.1)"
+std::string describe(const RunPoint& r) {
+  std::string s = "point " + std::to_string(r.index);
+  if (!r.varied.empty()) {
+    s += " (";
+    for (std::size_t i = 0; i < r.varied.size(); ++i)
+      s += (i ? ", " : "") + r.varied[i].first + " = " + number_text(r.params, r.varied[i].first);
+    s += ")";
+  }
+  return s;
+}
+
+std::string at(const SweepSpec& spec, std::uint32_t line) {
+  return line == 0 ? spec.source : spec.source + ":" + std::to_string(line);
+}
+
+// The line that set `key`: its [vary] or [derived] entry, its [base.*] entry, or none.
+std::uint32_t line_of(const SweepSpec& spec, std::string_view key) {
+  for (const auto& v : spec.vary)
+    if (v.key == key) return v.line;
+  for (const auto& d : spec.derived)
+    if (d.key == key) return d.line;
+  const auto it = spec.base_lines.find(std::string(key));
+  return it == spec.base_lines.end() ? 0 : it->second;
+}
+
+void set_varied(Params& p, const std::string& key, double value) {
+  const KeySpec* spec = find_key(key);
+  if (spec->type == KeyType::choice)
+    set_choice(p, key, choice_text(*spec, value));
+  else
+    set_number(p, key, value);  // each value was checked against the range when read
+}
+
+void apply_derived(const SweepSpec& spec, RunPoint& r) {
+  for (const auto& d : spec.derived) {
+    double v =
+        d.expression.evaluate([&r](std::string_view name) { return get_number(r.params, name); });
+    if (find_key(d.key)->type == KeyType::integer) v = std::round(v);
+    if (auto err = set_number(r.params, d.key, v))
+      throw io::ConfigError(at(spec, d.line) + ": [derived] " + d.key + " = \"" + d.text +
+                            "\" at " + describe(r) + ": " + *err);
+    r.derived.emplace_back(d.key, v);
+  }
+}
+
+void check_point(const SweepSpec& spec, const RunPoint& r) {
+  if (auto err = validate(r.params)) {
+    // validate() names the offending key first.
+    const std::string key = err->substr(0, err->find(' '));
+    throw io::ConfigError(at(spec, line_of(spec, key)) + ": at " + describe(r) + ": " + *err);
+  }
+  for (const auto& c : check(r.params)) {
+    if (c.ok || c.severity != Severity::hard) continue;
+    std::ostringstream os;
+    os << at(spec, line_of(spec, "dt")) << ": at " << describe(r) << ": dt = " << r.params.dt
+       << " breaks the stability limit (" << c.description << ": " << c.value << " should be "
+       << (c.upper ? "<" : ">=") << " " << c.limit << "); use dt < " << max_stable_dt(r.params);
+    throw io::ConfigError(os.str());
+  }
+}
+
+// "p0003-r0": zero-padded so that names sort in run order.
+std::string padded(int value, int largest, std::size_t min_width) {
+  const std::size_t width = std::max(min_width, std::to_string(largest).size());
+  const std::string digits = std::to_string(value);
+  std::string s(width - std::min(width, digits.size()), '0');
+  s += digits;
+  return s;
+}
+
+std::string dir_name(int point, int points, int replica, int replicas) {
+  std::string name = "p";
+  name += padded(point, points - 1, 4);
+  name += "-r";
+  name += padded(replica, replicas - 1, 1);
+  return name;
+}
+
+}  // namespace
+
+std::uint64_t derived_seed(std::uint64_t base, int point, int replica) {
+  const std::uint64_t counter =
+      (static_cast<std::uint64_t>(point) << 32) | static_cast<std::uint32_t>(replica);
+  return rng::bits(base, kSeedStream, counter) & kSeedMask;
+}
+
+int point_count(const SweepSpec& spec) {
+  if (spec.vary.empty()) return 1;
+  if (spec.combine == Combine::zip) return static_cast<int>(spec.vary.front().values.size());
+  std::size_t n = 1;
+  for (const auto& v : spec.vary) n *= v.values.size();
+  return static_cast<int>(n);
+}
+
+std::vector<RunPoint> expand(const SweepSpec& spec) {
+  const int points = point_count(spec);
+  std::vector<RunPoint> runs;
+  runs.reserve(static_cast<std::size_t>(points) * spec.replicas);
+  for (int point = 0; point < points; ++point) {
+    RunPoint base;
+    base.index = point;
+    base.params = spec.base;
+    if (!spec.trajectories)
+      base.params.gsd_every = 0;
+    else if (base.params.gsd_every == 0)
+      base.params.gsd_every = Params{}.gsd_every;
+    // Mixed radix with the last key fastest, or the same position in every list.
+    int rest = point;
+    std::vector<std::size_t> pick(spec.vary.size());
+    for (std::size_t k = spec.vary.size(); k-- > 0;) {
+      const int n = static_cast<int>(spec.vary[k].values.size());
+      pick[k] = spec.combine == Combine::zip ? static_cast<std::size_t>(point)
+                                             : static_cast<std::size_t>(rest % n);
+      if (spec.combine == Combine::product) rest /= n;
+    }
+    for (std::size_t k = 0; k < spec.vary.size(); ++k) {
+      const double v = spec.vary[k].values[pick[k]];
+      set_varied(base.params, spec.vary[k].key, v);
+      base.varied.emplace_back(spec.vary[k].key, v);
+    }
+    apply_derived(spec, base);
+    for (int replica = 0; replica < spec.replicas; ++replica) {
+      RunPoint r = base;
+      r.replica = replica;
+      r.dir_name = dir_name(point, points, replica, spec.replicas);
+      r.params.seed = derived_seed(spec.seed, point, replica);
+      if (replica == 0) check_point(spec, r);
+      runs.push_back(std::move(r));
+    }
+  }
+  return runs;
+}
+
+}  // namespace boidloop::sweep

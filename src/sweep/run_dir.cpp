@@ -1,0 +1,121 @@
+#include "sweep/run_dir.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+#include "analysis/run_analysis.hpp"
+#include "analysis/timeseries.hpp"
+#include "core/checks.hpp"
+#include "core/simulation.hpp"
+#include "io/atomic_file.hpp"
+#include "io/checkpoint.hpp"
+#include "io/config.hpp"
+#include "io/gsd.hpp"
+#include "io/state_csv.hpp"
+#include "io/timeseries_csv.hpp"
+#include "render/snapshot.hpp"
+
+namespace boidloop::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Simulated {
+  io::RunInfo info;
+  State last_good;  // the state written as final_state.csv and checkpoint.bin
+};
+
+io::GsdLog frame_log(const Observables& o) {
+  return {{"mean_speed", o.mean_speed},
+          {"polarization", o.polarization},
+          {"boid_tangential", o.boid_tangential},
+          {"node_tangential", o.node_tangential},
+          {"perimeter", o.perimeter},
+          {"area", o.area},
+          {"escaped", static_cast<double>(o.escaped)}};
+}
+
+// Steps from the start state to round(t_max/dt); samples and frames fall on multiples of
+// sample_every and gsd_every counted from step 0, so a restarted run records what the
+// uninterrupted one would have.
+Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const RunDirOptions& o) {
+  const Params& p = sim.params();
+  const std::int64_t end = steps_for(p.t_max, p.dt);
+  const std::int64_t first = sim.state().step;
+  Simulated r;
+  r.info.threads = sim.threads();
+  const auto t0 = std::chrono::steady_clock::now();
+  auto record = [&](bool last) {
+    const State& s = sim.state();
+    const bool sample = s.step % p.sample_every == 0 || last || s.step == first;
+    const bool frame = gsd && (s.step % p.gsd_every == 0 || last || s.step == first);
+    if (!sample && !frame) return;
+    ts.record(s, p.dt);
+    r.last_good = s;
+    if (frame) gsd->write_frame(s, sim.time(), frame_log(ts.samples().back().obs));
+    if (o.progress) o.progress(s.step - first);
+  };
+  record(first == end);
+  try {
+    while (sim.state().step < end) {
+      sim.step();
+      record(sim.state().step == end);
+    }
+  } catch (const NonFiniteError& e) {
+    r.info.status = "failed";
+    r.info.message = e.what();
+  }
+  r.info.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.info.steps = sim.state().step - first;
+  r.info.t = static_cast<double>(r.last_good.step) * p.dt;
+  return r;
+}
+
+nlohmann::json write_outputs(const fs::path& dir, const Params& p, const Simulated& r,
+                             const TimeSeries& ts, const Profile& profile) {
+  io::write_file_atomic(dir / "config.toml", io::to_toml(p));
+  io::write_file_atomic(dir / "timeseries.csv", io::timeseries_to_csv(ts));
+  io::write_file_atomic(dir / "final_state.csv", io::state_to_csv(r.last_good));
+  io::write_checkpoint((dir / "checkpoint.bin").string(), p, r.last_good);
+  render::SnapshotStyle style;
+  char label[64];
+  std::snprintf(label, sizeof label, "t = %.1f t_R", r.info.t);
+  style.label = label;
+  render::write_png(r.last_good, style, (dir / "final.png").string());
+  // The summary goes last: its presence marks a finished run directory.
+  const ObserveOptions opt{p.border_band};
+  auto summary =
+      io::summary_json(p, r.info, observe(r.last_good, opt), profile, analyze_run(p, ts.samples()));
+  io::write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
+  return summary;
+}
+
+}  // namespace
+
+RunDirResult run_in_dir(const fs::path& dir, const Params& p, std::optional<State> start,
+                        const RunDirOptions& o) {
+  Simulation sim = start ? Simulation(p, std::move(*start)) : Simulation(p);
+  sim.set_threads(o.threads);
+  const std::int64_t first = sim.state().step;
+  TimeSeries ts(ObserveOptions{p.border_band});
+  std::optional<io::GsdWriter> gsd;
+  if (p.gsd_every > 0) gsd.emplace((dir / "trajectory.gsd").string());
+  Simulated r = simulate(sim, ts, gsd ? &*gsd : nullptr, o);
+  if (gsd) gsd->close();
+  r.info.init = o.init;
+  RunDirResult out;
+  out.summary = write_outputs(dir, p, r, ts, sim.profile());
+  out.info = r.info;
+  out.first_step = first;
+  out.last_step = r.last_good.step;
+  return out;
+}
+
+bool run_dir_complete(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_regular_file(dir / "summary.json", ec);
+}
+
+}  // namespace boidloop::sweep

@@ -1,0 +1,41 @@
+#pragma once
+// One Params run into one directory: the simulation and the files of `boidloop run`. Both `run`
+// and `sweep` go through here, so a sweep's run directory is exactly what `run` would write.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "core/params.hpp"
+#include "core/state.hpp"
+#include "io/summary.hpp"
+
+namespace boidloop::sweep {
+
+struct RunDirOptions {
+  int threads = 1;   // threads inside a step
+  std::string init;  // recorded in summary.json as the start ("" for Appendix A1)
+  std::function<void(std::int64_t steps_done)> progress;  // called after each recorded step
+};
+
+struct RunDirResult {
+  io::RunInfo info;         // status "failed" when the state became non-finite
+  std::int64_t first_step;  // the step the run started from
+  std::int64_t last_step;   // the step of the last finite sample (final_state.csv)
+  nlohmann::json summary;   // what summary.json holds
+};
+
+/// Simulates `p` from `start` (or Appendix A1) to t_max and writes config.toml, timeseries.csv,
+/// trajectory.gsd (when gsd_every > 0), final_state.csv, checkpoint.bin, final.png and, last,
+/// summary.json into `dir`, which must exist. Throws std::runtime_error when a file cannot be
+/// written; a non-finite state is not an exception but info.status == "failed".
+RunDirResult run_in_dir(const std::filesystem::path& dir, const Params& p,
+                        std::optional<State> start, const RunDirOptions& o);
+
+/// True when `dir` holds a summary.json: it is written last, so the run there finished.
+bool run_dir_complete(const std::filesystem::path& dir);
+
+}  // namespace boidloop::sweep

@@ -1,0 +1,515 @@
+#include "sweep/spec.hpp"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <sstream>
+
+#include <toml++/toml.h>
+
+#include "io/config.hpp"
+
+namespace boidloop::sweep {
+
+namespace {
+
+namespace fs = std::filesystem;
+using io::ConfigError;
+
+constexpr std::array<std::string_view, 4> kTables{"sweep", "base", "vary", "derived"};
+constexpr std::array<std::string_view, 6> kSweepKeys{"name",         "replicas", "seed",
+                                                     "trajectories", "combine",  "base"};
+constexpr std::array<std::string_view, 3> kBaseTables{"model", "run", "analysis"};
+constexpr std::array<std::string_view, 4> kVaryForms{"values", "first", "log", "linear"};
+// More values than this in one key, or runs in one sweep, is a typo, not a sweep.
+constexpr double kMaxCount = 1e6;
+constexpr double kMaxRuns = 1e7;
+
+std::string str(std::string_view s) {
+  return std::string(s);
+}
+
+// The candidate within three edits of `name` (as io::suggest_key measures), as "; did you mean
+// 'x'?", or "".
+template <class Range>
+std::string did_you_mean(std::string_view name, const Range& candidates) {
+  std::string best;
+  std::size_t best_distance = 4;
+  for (const std::string_view c : candidates) {
+    // Levenshtein distance without case, small enough to write out here.
+    std::vector<std::size_t> row(c.size() + 1);
+    for (std::size_t j = 0; j <= c.size(); ++j) row[j] = j;
+    for (std::size_t i = 1; i <= name.size(); ++i) {
+      std::size_t diag = row[0];
+      row[0] = i;
+      for (std::size_t j = 1; j <= c.size(); ++j) {
+        const std::size_t up = row[j];
+        const bool same = std::tolower(static_cast<unsigned char>(name[i - 1])) ==
+                          std::tolower(static_cast<unsigned char>(c[j - 1]));
+        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
+        diag = up;
+      }
+    }
+    if (row[c.size()] < best_distance) {
+      best_distance = row[c.size()];
+      best = str(c);
+    }
+  }
+  return best.empty() ? "" : "; did you mean '" + best + "'?";
+}
+
+std::string key_suggestion(std::string_view name) {
+  const std::string s = io::suggest_key(name);
+  return s.empty() ? "" : "; did you mean '" + s + "'?";
+}
+
+std::string show_real(double v) {
+  std::array<char, 64> buf{};
+  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  std::string s(buf.data(), r.ptr);
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+// A TOML value as written, on one line.
+std::string show(const toml::node& n) {
+  if (const auto* v = n.as_floating_point()) return show_real(v->get());
+  if (const auto* v = n.as_integer()) return std::to_string(v->get());
+  if (const auto* v = n.as_string()) return "\"" + v->get() + "\"";
+  if (const auto* v = n.as_boolean()) return v->get() ? "true" : "false";
+  std::ostringstream os;
+  n.visit([&os](const auto& x) { os << x; });
+  std::string s = os.str();
+  std::replace(s.begin(), s.end(), '\n', ' ');
+  return s;
+}
+
+// Reads a sweep file's pieces, each error prefixed "source:line: ".
+class SpecReader {
+ public:
+  explicit SpecReader(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(std::uint32_t line, const std::string& what) const {
+    throw ConfigError(at(line) + ": " + what);
+  }
+
+  std::string at(std::uint32_t line) const {
+    return line == 0 ? source_ : source_ + ":" + std::to_string(line);
+  }
+
+  static std::uint32_t line_of(const toml::node& n) { return n.source().begin.line; }
+  static std::uint32_t line_of(const toml::key& k) { return k.source().begin.line; }
+
+  // The entries of `t` in file order (toml++ keeps tables sorted by name).
+  static std::vector<std::pair<const toml::key*, const toml::node*>> ordered(const toml::table& t) {
+    std::vector<std::pair<const toml::key*, const toml::node*>> out;
+    for (auto&& [k, v] : t) out.emplace_back(&k, &v);
+    std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) {
+      const auto& pa = a.first->source().begin;
+      const auto& pb = b.first->source().begin;
+      return pa.line != pb.line ? pa.line < pb.line : pa.column < pb.column;
+    });
+    return out;
+  }
+
+  const toml::table& table(const toml::key& k, const toml::node& v, const std::string& name) const {
+    const toml::table* t = v.as_table();
+    if (t == nullptr) fail(line_of(k), "'" + name + "' must be a table, written [" + name + "]");
+    return *t;
+  }
+
+  // A number that must be a whole count in [1, kMaxCount].
+  int count(const std::string& what, const toml::node& n) const {
+    const auto* i = n.as_integer();
+    if (i == nullptr) fail(line_of(n), what + " = " + show(n) + ": must be an integer >= 1");
+    if (i->get() < 1 || static_cast<double>(i->get()) > kMaxCount)
+      fail(line_of(n), what + " = " + show(n) + ": must be an integer in [1, 1000000]");
+    return static_cast<int>(i->get());
+  }
+
+  double real(const std::string& what, const toml::node& n) const {
+    double x = 0;
+    if (const auto* f = n.as_floating_point())
+      x = f->get();
+    else if (const auto* i = n.as_integer())
+      x = static_cast<double>(i->get());
+    else
+      fail(line_of(n), what + " = " + show(n) + ": wrong type, expected a number");
+    if (!std::isfinite(x)) fail(line_of(n), what + " = " + show(n) + ": must be finite");
+    return x;
+  }
+
+  void read_sweep_table(const toml::table& t, SweepSpec& s, std::string& base_path) const {
+    for (const auto& [k, v] : ordered(t)) {
+      const std::string key = str(k->str());
+      const std::string what = "[sweep] " + key;
+      const std::uint32_t line = line_of(*k);
+      auto wrong = [&](const std::string& expected) {
+        fail(line, what + " = " + show(*v) + ": wrong type, expected " + expected);
+      };
+      if (key == "name") {
+        if (!v->is_string()) wrong("a string");
+        s.name = v->as_string()->get();
+      } else if (key == "replicas") {
+        if (!v->is_integer()) wrong("an integer >= 1");
+        s.replicas = count(what, *v);
+      } else if (key == "seed") {
+        const auto* i = v->as_integer();
+        if (i == nullptr) wrong("an integer");
+        if (i->get() < 0 || static_cast<double>(i->get()) > 9007199254740991.0)
+          fail(line, what + " = " + show(*v) + ": must be an integer in [0, 9007199254740991]");
+        s.seed = static_cast<std::uint64_t>(i->get());
+      } else if (key == "trajectories") {
+        if (!v->is_boolean()) wrong("true or false");
+        s.trajectories = v->as_boolean()->get();
+      } else if (key == "combine") {
+        const auto* c = v->as_string();
+        if (c == nullptr || (c->get() != "product" && c->get() != "zip"))
+          fail(line, what + " = " + show(*v) + ": must be \"product\" or \"zip\"");
+        s.combine = c->get() == "zip" ? Combine::zip : Combine::product;
+      } else if (key == "base") {
+        if (!v->is_string()) wrong("a string (a config file, relative to the sweep file)");
+        base_path = v->as_string()->get();
+      } else {
+        fail(line, "unknown key '" + key + "' in [sweep]" + did_you_mean(key, kSweepKeys) +
+                       " (the keys are name, replicas, seed, trajectories, combine and base)");
+      }
+    }
+  }
+
+  // Sets `spec`'s key from a TOML value, as a config file would.
+  void assign(Params& p, const KeySpec& spec, const toml::node& n, const std::string& what) const {
+    std::optional<std::string> err;
+    if (spec.type == KeyType::choice) {
+      const auto* c = n.as_string();
+      if (c == nullptr)
+        fail(line_of(n),
+             what + " = " + show(n) + ": wrong type, expected a string, " + describe_range(spec));
+      err = set_choice(p, spec.name, c->get());
+    } else if (spec.type == KeyType::integer) {
+      const auto* i = n.as_integer();
+      if (i == nullptr)
+        fail(line_of(n), what + " = " + show(n) + ": wrong type, expected " + describe_range(spec));
+      err = set_number(p, spec.name, static_cast<double>(i->get()));
+    } else {
+      err = set_number(p, spec.name, real(what, n));
+    }
+    if (err) fail(line_of(n), what + " = " + show(n) + ": " + *err);
+  }
+
+  void read_base(const toml::key& bk, const toml::node& bv, SweepSpec& s) const {
+    const toml::table& base = table(bk, bv, "base");
+    for (const auto& [tk, tv] : ordered(base)) {
+      const std::string tname = str(tk->str());
+      if (std::find(kBaseTables.begin(), kBaseTables.end(), tname) == kBaseTables.end())
+        fail(line_of(*tk), "unknown table [base." + tname + "]" + did_you_mean(tname, kBaseTables) +
+                               " (the tables are [base.model], [base.run] and [base.analysis])");
+      const toml::table& t = table(*tk, *tv, "base." + tname);
+      for (const auto& [k, v] : ordered(t)) {
+        const std::string key = str(k->str());
+        const std::string what = "[base." + tname + "] " + key;
+        const KeySpec* spec = find_key(key);
+        if (spec == nullptr)
+          fail(line_of(*k),
+               "unknown key '" + key + "' in [base." + tname + "]" + key_suggestion(key));
+        if (spec->table != tname)
+          fail(line_of(*k), "key '" + key + "' belongs in [base." + str(spec->table) +
+                                "], not [base." + tname + "]");
+        if (key == "seed")
+          fail(line_of(*k), what + ": a sweep sets each run's seed from [sweep] seed (see " +
+                                "docs/sweeps.md); write seed = N in [sweep]");
+        assign(s.base, *spec, *v, what);
+        s.base_lines[key] = line_of(*k);
+      }
+    }
+  }
+
+  // The values of a geometric, log or linear form, rounded for integer keys.
+  std::vector<double> grid(const std::string& what, const toml::table& t, const KeySpec& spec,
+                           std::string_view form, std::uint32_t line) const {
+    std::vector<double> out;
+    if (form == "first") {
+      for (const auto& [k, v] : t) {
+        const std::string_view name = k.str();
+        if (name != "first" && name != "factor" && name != "count")
+          fail(line_of(k),
+               "unknown key '" + str(name) + "' in " + what +
+                   did_you_mean(name, std::array<std::string_view, 3>{"first", "factor", "count"}) +
+                   " (a geometric series has first, factor and count)");
+      }
+      for (const char* need : {"factor", "count"})
+        if (!t.contains(need))
+          fail(line, what + ": a geometric series needs first, factor and count; '" + need +
+                         "' is missing");
+      const double first = real(what + " first", *t.get("first"));
+      const double factor = real(what + " factor", *t.get("factor"));
+      const int n = count(what + " count", *t.get("count"));
+      if (factor <= 0)
+        fail(line_of(*t.get("factor")),
+             what + " factor = " + show(*t.get("factor")) + ": must be > 0");
+      for (int i = 0; i < n; ++i) out.push_back(first * std::pow(factor, i));
+    } else {
+      const toml::node* node = t.get(form);
+      const toml::table* g = node->as_table();
+      if (g == nullptr)
+        fail(line_of(*node), what + " " + str(form) + " = " + show(*node) +
+                                 ": must be a table { min = ..., max = ..., count = ... }");
+      for (const auto& [k, v] : *g) {
+        const std::string_view name = k.str();
+        if (name != "min" && name != "max" && name != "count")
+          fail(line_of(k),
+               "unknown key '" + str(name) + "' in " + what + " " + str(form) +
+                   did_you_mean(name, std::array<std::string_view, 3>{"min", "max", "count"}) +
+                   " (a grid has min, max and count)");
+      }
+      for (const char* need : {"min", "max", "count"})
+        if (!g->contains(need))
+          fail(line_of(*node), what + " " + str(form) + ": '" + need +
+                                   "' is missing (a grid has min, max and count)");
+      const std::string w = what + " " + str(form);
+      const double lo = real(w + ".min", *g->get("min"));
+      const double hi = real(w + ".max", *g->get("max"));
+      const int n = count(w + ".count", *g->get("count"));
+      if (lo > hi)
+        fail(line_of(*node),
+             w + ": min = " + show_real(lo) + " > max = " + show_real(hi) + ": min must be <= max");
+      const bool log = form == "log";
+      if (log && lo <= 0)
+        fail(line_of(*node), w + ".min = " + show_real(lo) + ": a log grid needs min > 0");
+      for (int i = 0; i < n; ++i) {
+        const double f = n == 1 ? 0.0 : static_cast<double>(i) / (n - 1);
+        double v = log ? lo * std::pow(hi / lo, f) : lo + (hi - lo) * f;
+        if (i == n - 1 && n > 1) v = hi;  // both ends exactly
+        out.push_back(v);
+      }
+    }
+    if (spec.type == KeyType::integer)
+      for (double& v : out) v = std::round(v);
+    return out;
+  }
+
+  // A list form: numbers (integers for integer keys) or, for a choice key, its spellings.
+  std::vector<double> list(const std::string& what, const toml::node& node,
+                           const KeySpec& spec) const {
+    const toml::array* a = node.as_array();
+    if (a == nullptr)
+      fail(line_of(node), what + " values = " + show(node) + ": must be a list, e.g. [1, 2, 3]");
+    if (a->empty()) fail(line_of(node), what + " values = []: the list is empty");
+    if (static_cast<double>(a->size()) > kMaxCount)
+      fail(line_of(node), what + " values: more than 1000000 values");
+    std::vector<double> out;
+    for (const toml::node& v : *a) {
+      Params scratch;
+      assign(scratch, spec, v, what + " value");
+      out.push_back(get_number(scratch, spec.name));
+    }
+    return out;
+  }
+
+  void read_vary(const toml::key& vk, const toml::node& vv, SweepSpec& s) const {
+    const toml::table& vary = table(vk, vv, "vary");
+    for (const auto& [k, v] : ordered(vary)) {
+      const std::string key = str(k->str());
+      const std::string what = "[vary." + key + "]";
+      const std::uint32_t line = line_of(*k);
+      const KeySpec* spec = find_key(key);
+      if (spec == nullptr) fail(line, "unknown key '" + key + "' in [vary]" + key_suggestion(key));
+      if (key == "seed")
+        fail(line, what +
+                       ": seeds are derived per run from [sweep] seed; use [sweep] replicas "
+                       "for several seeds per point");
+      const toml::table* t = v->as_table();
+      if (t == nullptr)
+        fail(line, "[vary] " + key + " = " + show(*v) + ": must be a table, e.g. " + what +
+                       " values = [...]");
+      std::vector<std::string_view> forms;
+      for (const std::string_view f : kVaryForms)
+        if (t->contains(f)) forms.push_back(f);
+      if (forms.size() != 1) {
+        std::string unknown;
+        for (auto&& [fk, fv] : *t) {
+          const std::string_view n = fk.str();
+          if (n != "values" && n != "first" && n != "factor" && n != "count" && n != "log" &&
+              n != "linear")
+            fail(line_of(fk),
+                 "unknown key '" + str(n) + "' in " + what +
+                     did_you_mean(n, std::array<std::string_view, 6>{"values", "first", "factor",
+                                                                     "count", "log", "linear"}));
+        }
+        fail(line, what +
+                       ": give exactly one of values = [...], first/factor/count, log = { min, "
+                       "max, count } or linear = { min, max, count }" +
+                       (forms.empty() ? std::string()
+                                      : "; found " + str(forms[0]) + " and " + str(forms[1])));
+      }
+      VariedKey vk2{key, {}, line};
+      if (forms[0] == "values") {
+        for (auto&& [fk, fv] : *t)
+          if (fk.str() != "values")
+            fail(line_of(fk),
+                 "unknown key '" + str(fk.str()) + "' in " + what + " (a list has only values)");
+        vk2.values = list(what, *t->get("values"), *spec);
+      } else {
+        if (spec->type == KeyType::choice)
+          fail(line, what + ": " + key + " is a choice (" + describe_range(*spec) +
+                         "); give its values as a list");
+        vk2.values = grid(what, *t, *spec, forms[0], line);
+      }
+      // Each value in the key's own range; cross-key rules are checked per point.
+      for (const double x : vk2.values) {
+        Params scratch;
+        if (spec->type == KeyType::choice) continue;  // spellings were checked by list()
+        if (auto err = set_number(scratch, key, x)) fail(line, what + ": value " + *err);
+      }
+      for (const auto& other : s.vary)
+        if (other.key == key) fail(line, what + ": " + key + " is varied twice");
+      s.vary.push_back(std::move(vk2));
+    }
+  }
+
+  void read_derived(const toml::key& dk, const toml::node& dv, SweepSpec& s) const {
+    const toml::table& derived = table(dk, dv, "derived");
+    for (const auto& [k, v] : ordered(derived)) {
+      const std::string key = str(k->str());
+      const std::uint32_t line = line_of(*k);
+      const std::string what = "[derived] " + key;
+      const KeySpec* spec = find_key(key);
+      if (spec == nullptr)
+        fail(line, "unknown key '" + key + "' in [derived]" + key_suggestion(key));
+      if (spec->type == KeyType::choice || key == "seed")
+        fail(line, what + ": " + key + " cannot be derived (only numeric keys other than seed)");
+      const auto* text = v->as_string();
+      if (text == nullptr)
+        fail(line, what + " = " + show(*v) +
+                       ": wrong type, expected an expression in quotes, e.g. \"0.1 * "
+                       "sqrt(n_boids / 400)\"");
+      for (const auto& vk : s.vary)
+        if (vk.key == key)
+          fail(line, what + ": " + key + " is also varied in [vary." + key + "] (line " +
+                         std::to_string(vk.line) + ")");
+      Expression e;
+      try {
+        e = Expression::parse(text->get());
+      } catch (const ExpressionError& err) {
+        fail(line, what + " = " + show(*v) + ": " + err.what());
+      }
+      for (const std::string& name : e.names()) {
+        const KeySpec* used = find_key(name);
+        if (used == nullptr)
+          fail(line, what + " = " + show(*v) + ": unknown key '" + name + "' in the expression" +
+                         key_suggestion(name));
+        if (used->type == KeyType::choice)
+          fail(line, what + " = " + show(*v) + ": '" + name + "' is a choice, not a number");
+        if (name == key)
+          fail(line, what + " = " + show(*v) + ": " + key + " cannot depend on itself");
+      }
+      s.derived.push_back({key, text->get(), std::move(e), line});
+    }
+    // A derived key may use only those before it, so that file order is evaluation order.
+    for (std::size_t i = 0; i < s.derived.size(); ++i)
+      for (const std::string& name : s.derived[i].expression.names())
+        for (std::size_t j = i + 1; j < s.derived.size(); ++j)
+          if (s.derived[j].key == name)
+            fail(s.derived[i].line, "[derived] " + s.derived[i].key + " uses " + name +
+                                        ", which is derived after it (line " +
+                                        std::to_string(s.derived[j].line) + "); put " + name +
+                                        " first");
+  }
+
+  void check_sizes(const SweepSpec& s) const {
+    double runs = s.replicas;
+    if (s.combine == Combine::zip) {
+      for (const auto& v : s.vary)
+        if (v.values.size() != s.vary.front().values.size())
+          fail(v.line, "[vary." + v.key + "] has " + std::to_string(v.values.size()) +
+                           " values but [vary." + s.vary.front().key + "] has " +
+                           std::to_string(s.vary.front().values.size()) +
+                           "; combine = \"zip\" needs the same count for every key");
+      if (!s.vary.empty()) runs *= static_cast<double>(s.vary.front().values.size());
+    } else {
+      for (const auto& v : s.vary) runs *= static_cast<double>(v.values.size());
+    }
+    if (runs > kMaxRuns)
+      fail(0, "the sweep has " + show_real(runs) + " runs; at most 10000000 are allowed");
+  }
+
+ private:
+  std::string source_;
+};
+
+std::string read_text(const std::string& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+    throw ConfigError("cannot read '" + path + "': it is a directory, not a sweep file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw ConfigError("cannot read '" + path + "': no such file or no permission");
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+}  // namespace
+
+std::string choice_text(const KeySpec& spec, double index) {
+  std::string_view rest = spec.choices;
+  for (int i = 0; !rest.empty(); ++i) {
+    const auto bar = rest.find('|');
+    const std::string_view word = rest.substr(0, bar);
+    if (i == static_cast<int>(index)) return str(word);
+    if (bar == std::string_view::npos) break;
+    rest = rest.substr(bar + 1);
+  }
+  return "";
+}
+
+SweepSpec parse_sweep_spec(std::string_view text, const std::string& source) {
+  toml::table root;
+  try {
+    root = toml::parse(text, std::string_view(source));
+  } catch (const toml::parse_error& e) {
+    throw ConfigError(source + ":" + std::to_string(e.source().begin.line) +
+                      ": malformed TOML: " + str(e.description()));
+  }
+  const SpecReader r(source);
+  SweepSpec s;
+  s.source = source;
+  s.name = fs::path(source).stem().string();
+  std::string base_path;
+  const auto entries = SpecReader::ordered(root);
+  // [sweep] first: its base config is what [base.*] applies on top of.
+  for (const auto& [k, v] : entries) {
+    const std::string key = str(k->str());
+    if (std::find(kTables.begin(), kTables.end(), key) == kTables.end()) {
+      if (v->is_table())
+        r.fail(SpecReader::line_of(*k), "unknown table [" + key + "]" + did_you_mean(key, kTables) +
+                                            " (the tables are [sweep], [base.*], [vary.*] and "
+                                            "[derived])");
+      r.fail(SpecReader::line_of(*k), "unknown key '" + key + "' at top level" +
+                                          did_you_mean(key, kSweepKeys) +
+                                          " (sweep settings go in [sweep])");
+    }
+    if (key == "sweep") r.read_sweep_table(r.table(*k, *v, "sweep"), s, base_path);
+  }
+  if (!base_path.empty()) {
+    const fs::path p = fs::path(source).parent_path() / base_path;
+    s.base = io::load_config(p.string());
+  }
+  for (const auto& [k, v] : entries) {
+    const std::string_view key = k->str();
+    if (key == "base") r.read_base(*k, *v, s);
+  }
+  for (const auto& [k, v] : entries)
+    if (k->str() == "vary") r.read_vary(*k, *v, s);
+  for (const auto& [k, v] : entries)
+    if (k->str() == "derived") r.read_derived(*k, *v, s);
+  r.check_sizes(s);
+  return s;
+}
+
+SweepSpec read_sweep_spec(const std::string& path) {
+  return parse_sweep_spec(read_text(path), path);
+}
+
+}  // namespace boidloop::sweep

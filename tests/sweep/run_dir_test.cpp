@@ -1,0 +1,99 @@
+// One run into one directory: the files of `boidloop run`, summary.json last, progress, and a
+// run that turns non-finite recorded as failed rather than thrown.
+
+#include "sweep/run_dir.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace boidloop::sweep {
+namespace {
+
+namespace fs = std::filesystem;
+
+class RunDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("boidloop_run_dir_test_" + std::to_string(::getpid()) +
+                                        "_" + std::to_string(std::random_device{}()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  static Params tiny() {
+    Params p;
+    p.n_boids = 20;
+    p.n_nodes = 60;
+    p.t_max = 0.1;  // 20 steps
+    p.gsd_every = 0;
+    return p;
+  }
+
+  fs::path dir_;
+};
+
+TEST_F(RunDirTest, WritesTheFilesOfRun) {
+  EXPECT_FALSE(run_dir_complete(dir_));
+  std::vector<std::int64_t> progress;
+  RunDirOptions o;
+  o.progress = [&](std::int64_t done) { progress.push_back(done); };
+  const RunDirResult r = run_in_dir(dir_, tiny(), std::nullopt, o);
+  for (const char* f : {"config.toml", "timeseries.csv", "final_state.csv", "checkpoint.bin",
+                        "final.png", "summary.json"})
+    EXPECT_TRUE(fs::is_regular_file(dir_ / f)) << f;
+  EXPECT_FALSE(fs::exists(dir_ / "trajectory.gsd"));  // gsd_every = 0
+  EXPECT_TRUE(run_dir_complete(dir_));
+  EXPECT_EQ(r.info.status, "completed");
+  EXPECT_EQ(r.info.steps, 20);
+  EXPECT_EQ(r.first_step, 0);
+  EXPECT_EQ(r.last_step, 20);
+  EXPECT_EQ(r.summary["status"], "completed");
+  EXPECT_EQ(r.summary["params"]["n_boids"], 20);
+  ASSERT_FALSE(progress.empty());
+  EXPECT_EQ(progress.front(), 0);
+  EXPECT_EQ(progress.back(), 20);
+  for (std::size_t i = 1; i < progress.size(); ++i) EXPECT_GT(progress[i], progress[i - 1]);
+}
+
+TEST_F(RunDirTest, TrajectoryWhenAsked) {
+  Params p = tiny();
+  p.gsd_every = 10;
+  run_in_dir(dir_, p, std::nullopt, {});
+  EXPECT_TRUE(fs::is_regular_file(dir_ / "trajectory.gsd"));
+}
+
+TEST_F(RunDirTest, SameBitsWhateverTheThreads) {
+  const fs::path a = dir_ / "a", b = dir_ / "b";
+  fs::create_directories(a);
+  fs::create_directories(b);
+  RunDirOptions two;
+  two.threads = 2;
+  const auto ra = run_in_dir(a, tiny(), std::nullopt, {});
+  const auto rb = run_in_dir(b, tiny(), std::nullopt, two);
+  EXPECT_EQ(ra.summary["final"], rb.summary["final"]);
+  EXPECT_EQ(ra.summary["analysis"], rb.summary["analysis"]);
+}
+
+TEST_F(RunDirTest, NonFiniteRunIsFailedWithItsLastGoodState) {
+  Params p = tiny();
+  p.dt = 0.5;  // far beyond the stability limit: the springs blow up
+  p.t_max = 200;
+  const RunDirResult r = run_in_dir(dir_, p, std::nullopt, {});
+  EXPECT_EQ(r.info.status, "failed");
+  EXPECT_NE(r.info.message.find("nan"), std::string::npos) << r.info.message;
+  EXPECT_LT(r.last_step, 400);
+  EXPECT_TRUE(run_dir_complete(dir_));  // a failed run is finished too: its summary says why
+  EXPECT_EQ(r.summary["status"], "failed");
+}
+
+TEST_F(RunDirTest, MissingDirectoryThrows) {
+  EXPECT_THROW(run_in_dir(dir_ / "absent", tiny(), std::nullopt, {}), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace boidloop::sweep
