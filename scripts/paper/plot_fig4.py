@@ -47,6 +47,12 @@ def main(out):
                     g = number(fit["gamma"])
                     c = sum(k[1] - g * k[0] for k in inside) / len(inside)
                     ax.plot([t0, t1], [c + g * t0, c + g * t1], color="black", linewidth=0.8)
+        # The start is a perfect circle (ln A_m/R near -35) that the first t_R roughens: the axis
+        # shows what follows, as the paper's does.
+        later = [yi for d in runs.values() for ti, yi in zip(d["t"], d["b" + band])
+                 if ti >= 1 and math.isfinite(yi)]
+        if later:
+            ax.set_ylim(min(later) - 0.5, max(later) + 0.5)
         ax.set_xlabel(r"$t/t_R$")
         ax.set_ylabel(ylabel)
         ax.set_title(f"({letter})")

@@ -68,6 +68,8 @@ void make_fig1(const PaperContext& ctx) {
   render::MontageStyle style;
   style.panel_size = ctx.quick ? 120 : 160;
   style.gap = 4;
+  // Wide enough for the elongated loop of a bullet, which runs off the default 1.3 R.
+  style.view_half_width = 1.6;
   render::write_montage_png(montage, style, (dir / "fig1.png").string());
 }
 

@@ -75,18 +75,18 @@ RunRecord read_run_record(const fs::path& dir) {
                              j.value("message", std::string("(no message)")));
   r.params = at(j, {"params"}, file);
   const nlohmann::json& c = at(j, {"analysis", "classification"}, file);
-  r.flock = at(c, {"flock"}, file).get<std::string>();
-  r.boundary = at(c, {"boundary"}, file).get<std::string>();
+  r.flock = at(j, {"analysis", "classification", "flock"}, file).get<std::string>();
+  r.boundary = at(j, {"analysis", "classification", "boundary"}, file).get<std::string>();
   r.sprocket_m = c.value("sprocket_m", 0);
   r.rotating = c.value("boundary_rotating", false);
   r.numbers = c.value("numbers", nlohmann::json::object());
   const nlohmann::json& a = at(j, {"analysis"}, file);
-  r.dominant_m = at(a, {"dominant_mode", "m"}, file).get<int>();
-  r.dominant_relative = number_or_nan(at(a, {"dominant_mode"}, file), "relative");
+  r.dominant_m = at(j, {"analysis", "dominant_mode", "m"}, file).get<int>();
+  r.dominant_relative = number_or_nan(a["dominant_mode"], "relative");
   r.band_3_7 = number_or_nan(a, "band_3_7");
   r.band_10_20 = number_or_nan(a, "band_10_20");
-  r.growth_3_7 = growth_of(at(a, {"growth_3_7"}, file));
-  r.growth_10_20 = growth_of(at(a, {"growth_10_20"}, file));
+  r.growth_3_7 = growth_of(at(j, {"analysis", "growth_3_7"}, file));
+  r.growth_10_20 = growth_of(at(j, {"analysis", "growth_10_20"}, file));
   r.curvature = dominant_curvature_mode(io::read_state_csv((dir / "final_state.csv").string()));
   return r;
 }
