@@ -1,5 +1,6 @@
 #include "sweep/comm.hpp"
 
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string_view>
@@ -89,16 +90,17 @@ void Comm::barrier() const {
 #endif
 }
 
-void Comm::send_to_root(int tag, const std::string& text) const {
+void Comm::send(int to, int tag, const std::string& text) const {
 #ifdef BOIDLOOP_HAVE_MPI
-  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, 0, tag, MPI_COMM_WORLD);
+  MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, to, tag, MPI_COMM_WORLD);
 #else
+  (void)to;
   (void)tag;
   (void)text;
 #endif
 }
 
-std::optional<std::pair<int, std::string>> Comm::poll() const {
+std::optional<Comm::Message> Comm::poll() const {
 #ifdef BOIDLOOP_HAVE_MPI
   if (size_ == 1) return std::nullopt;
   int flag = 0;
@@ -107,12 +109,20 @@ std::optional<std::pair<int, std::string>> Comm::poll() const {
   if (!flag) return std::nullopt;
   int count = 0;
   MPI_Get_count(&status, MPI_CHAR, &count);
-  std::string text(static_cast<std::size_t>(count), '\0');
-  MPI_Recv(text.data(), count, MPI_CHAR, status.MPI_SOURCE, status.MPI_TAG, MPI_COMM_WORLD,
-           MPI_STATUS_IGNORE);
-  return std::make_pair(status.MPI_TAG, std::move(text));
+  Message m{status.MPI_SOURCE, status.MPI_TAG, std::string(static_cast<std::size_t>(count), '\0')};
+  MPI_Recv(m.text.data(), count, MPI_CHAR, m.source, m.tag, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+  return m;
 #else
   return std::nullopt;
+#endif
+}
+
+void Comm::abort(const std::string& why) const {
+  if (size_ == 1) return;
+  std::fprintf(stderr, "boidloop: error: %s\n", why.c_str());
+  std::fflush(stderr);
+#ifdef BOIDLOOP_HAVE_MPI
+  MPI_Abort(MPI_COMM_WORLD, 2);
 #endif
 }
 

@@ -24,10 +24,20 @@ class Comm {
   long long sum(long long value) const;
   void barrier() const;
 
-  /// Sends `text` with `tag` to rank 0 (from another rank).
-  void send_to_root(int tag, const std::string& text) const;
-  /// On rank 0: a message that has arrived from any rank, as (tag, text), or nothing.
-  std::optional<std::pair<int, std::string>> poll() const;
+  struct Message {
+    int source = 0;
+    int tag = 0;
+    std::string text;
+  };
+
+  /// Sends `text` with `tag` to rank `to` (another rank).
+  void send(int to, int tag, const std::string& text) const;
+  /// A message that has arrived from any rank, or nothing (without waiting).
+  std::optional<Message> poll() const;
+
+  /// Prints "boidloop: error: WHY" and ends every rank (MPI_Abort), for an error that leaves the
+  /// other ranks waiting; with one rank it only returns.
+  void abort(const std::string& why) const;
 
  private:
   Comm();

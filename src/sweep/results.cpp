@@ -14,7 +14,7 @@ struct Column {
 };
 
 // The columns after the point's keys; each is a value of summary.json.
-constexpr std::array<Column, 44> kColumns{{
+constexpr std::array<Column, 46> kColumns{{
     {"status", "/status"},
     {"message", "/message"},
     {"flock", "/analysis/classification/flock"},
@@ -56,6 +56,8 @@ constexpr std::array<Column, 44> kColumns{{
     {"gamma_10_20", "/analysis/growth_10_20/gamma_tR"},
     {"gamma_err_10_20", "/analysis/growth_10_20/gamma_err"},
     {"lambda_crit_over_R", "/analysis/linear_theory/lambda_crit_over_R"},
+    {"delta_lag_3_7", "/analysis/linear_theory/delta_lag_from_growth_3_7"},
+    {"delta_lag_10_20", "/analysis/linear_theory/delta_lag_from_growth_10_20"},
     {"steps", "/steps"},
     {"t", "/t"},
     {"wall_s", "/wall_seconds"},

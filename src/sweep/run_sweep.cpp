@@ -1,12 +1,14 @@
 #include "sweep/run_sweep.hpp"
 
-#include <atomic>
+#include <sched.h>
+
 #include <chrono>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <memory>
 #include <mutex>
@@ -19,6 +21,7 @@
 #include "sweep/results.hpp"
 #include "sweep/results_file.hpp"
 #include "sweep/run_dir.hpp"
+#include "sweep/work_queue.hpp"
 
 namespace boidloop::sweep {
 
@@ -26,8 +29,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr int kTagRow = 1;   // a finished run's row, as JSON text
-constexpr int kTagDone = 2;  // a rank has finished its runs
+constexpr int kTagRow = 1;      // to rank 0: a finished run's row, as JSON text
+constexpr int kTagDone = 2;     // to rank 0: this rank has sent its last row
+constexpr int kTagRequest = 3;  // to rank 0: a worker here is free
+constexpr int kTagWork = 4;     // from rank 0: the index of a run to do, or -1 for none left
 
 std::string read_all(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -123,23 +128,6 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
   return p;
 }
 
-std::string join(const std::vector<int>& v) {
-  std::string s;
-  for (const int x : v) s += std::to_string(x) + " ";
-  return s;
-}
-
-std::vector<int> split(const std::string& s) {
-  std::vector<int> v;
-  std::size_t pos = 0;
-  while (pos < s.size()) {
-    const auto end = s.find(' ', pos);
-    v.push_back(std::stoi(s.substr(pos, end - pos)));
-    pos = end + 1;
-  }
-  return v;
-}
-
 // Rows that worker threads have finished, for the thread that writes or sends them.
 struct Outbox {
   std::mutex mutex;
@@ -148,10 +136,10 @@ struct Outbox {
   int workers_left = 0;
 };
 
-void work(const SweepSpec& spec, const std::vector<RunPoint>& runs, const std::vector<int>& mine,
-          std::atomic<std::size_t>& next, const SweepOptions& o, Outbox& box) {
-  for (std::size_t k = next++; k < mine.size(); k = next++) {
-    const RunPoint& r = runs[mine[k]];
+void work(const SweepSpec& spec, const std::vector<RunPoint>& runs, WorkQueue& queue,
+          const SweepOptions& o, Outbox& box) {
+  while (const std::optional<int> i = queue.take()) {
+    const RunPoint& r = runs[*i];
     const fs::path dir = fs::path(o.out) / r.dir_name;
     ResultRow row;
     try {
@@ -171,6 +159,86 @@ void work(const SweepSpec& spec, const std::vector<RunPoint>& runs, const std::v
   box.ready.notify_one();
 }
 
+// The cores this process may use: those it is bound to (taskset, a batch system's cgroup,
+// mpirun's binding), or, when it is bound to none in particular, its share of the machine's.
+int default_jobs(const Comm& comm, int threads_per_run) {
+  const int machine = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  int cores = machine / comm.local_size();
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) < machine)
+    cores = CPU_COUNT(&set);
+  return std::max(1, cores / std::max(1, threads_per_run));
+}
+
+// The rows of a finished run arrive in one thread per process, which waits for them or for a
+// message: each ending of a loop below takes what is there and does what it says.
+struct Loop {
+  std::deque<ResultRow> rows;
+  bool workers_done = false;
+};
+
+Loop wait_for_rows(Outbox& box, bool mpi) {
+  Loop l;
+  std::unique_lock lock(box.mutex);
+  box.ready.wait_for(lock, std::chrono::milliseconds(mpi ? 5 : 500),
+                     [&] { return !box.rows.empty() || box.workers_left == 0; });
+  l.rows.swap(box.rows);
+  l.workers_done = box.workers_left == 0;
+  return l;
+}
+
+// Rank 0: writes every row (its own and those sent to it), hands out the runs other ranks ask
+// for, and returns once its workers and every other rank are done.
+int serve(const Comm& comm, WorkQueue& queue, Outbox& box,
+          const std::function<void(const ResultRow&)>& record) {
+  int ranks_done = 0;
+  for (;;) {
+    const Loop l = wait_for_rows(box, comm.size() > 1);
+    for (const auto& row : l.rows) record(row);
+    while (auto m = comm.poll()) {
+      if (m->tag == kTagRow) {
+        record(ResultRow::parse(m->text));
+      } else if (m->tag == kTagRequest) {
+        const std::optional<int> i = queue.try_take();
+        comm.send(m->source, kTagWork, std::to_string(i ? *i : -1));
+      } else if (m->tag == kTagDone) {
+        ++ranks_done;
+      }
+    }
+    if (l.workers_done && ranks_done == comm.size() - 1) return ranks_done;
+  }
+}
+
+// Another rank: asks rank 0 for a run whenever a worker would otherwise wait, sends each row to
+// rank 0, and says when it is done (after its last row: messages between two ranks keep order).
+void follow(const Comm& comm, WorkQueue& queue, Outbox& box) {
+  int asked = 0;  // requests without an answer yet
+  bool no_more = false;
+  for (;;) {
+    const Loop l = wait_for_rows(box, true);
+    for (const auto& row : l.rows) comm.send(0, kTagRow, row.dump());
+    while (auto m = comm.poll()) {
+      if (m->tag != kTagWork) continue;
+      --asked;
+      const int i = std::stoi(m->text);
+      if (i >= 0) {
+        queue.push(i);
+      } else if (!no_more) {
+        no_more = true;
+        queue.close();
+      }
+    }
+    while (!no_more && static_cast<int>(queue.size()) + asked < queue.waiting()) {
+      comm.send(0, kTagRequest, "");
+      ++asked;
+    }
+    if (l.workers_done && asked == 0) {
+      comm.send(0, kTagDone, "");
+      return;
+    }
+  }
+}
+
 }  // namespace
 
 SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
@@ -180,42 +248,39 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
 
   std::unique_ptr<ResultsFile> csv, jsonl;
   Prepared prep;
-  std::string error, pending_text;
+  std::string error, todo_text;
   if (comm.rank() == 0) {
     try {
       prep = prepare(spec, runs, o, csv, jsonl);
     } catch (const std::exception& e) {
       error = e.what();
     }
-    pending_text = join(prep.pending);
+    todo_text = std::to_string(prep.pending.size());
   }
   comm.broadcast(error);
   if (!error.empty()) throw io::ConfigError(error);
-  comm.broadcast(pending_text);
-  const std::vector<int> pending = split(pending_text);
+  comm.broadcast(todo_text);
+  const int todo = std::stoi(todo_text);
 
-  // Rank r takes every size-th run still to do.
-  std::vector<int> mine;
-  for (std::size_t k = comm.rank(); k < pending.size(); k += comm.size())
-    mine.push_back(pending[k]);
-  int jobs = o.jobs;
-  if (jobs <= 0) {
-    const int cores = static_cast<int>(std::thread::hardware_concurrency());
-    jobs = std::max(1, cores / comm.local_size() / std::max(1, o.threads_per_run));
+  // Rank 0 holds every run still to do; other ranks get them one at a time as their workers free
+  // up, so that a rank with long runs does not hold up the others.
+  WorkQueue queue;
+  if (comm.rank() == 0) {
+    for (const int i : prep.pending) queue.push(i);
+    queue.close();
   }
-  jobs = std::min<int>(jobs, static_cast<int>(mine.size()));
+  int jobs = o.jobs > 0 ? o.jobs : default_jobs(comm, o.threads_per_run);
+  jobs = std::max(1, std::min(jobs, todo));
 
-  if (comm.rank() == 0 && o.progress) o.progress(0, static_cast<int>(pending.size()));
+  if (comm.rank() == 0 && o.progress) o.progress(0, todo);
   Outbox box;
   box.workers_left = jobs;
-  std::atomic<std::size_t> next{0};
   std::vector<std::thread> workers;
   for (int j = 0; j < jobs; ++j)
-    workers.emplace_back(work, std::cref(spec), std::cref(runs), std::cref(mine), std::ref(next),
-                         std::cref(o), std::ref(box));
+    workers.emplace_back(work, std::cref(spec), std::cref(runs), std::ref(queue), std::cref(o),
+                         std::ref(box));
 
-  int ran = 0, ranks_done = 0;
-  const int todo = static_cast<int>(pending.size());
+  int ran = 0;
   auto record = [&](const ResultRow& row) {
     csv->append(row);
     jsonl->append(row);
@@ -225,44 +290,25 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
                    row["message"].get<std::string>().c_str());
     if (o.progress) o.progress(ran, todo);
   };
-  for (;;) {
-    std::deque<ResultRow> got;
-    bool finished = false;
-    {
-      std::unique_lock lock(box.mutex);
-      box.ready.wait_for(lock, std::chrono::milliseconds(comm.size() > 1 ? 20 : 500),
-                         [&] { return !box.rows.empty() || box.workers_left == 0; });
-      got.swap(box.rows);
-      finished = box.workers_left == 0;
-    }
-    for (const auto& row : got) {
-      if (comm.rank() == 0)
-        record(row);
-      else
-        comm.send_to_root(kTagRow, row.dump());
-    }
-    if (comm.rank() == 0) {
-      while (auto m = comm.poll()) {
-        if (m->first == kTagRow)
-          record(ResultRow::parse(m->second));
-        else if (m->first == kTagDone)
-          ++ranks_done;
-      }
-    }
-    if (!finished) continue;
-    if (comm.rank() != 0) {
-      comm.send_to_root(kTagDone, "");
-      break;
-    }
-    if (ranks_done == comm.size() - 1) break;
+  try {
+    if (comm.rank() == 0)
+      serve(comm, queue, box, record);
+    else
+      follow(comm, queue, box);
+  } catch (const std::exception& e) {
+    // A table that cannot be written: the runs under way finish (their directories are kept for
+    // --resume) and no new one starts.
+    queue.cancel();
+    for (auto& w : workers) w.join();
+    if (comm.size() > 1) comm.abort(std::string("rank 0: ") + e.what());
+    throw;
   }
   for (auto& w : workers) w.join();
 
   SweepReport report;
   report.total = static_cast<int>(runs.size());
   report.ranks = comm.size();
-  report.done_before = prep.done_before;
-  std::string failed_text = "0";
+  std::string counts = "0 0";
   if (comm.rank() == 0) {
     std::vector<RunKey> order;
     for (const auto& r : runs) order.emplace_back(r.index, r.replica);
@@ -271,11 +317,11 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
     int failed = 0;
     for (const auto& line : jsonl->lines())
       if (nlohmann::json::parse(line).value("status", "") != "completed") ++failed;
-    failed_text = std::to_string(failed) + " " + std::to_string(prep.done_before);
+    counts = std::to_string(failed) + " " + std::to_string(prep.done_before);
   }
-  comm.broadcast(failed_text);
-  report.failed = std::stoi(failed_text);
-  report.done_before = std::stoi(failed_text.substr(failed_text.find(' ') + 1));
+  comm.broadcast(counts);
+  report.failed = std::stoi(counts);
+  report.done_before = std::stoi(counts.substr(counts.find(' ') + 1));
   report.ran = static_cast<int>(comm.sum(comm.rank() == 0 ? ran : 0));
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return report;

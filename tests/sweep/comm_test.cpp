@@ -23,7 +23,8 @@ TEST(Comm, OneProcessOutsideMpirun) {
   EXPECT_EQ(c.sum(41), 41);
   c.barrier();
   EXPECT_FALSE(c.poll().has_value());
-  EXPECT_EQ(&Comm::world(), &c);  // one world
+  c.abort("with one rank there is no one to stop");  // returns: the caller's error is enough
+  EXPECT_EQ(&Comm::world(), &c);                     // one world
 }
 
 TEST(Comm, RankFromTheLaunchersEnvironment) {
