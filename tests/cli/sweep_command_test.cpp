@@ -37,12 +37,12 @@ const char* kSpec =
     "[base.model]\nn_boids = 20\nn_nodes = 60\n[base.run]\nt_max = 0.2\n"
     "[vary.alpha_bend]\nfirst = 1e-3\nfactor = 10\ncount = 3\n";
 
-// The same with four replicas: twelve runs, long enough a sweep to be killed in many places.
+// Four points times four replicas: sixteen runs, long enough a sweep to be killed in many places.
 const char* kKillSpec =
     "[sweep]\nname = \"tiny\"\nreplicas = 4\nseed = 3\n"
     "[base.model]\nn_boids = 20\nn_nodes = 60\n[base.run]\nt_max = 0.2\n"
-    "[vary.alpha_bend]\nfirst = 1e-3\nfactor = 10\ncount = 3\n";
-constexpr int kKillRuns = 12;
+    "[vary.alpha_bend]\nfirst = 1e-4\nfactor = 10\ncount = 4\n";
+constexpr int kKillRuns = 16;
 
 // The lines of a table without the wall_s column, the one value that differs between equal runs.
 std::vector<std::string> rows_without_wall(const std::string& csv) {
@@ -185,12 +185,12 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
   const unsigned seed = std::random_device{}();
   SCOPED_TRACE("kill moments from seed " + std::to_string(seed));
   std::mt19937 rng(seed);
-  // Each try is killed once its sweep has finished a random number of further runs (0, 1 or 2),
-  // after a further random part of one run's time: kills fall while it starts, inside a run's
-  // files, between a summary and its row, and (the last) around the final table.
-  const double per_run = span * 2 / kKillRuns;
+  // Eight tries, each killed at a random moment: the first while it starts (maybe inside its
+  // first runs), six once it has finished one more run than the last try left, plus a random
+  // part of one run's time (inside a run's files, between a summary and its row, between runs),
+  // and the last once every run has its summary (while it writes the final tables, or after).
+  const double per_run = span / kKillRuns;  // two at once: about half a run's time
   std::uniform_real_distribution<double> extra(0.0, per_run);
-  std::uniform_int_distribution<int> further(0, 2);
   const auto wait_for = [&](std::size_t target) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     while (finished_runs(out("killed")).size() < target && std::chrono::steady_clock::now() < until)
@@ -202,10 +202,11 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
     const pid_t pid = spawn(args, dir());
     ASSERT_GT(pid, 0);
     const std::size_t done = finished.size();
-    const std::size_t target =
-        attempt == 7 ? kKillRuns : std::min<std::size_t>(done + further(rng), kKillRuns - 1);
+    const std::size_t target = attempt == 0   ? 0
+                               : attempt == 7 ? kKillRuns
+                                              : std::min<std::size_t>(done + 1, kKillRuns - 1);
     wait_for(target);
-    std::this_thread::sleep_for(std::chrono::duration<double>(extra(rng)));
+    std::this_thread::sleep_for(std::chrono::duration<double>(extra(rng) / (attempt == 7 ? 4 : 1)));
     ::kill(pid, SIGKILL);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -219,7 +220,7 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
     killed_mid_sweep += was_killed && finished.size() > done && finished.size() < kKillRuns;
   }
   EXPECT_GE(kills, 5) << "the sweep ended before it could be killed 5 times";
-  EXPECT_GE(killed_mid_sweep, 3) << "too few kills fell between the first and the last run";
+  EXPECT_GE(killed_mid_sweep, 4) << "too few kills fell between the first and the last run";
 
   const CliResult last = run(args);
   ASSERT_EQ(last.exit_code, 0) << last;
