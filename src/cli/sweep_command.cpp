@@ -71,7 +71,10 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& o) {
   cmd->add_option("spec", o.spec, "the sweep file (TOML; docs/sweeps.md)")->required();
   cmd->add_option("--out", o.out, "output directory, empty or new (or the same with --resume)")
       ->required();
-  cmd->add_option("--jobs,-j", o.jobs, "runs at once (default: all cores, shared among MPI ranks)")
+  cmd->add_option(
+         "--jobs,-j", o.jobs,
+         "runs at once in this process (default: one per core it may use; under mpirun the "
+         "cores of a machine are shared among its ranks)")
       ->check(CLI::Range(0, 4096));
   cmd->add_flag("--resume", o.resume,
                 "continue an interrupted sweep in --out: finished runs are kept, unfinished run "
@@ -100,6 +103,10 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& o) {
       "  boidloop sweep fig1a.toml --out runs/fig1a\n"
       "  boidloop sweep fig1a.toml --out runs/fig1a --resume     after a kill or a reboot\n"
       "  mpirun -np 4 boidloop sweep fig1a.toml --out runs/fig1a  ranks share the runs\n"
+      "\n"
+      "A sweep killed at any moment loses no finished run with --resume: a run directory counts\n"
+      "as done once its summary.json is written (last), rows are appended whole, and the tables\n"
+      "are sorted by point and replica at the end.\n"
       "\n"
       "Exit status: 0 every run completed, 1 some run failed (its row says why), 2 bad input.");
   return cmd;

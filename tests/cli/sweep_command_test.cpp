@@ -251,23 +251,31 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
 
 // ---- Acceptance: two MPI ranks give the single-process table ----
 
-TEST_F(SweepCommand, TwoMpiRanksGiveTheSingleProcessTable) {
-#ifndef BOIDLOOP_HAVE_MPI
-  GTEST_SKIP() << "built without MPI";
+class MpiSweep : public SweepCommand {
+ protected:
+  // `mpirun -np 2 boidloop ARGS` in dir(); returns mpirun's exit status and its output.
+  std::pair<int, std::string> mpirun(const std::string& args) const {
+    const std::string cmd = "cd '" + dir().string() + "' && '" + which("mpirun") +
+                            "' --allow-run-as-root --oversubscribe -np 2 '" +
+                            testing::boidloop_exe() + "' " + args + " > .capture/mpi.out 2>&1";
+    const int rc = std::system(cmd.c_str());
+    return {rc, read_file(dir() / ".capture" / "mpi.out")};
+  }
+};
+
+#ifdef BOIDLOOP_HAVE_MPI
+#define BOIDLOOP_NEED_MPIRUN() \
+  if (which("mpirun").empty()) GTEST_SKIP() << "no mpirun on PATH"
 #else
-  const std::string mpirun = which("mpirun");
-  if (mpirun.empty()) GTEST_SKIP() << "no mpirun on PATH";
+#define BOIDLOOP_NEED_MPIRUN() GTEST_SKIP() << "built without MPI"
+#endif
+
+TEST_F(MpiSweep, TwoRanksGiveTheSingleProcessTable) {
+  BOIDLOOP_NEED_MPIRUN();
   write("tiny.toml", kSpec);
   const CliResult one = run({"sweep", "tiny.toml", "--out", "one", "--jobs", "1", "--quiet"});
   ASSERT_EQ(one.exit_code, 0) << one;
-
-  const fs::path capture = dir() / ".capture";
-  const std::string cmd = "cd '" + dir().string() + "' && '" + mpirun +
-                          "' --allow-run-as-root --oversubscribe -np 2 '" +
-                          testing::boidloop_exe() +
-                          "' sweep tiny.toml --out two --jobs 1 > .capture/mpi.out 2>&1";
-  const int rc = std::system(cmd.c_str());
-  const std::string log = read_file(capture / "mpi.out");
+  const auto [rc, log] = mpirun("sweep tiny.toml --out two --jobs 1");
   ASSERT_EQ(rc, 0) << log;
   // One sweep on two ranks (not two sweeps of one rank each), reported once, by rank 0.
   EXPECT_TRUE(contains(log, "sweep tiny: 6 runs (0 done before, 6 now)")) << log;
@@ -275,7 +283,24 @@ TEST_F(SweepCommand, TwoMpiRanksGiveTheSingleProcessTable) {
   EXPECT_EQ(log.find("sweep tiny:"), log.rfind("sweep tiny:")) << log;
   EXPECT_EQ(rows_without_wall(read("two/results.csv")), rows_without_wall(read("one/results.csv")));
   EXPECT_EQ(finished_runs(out("two")).size(), 6u);
-#endif
+
+  // Resumed on two ranks with fewer runs left than workers: the same table again.
+  fs::remove_all(out("two") / "p0001-r1");
+  fs::remove(out("two") / "p0002-r0" / "summary.json");
+  const auto [rc2, log2] = mpirun("sweep tiny.toml --out two --jobs 2 --resume");
+  ASSERT_EQ(rc2, 0) << log2;
+  EXPECT_TRUE(contains(log2, "sweep tiny: 6 runs (4 done before, 2 now)")) << log2;
+  EXPECT_EQ(rows_without_wall(read("two/results.csv")), rows_without_wall(read("one/results.csv")));
+}
+
+TEST_F(MpiSweep, BadSweepFileIsReportedOnce) {
+  BOIDLOOP_NEED_MPIRUN();
+  write("bad.toml", "[vary.alpha_bnd]\nvalues = [1e-3]\n");
+  const auto [rc, log] = mpirun("sweep bad.toml --out out");
+  EXPECT_NE(rc, 0) << log;
+  EXPECT_TRUE(contains(log, "bad.toml:1: unknown key 'alpha_bnd' in [vary]")) << log;
+  EXPECT_EQ(log.find("unknown key"), log.rfind("unknown key")) << log;
+  EXPECT_FALSE(fs::exists(out()));
 }
 
 }  // namespace
