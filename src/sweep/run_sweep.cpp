@@ -21,6 +21,7 @@
 #include "sweep/results.hpp"
 #include "sweep/results_file.hpp"
 #include "sweep/run_dir.hpp"
+#include "sweep/sweep_lock.hpp"
 #include "sweep/work_queue.hpp"
 
 namespace boidloop::sweep {
@@ -76,6 +77,7 @@ bool non_empty_dir(const fs::path& dir) {
 struct Prepared {
   std::vector<int> pending;  // indices into the runs still to do
   int done_before = 0;
+  std::unique_ptr<SweepLock> lock;  // held until the sweep ends
 };
 
 // Rank 0: checks and creates the output directory, recovers the rows of finished runs that the
@@ -92,6 +94,7 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
     throw io::ConfigError("--out " + o.out + ": exists and is not a directory");
   fs::create_directories(out, ec);
   if (ec) throw io::ConfigError("--out " + o.out + ": cannot create: " + ec.message());
+  auto lock = std::make_unique<SweepLock>(out);
 
   const std::string plan = plan_text(spec, runs);
   const fs::path plan_path = out / "sweep.json";
@@ -108,6 +111,7 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
   jsonl = std::make_unique<ResultsFile>(out / "results.jsonl", ResultsFile::Kind::jsonl, "");
 
   Prepared p;
+  p.lock = std::move(lock);
   for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
     const RunPoint& r = runs[i];
     const fs::path dir = out / r.dir_name;

@@ -17,6 +17,7 @@
 #include "io/config.hpp"
 #include "sweep/points.hpp"
 #include "sweep/results.hpp"
+#include "sweep/sweep_lock.hpp"
 
 namespace boidloop::sweep {
 namespace {
@@ -161,6 +162,17 @@ TEST_F(RunSweepTest, ResumeRecoversLostRowsAndRerunsUnfinishedRuns) {
   const auto at = full.find("\n0,1,") + 1;
   const std::string row01 = full.substr(at, full.find('\n', at) + 1 - at);
   EXPECT_NE(read(out / "results.csv").find(row01), std::string::npos) << row01;
+}
+
+TEST_F(RunSweepTest, OneSweepAtATimeInADirectory) {
+  sweep("out");
+  const SweepLock other(dir_ / "out");  // as if another sweep were running there
+  try {
+    sweep("out", true);
+    FAIL() << "no error";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("another sweep"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(RunSweepTest, ResumeOfADifferentSweepIsRefused) {
