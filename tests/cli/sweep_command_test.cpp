@@ -37,12 +37,12 @@ const char* kSpec =
     "[base.model]\nn_boids = 20\nn_nodes = 60\n[base.run]\nt_max = 0.2\n"
     "[vary.alpha_bend]\nfirst = 1e-3\nfactor = 10\ncount = 3\n";
 
-// The same with four replicas: twelve runs, long enough a sweep to be killed in many places.
+// Four points times four replicas: sixteen runs, long enough a sweep to be killed in many places.
 const char* kKillSpec =
     "[sweep]\nname = \"tiny\"\nreplicas = 4\nseed = 3\n"
     "[base.model]\nn_boids = 20\nn_nodes = 60\n[base.run]\nt_max = 0.2\n"
-    "[vary.alpha_bend]\nfirst = 1e-3\nfactor = 10\ncount = 3\n";
-constexpr int kKillRuns = 12;
+    "[vary.alpha_bend]\nfirst = 1e-4\nfactor = 10\ncount = 4\n";
+constexpr int kKillRuns = 16;
 
 // The lines of a table without the wall_s column, the one value that differs between equal runs.
 std::vector<std::string> rows_without_wall(const std::string& csv) {
@@ -185,12 +185,12 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
   const unsigned seed = std::random_device{}();
   SCOPED_TRACE("kill moments from seed " + std::to_string(seed));
   std::mt19937 rng(seed);
-  // Each try is killed once its sweep has finished a random number of further runs (0, 1 or 2),
-  // after a further random part of one run's time: kills fall while it starts, inside a run's
-  // files, between a summary and its row, and (the last) around the final table.
-  const double per_run = span * 2 / kKillRuns;
+  // Eight tries, each killed at a random moment: the first while it starts (maybe inside its
+  // first runs), six once it has finished one more run than the last try left, plus a random
+  // part of one run's time (inside a run's files, between a summary and its row, between runs),
+  // and the last once every run has its summary (while it writes the final tables, or after).
+  const double per_run = span / kKillRuns;  // two at once: about half a run's time
   std::uniform_real_distribution<double> extra(0.0, per_run);
-  std::uniform_int_distribution<int> further(0, 2);
   const auto wait_for = [&](std::size_t target) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
     while (finished_runs(out("killed")).size() < target && std::chrono::steady_clock::now() < until)
@@ -202,10 +202,11 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
     const pid_t pid = spawn(args, dir());
     ASSERT_GT(pid, 0);
     const std::size_t done = finished.size();
-    const std::size_t target =
-        attempt == 7 ? kKillRuns : std::min<std::size_t>(done + further(rng), kKillRuns - 1);
+    const std::size_t target = attempt == 0   ? 0
+                               : attempt == 7 ? kKillRuns
+                                              : std::min<std::size_t>(done + 1, kKillRuns - 1);
     wait_for(target);
-    std::this_thread::sleep_for(std::chrono::duration<double>(extra(rng)));
+    std::this_thread::sleep_for(std::chrono::duration<double>(extra(rng) / (attempt == 7 ? 4 : 1)));
     ::kill(pid, SIGKILL);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -219,7 +220,7 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
     killed_mid_sweep += was_killed && finished.size() > done && finished.size() < kKillRuns;
   }
   EXPECT_GE(kills, 5) << "the sweep ended before it could be killed 5 times";
-  EXPECT_GE(killed_mid_sweep, 3) << "too few kills fell between the first and the last run";
+  EXPECT_GE(killed_mid_sweep, 4) << "too few kills fell between the first and the last run";
 
   const CliResult last = run(args);
   ASSERT_EQ(last.exit_code, 0) << last;
@@ -250,23 +251,31 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
 
 // ---- Acceptance: two MPI ranks give the single-process table ----
 
-TEST_F(SweepCommand, TwoMpiRanksGiveTheSingleProcessTable) {
-#ifndef BOIDLOOP_HAVE_MPI
-  GTEST_SKIP() << "built without MPI";
+class MpiSweep : public SweepCommand {
+ protected:
+  // `mpirun -np 2 boidloop ARGS` in dir(); returns mpirun's exit status and its output.
+  std::pair<int, std::string> mpirun(const std::string& args) const {
+    const std::string cmd = "cd '" + dir().string() + "' && '" + which("mpirun") +
+                            "' --allow-run-as-root --oversubscribe -np 2 '" +
+                            testing::boidloop_exe() + "' " + args + " > .capture/mpi.out 2>&1";
+    const int rc = std::system(cmd.c_str());
+    return {rc, read_file(dir() / ".capture" / "mpi.out")};
+  }
+};
+
+#ifdef BOIDLOOP_HAVE_MPI
+#define BOIDLOOP_NEED_MPIRUN() \
+  if (which("mpirun").empty()) GTEST_SKIP() << "no mpirun on PATH"
 #else
-  const std::string mpirun = which("mpirun");
-  if (mpirun.empty()) GTEST_SKIP() << "no mpirun on PATH";
+#define BOIDLOOP_NEED_MPIRUN() GTEST_SKIP() << "built without MPI"
+#endif
+
+TEST_F(MpiSweep, TwoRanksGiveTheSingleProcessTable) {
+  BOIDLOOP_NEED_MPIRUN();
   write("tiny.toml", kSpec);
   const CliResult one = run({"sweep", "tiny.toml", "--out", "one", "--jobs", "1", "--quiet"});
   ASSERT_EQ(one.exit_code, 0) << one;
-
-  const fs::path capture = dir() / ".capture";
-  const std::string cmd = "cd '" + dir().string() + "' && '" + mpirun +
-                          "' --allow-run-as-root --oversubscribe -np 2 '" +
-                          testing::boidloop_exe() +
-                          "' sweep tiny.toml --out two --jobs 1 > .capture/mpi.out 2>&1";
-  const int rc = std::system(cmd.c_str());
-  const std::string log = read_file(capture / "mpi.out");
+  const auto [rc, log] = mpirun("sweep tiny.toml --out two --jobs 1");
   ASSERT_EQ(rc, 0) << log;
   // One sweep on two ranks (not two sweeps of one rank each), reported once, by rank 0.
   EXPECT_TRUE(contains(log, "sweep tiny: 6 runs (0 done before, 6 now)")) << log;
@@ -274,7 +283,24 @@ TEST_F(SweepCommand, TwoMpiRanksGiveTheSingleProcessTable) {
   EXPECT_EQ(log.find("sweep tiny:"), log.rfind("sweep tiny:")) << log;
   EXPECT_EQ(rows_without_wall(read("two/results.csv")), rows_without_wall(read("one/results.csv")));
   EXPECT_EQ(finished_runs(out("two")).size(), 6u);
-#endif
+
+  // Resumed on two ranks with fewer runs left than workers: the same table again.
+  fs::remove_all(out("two") / "p0001-r1");
+  fs::remove(out("two") / "p0002-r0" / "summary.json");
+  const auto [rc2, log2] = mpirun("sweep tiny.toml --out two --jobs 2 --resume");
+  ASSERT_EQ(rc2, 0) << log2;
+  EXPECT_TRUE(contains(log2, "sweep tiny: 6 runs (4 done before, 2 now)")) << log2;
+  EXPECT_EQ(rows_without_wall(read("two/results.csv")), rows_without_wall(read("one/results.csv")));
+}
+
+TEST_F(MpiSweep, BadSweepFileIsReportedOnce) {
+  BOIDLOOP_NEED_MPIRUN();
+  write("bad.toml", "[vary.alpha_bnd]\nvalues = [1e-3]\n");
+  const auto [rc, log] = mpirun("sweep bad.toml --out out");
+  EXPECT_NE(rc, 0) << log;
+  EXPECT_TRUE(contains(log, "bad.toml:1: unknown key 'alpha_bnd' in [vary]")) << log;
+  EXPECT_EQ(log.find("unknown key"), log.rfind("unknown key")) << log;
+  EXPECT_FALSE(fs::exists(out()));
 }
 
 }  // namespace
