@@ -49,13 +49,10 @@ def shade(ax, rows):
 
 def panel(ax, rows, letter):
     shade(ax, rows)
-    seen = set()
     for r in rows:
         m = MARKERS.get(r["flock"], UNCLASSIFIED)
-        label = None if m["label"] in seen else m["label"]
-        seen.add(m["label"])
         ax.scatter(number(r["x"]), number(r["y"]), marker=m["marker"], color=m["color"],
-                   s=36, label=label, zorder=3)
+                   s=36, zorder=3)
     ax.set_xscale("log")
     ax.set_yscale("log")
     ax.set_xlabel(r"$d_{align}/R$")
@@ -66,14 +63,27 @@ def panel(ax, rows, letter):
         ticks = sorted({number(r["y"]) for r in rows})
         ax.set_yticks(ticks)
         ax.set_yticklabels([f"{t:g}" for t in ticks])
-    ax.legend(fontsize=7, loc="lower left", framealpha=0.8)
+
+
+def legend(fig, tables):
+    """One legend for the three panels, below them, so that it hides no run."""
+    shown = {r["flock"] for rows in tables for r in rows}
+    entries = [m for k, m in MARKERS.items() if k in shown]
+    if shown - set(MARKERS):
+        entries.append(UNCLASSIFIED)
+    handles = [plt.Line2D([], [], linestyle="", marker=m["marker"], color=m["color"],
+                          markersize=7, label=m["label"]) for m in entries]
+    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=9,
+               frameon=False)
 
 
 def main(out):
-    fig, axes = plt.subplots(1, 3, figsize=(14, 4.2))
-    for ax, letter in zip(axes, "abc"):
-        panel(ax, read_table(f"{out}/fig2{letter}.csv"), letter)
-    fig.tight_layout()
+    fig, axes = plt.subplots(1, 3, figsize=(14, 4.6))
+    tables = [read_table(f"{out}/fig2{letter}.csv") for letter in "abc"]
+    for ax, rows, letter in zip(axes, tables, "abc"):
+        panel(ax, rows, letter)
+    legend(fig, tables)
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     save(fig, f"{out}/fig2.png")
 
 

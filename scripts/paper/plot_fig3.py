@@ -32,7 +32,7 @@ def main(out):
         ax.set_title(f"({letter}) $\\beta_{{swim}}$ = {beta:g}")
         ax.grid(True, which="both", alpha=0.2)
     axes[0].set_ylabel(r"$\omega/(k v_0)$, Eq. (24)")
-    axes[0].legend(fontsize=8, loc="upper left")
+    axes[-1].legend(fontsize=8, loc="upper right")
     fig.tight_layout()
     save(fig, f"{out}/fig3.png")
 
