@@ -1,0 +1,334 @@
+#include "sweep/run_sweep.hpp"
+
+#include <sched.h>
+
+#include <chrono>
+#include <condition_variable>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <memory>
+#include <mutex>
+#include <thread>
+
+#include "io/atomic_file.hpp"
+#include "io/config.hpp"
+#include "sweep/comm.hpp"
+#include "sweep/points.hpp"
+#include "sweep/results.hpp"
+#include "sweep/results_file.hpp"
+#include "sweep/run_dir.hpp"
+#include "sweep/sweep_lock.hpp"
+#include "sweep/work_queue.hpp"
+
+namespace boidloop::sweep {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kTagRow = 1;      // to rank 0: a finished run's row, as JSON text
+constexpr int kTagDone = 2;     // to rank 0: this rank has sent its last row
+constexpr int kTagRequest = 3;  // to rank 0: a worker here is free
+constexpr int kTagWork = 4;     // from rank 0: the index of a run to do, or -1 for none left
+
+std::string read_all(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+// FNV-1a: a fingerprint of each run's config, so that --resume can tell a changed sweep.
+std::uint64_t fingerprint(const std::string& text) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const char c : text) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;
+  }
+  return h;
+}
+
+// sweep.json: what each run directory is to hold.
+std::string plan_text(const SweepSpec& spec, const std::vector<RunPoint>& runs) {
+  nlohmann::ordered_json plan;
+  plan["name"] = spec.name;
+  plan["runs"] = nlohmann::ordered_json::array();
+  for (const auto& r : runs) {
+    char hash[17];
+    std::snprintf(hash, sizeof hash, "%016llx",
+                  static_cast<unsigned long long>(fingerprint(io::to_toml(r.params))));
+    plan["runs"].push_back({{"point", r.index},
+                            {"replica", r.replica},
+                            {"dir", r.dir_name},
+                            {"seed", r.params.seed},
+                            {"config", hash}});
+  }
+  return plan.dump(1) + "\n";
+}
+
+bool non_empty_dir(const fs::path& dir) {
+  std::error_code ec;
+  return fs::is_directory(dir, ec) && fs::directory_iterator(dir, ec) != fs::directory_iterator();
+}
+
+// What rank 0 found in the output directory.
+struct Prepared {
+  std::vector<int> pending;  // indices into the runs still to do
+  int done_before = 0;
+  std::unique_ptr<SweepLock> lock;  // held until the sweep ends
+};
+
+// Rank 0: checks and creates the output directory, recovers the rows of finished runs that the
+// tables lack, and removes unfinished run directories.
+Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const SweepOptions& o,
+                 std::unique_ptr<ResultsFile>& csv, std::unique_ptr<ResultsFile>& jsonl) {
+  const fs::path out = o.out;
+  if (non_empty_dir(out) && !o.resume)
+    throw io::ConfigError("--out " + o.out +
+                          ": the directory is not empty; use --resume to continue the sweep "
+                          "there, or give a new --out");
+  std::error_code ec;
+  if (fs::exists(out, ec) && !fs::is_directory(out, ec))
+    throw io::ConfigError("--out " + o.out + ": exists and is not a directory");
+  fs::create_directories(out, ec);
+  if (ec) throw io::ConfigError("--out " + o.out + ": cannot create: " + ec.message());
+  auto lock = std::make_unique<SweepLock>(out);
+
+  const std::string plan = plan_text(spec, runs);
+  const fs::path plan_path = out / "sweep.json";
+  if (fs::exists(plan_path, ec) && read_all(plan_path) != plan)
+    throw io::ConfigError("--out " + o.out +
+                          ": it holds a different sweep (its sweep.json "
+                          "differs from the runs of " +
+                          spec.source + "); --resume continues only the same sweep");
+  io::write_file_atomic(plan_path, plan);
+  fs::remove(io::temporary_name(out / "results.csv"), ec);
+  fs::remove(io::temporary_name(out / "results.jsonl"), ec);
+  csv =
+      std::make_unique<ResultsFile>(out / "results.csv", ResultsFile::Kind::csv, csv_header(spec));
+  jsonl = std::make_unique<ResultsFile>(out / "results.jsonl", ResultsFile::Kind::jsonl, "");
+
+  Prepared p;
+  p.lock = std::move(lock);
+  for (int i = 0; i < static_cast<int>(runs.size()); ++i) {
+    const RunPoint& r = runs[i];
+    const fs::path dir = out / r.dir_name;
+    if (run_dir_complete(dir)) {
+      const auto summary = nlohmann::json::parse(read_all(dir / "summary.json"), nullptr, false);
+      if (!summary.is_discarded()) {
+        const RunKey key{r.index, r.replica};
+        const ResultRow row = result_row(spec, r, summary);
+        if (!csv->has(key)) csv->append(row);
+        if (!jsonl->has(key)) jsonl->append(row);
+        ++p.done_before;
+        continue;
+      }
+    }
+    fs::remove_all(dir, ec);  // unfinished: it starts again from nothing
+    p.pending.push_back(i);
+  }
+  return p;
+}
+
+// Rows that worker threads have finished, for the thread that writes or sends them.
+struct Outbox {
+  std::mutex mutex;
+  std::condition_variable ready;
+  std::deque<ResultRow> rows;
+  int workers_left = 0;
+};
+
+void work(const SweepSpec& spec, const std::vector<RunPoint>& runs, WorkQueue& queue,
+          const SweepOptions& o, Outbox& box) {
+  while (const std::optional<int> i = queue.take()) {
+    const RunPoint& r = runs[*i];
+    const fs::path dir = fs::path(o.out) / r.dir_name;
+    ResultRow row;
+    try {
+      fs::create_directories(dir);
+      RunDirOptions ro;
+      ro.threads = o.threads_per_run;
+      row = result_row(spec, r, run_in_dir(dir, r.params, std::nullopt, ro).summary);
+    } catch (const std::exception& e) {
+      row = failed_row(spec, r, e.what());
+    }
+    const std::lock_guard lock(box.mutex);
+    box.rows.push_back(std::move(row));
+    box.ready.notify_one();
+  }
+  const std::lock_guard lock(box.mutex);
+  --box.workers_left;
+  box.ready.notify_one();
+}
+
+// The cores this process may use: those it is bound to (taskset, a batch system's cgroup,
+// mpirun's binding), or, when it is bound to none in particular, its share of the machine's.
+int default_jobs(const Comm& comm, int threads_per_run) {
+  const int machine = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  int cores = machine / comm.local_size();
+  cpu_set_t set;
+  if (sched_getaffinity(0, sizeof set, &set) == 0 && CPU_COUNT(&set) < machine)
+    cores = CPU_COUNT(&set);
+  return std::max(1, cores / std::max(1, threads_per_run));
+}
+
+// The rows of a finished run arrive in one thread per process, which waits for them or for a
+// message: each ending of a loop below takes what is there and does what it says.
+struct Loop {
+  std::deque<ResultRow> rows;
+  bool workers_done = false;
+};
+
+Loop wait_for_rows(Outbox& box, bool mpi) {
+  Loop l;
+  std::unique_lock lock(box.mutex);
+  box.ready.wait_for(lock, std::chrono::milliseconds(mpi ? 5 : 500),
+                     [&] { return !box.rows.empty() || box.workers_left == 0; });
+  l.rows.swap(box.rows);
+  l.workers_done = box.workers_left == 0;
+  return l;
+}
+
+// Rank 0: writes every row (its own and those sent to it), hands out the runs other ranks ask
+// for, and returns once its workers and every other rank are done.
+int serve(const Comm& comm, WorkQueue& queue, Outbox& box,
+          const std::function<void(const ResultRow&)>& record) {
+  int ranks_done = 0;
+  for (;;) {
+    const Loop l = wait_for_rows(box, comm.size() > 1);
+    for (const auto& row : l.rows) record(row);
+    while (auto m = comm.poll()) {
+      if (m->tag == kTagRow) {
+        record(ResultRow::parse(m->text));
+      } else if (m->tag == kTagRequest) {
+        const std::optional<int> i = queue.try_take();
+        comm.send(m->source, kTagWork, std::to_string(i ? *i : -1));
+      } else if (m->tag == kTagDone) {
+        ++ranks_done;
+      }
+    }
+    if (l.workers_done && ranks_done == comm.size() - 1) return ranks_done;
+  }
+}
+
+// Another rank: asks rank 0 for a run whenever a worker would otherwise wait, sends each row to
+// rank 0, and says when it is done (after its last row: messages between two ranks keep order).
+void follow(const Comm& comm, WorkQueue& queue, Outbox& box) {
+  int asked = 0;  // requests without an answer yet
+  bool no_more = false;
+  for (;;) {
+    const Loop l = wait_for_rows(box, true);
+    for (const auto& row : l.rows) comm.send(0, kTagRow, row.dump());
+    while (auto m = comm.poll()) {
+      if (m->tag != kTagWork) continue;
+      --asked;
+      const int i = std::stoi(m->text);
+      if (i >= 0) {
+        queue.push(i);
+      } else if (!no_more) {
+        no_more = true;
+        queue.close();
+      }
+    }
+    while (!no_more && static_cast<int>(queue.size()) + asked < queue.waiting()) {
+      comm.send(0, kTagRequest, "");
+      ++asked;
+    }
+    if (l.workers_done && asked == 0) {
+      comm.send(0, kTagDone, "");
+      return;
+    }
+  }
+}
+
+}  // namespace
+
+SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Comm& comm = Comm::world();
+  const std::vector<RunPoint> runs = expand(spec);
+
+  std::unique_ptr<ResultsFile> csv, jsonl;
+  Prepared prep;
+  std::string error, todo_text;
+  if (comm.rank() == 0) {
+    try {
+      prep = prepare(spec, runs, o, csv, jsonl);
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+    todo_text = std::to_string(prep.pending.size());
+  }
+  comm.broadcast(error);
+  if (!error.empty()) throw io::ConfigError(error);
+  comm.broadcast(todo_text);
+  const int todo = std::stoi(todo_text);
+
+  // Rank 0 holds every run still to do; other ranks get them one at a time as their workers free
+  // up, so that a rank with long runs does not hold up the others.
+  WorkQueue queue;
+  if (comm.rank() == 0) {
+    for (const int i : prep.pending) queue.push(i);
+    queue.close();
+  }
+  int jobs = o.jobs > 0 ? o.jobs : default_jobs(comm, o.threads_per_run);
+  jobs = std::max(1, std::min(jobs, todo));
+
+  if (comm.rank() == 0 && o.progress) o.progress(0, todo);
+  Outbox box;
+  box.workers_left = jobs;
+  std::vector<std::thread> workers;
+  for (int j = 0; j < jobs; ++j)
+    workers.emplace_back(work, std::cref(spec), std::cref(runs), std::ref(queue), std::cref(o),
+                         std::ref(box));
+
+  int ran = 0;
+  auto record = [&](const ResultRow& row) {
+    csv->append(row);
+    jsonl->append(row);
+    ++ran;
+    if (!o.quiet && row["status"] != "completed")
+      std::fprintf(stderr, "\nboidloop: run %s failed: %s\n", row["dir"].get<std::string>().c_str(),
+                   row["message"].get<std::string>().c_str());
+    if (o.progress) o.progress(ran, todo);
+  };
+  try {
+    if (comm.rank() == 0)
+      serve(comm, queue, box, record);
+    else
+      follow(comm, queue, box);
+  } catch (const std::exception& e) {
+    // A table that cannot be written: the runs under way finish (their directories are kept for
+    // --resume) and no new one starts.
+    queue.cancel();
+    for (auto& w : workers) w.join();
+    if (comm.size() > 1) comm.abort(std::string("rank 0: ") + e.what());
+    throw;
+  }
+  for (auto& w : workers) w.join();
+
+  SweepReport report;
+  report.total = static_cast<int>(runs.size());
+  report.ranks = comm.size();
+  std::string counts = "0 0";
+  if (comm.rank() == 0) {
+    std::vector<RunKey> order;
+    for (const auto& r : runs) order.emplace_back(r.index, r.replica);
+    csv->finish(order);
+    jsonl->finish(order);
+    int failed = 0;
+    for (const auto& line : jsonl->lines())
+      if (nlohmann::json::parse(line).value("status", "") != "completed") ++failed;
+    counts = std::to_string(failed) + " " + std::to_string(prep.done_before);
+  }
+  comm.broadcast(counts);
+  report.failed = std::stoi(counts);
+  report.done_before = std::stoi(counts.substr(counts.find(' ') + 1));
+  report.ran = static_cast<int>(comm.sum(comm.rank() == 0 ? ran : 0));
+  report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return report;
+}
+
+}  // namespace boidloop::sweep
