@@ -1,10 +1,11 @@
 #include "core/params.hpp"
 
 #include <array>
-#include <charconv>
 #include <cmath>
 #include <limits>
 #include <sstream>
+
+#include "core/number_text.hpp"
 
 namespace boidloop {
 
@@ -123,9 +124,7 @@ const Field* find_field(std::string_view name) {
 
 // The shortest text that reads back as the same double.
 std::string format_number(double v) {
-  char buf[32];
-  const auto res = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, res.ptr);
+  return shortest_text(v);
 }
 
 bool in_range(const KeySpec& s, double v) {

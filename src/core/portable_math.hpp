@@ -5,10 +5,25 @@
 
 #include <bit>
 #include <cstdint>
+#include <cstring>
 
 namespace boidloop::pmath {
 
 namespace detail {
+// std::bit_cast where the standard library has it; the same bits through memcpy where it does not
+// (the libc++ of Debian's emscripten), which compilers reduce to a register move.
+template <class To, class From>
+inline To bit_cast(const From& from) {
+#if defined(__cpp_lib_bit_cast)
+  return std::bit_cast<To>(from);
+#else
+  static_assert(sizeof(To) == sizeof(From));
+  To to;
+  std::memcpy(&to, &from, sizeof to);
+  return to;
+#endif
+}
+
 // ln 2 in two parts (fdlibm): ln2_hi has 32 trailing zero bits, so k * ln2_hi is exact for the
 // |k| < 2^11 that occur.
 inline constexpr double inv_ln2 = 1.44269504088896338700e+00;
@@ -36,7 +51,7 @@ inline double exp_kernel(double r) {
 
 // 2^k for -1022 <= k <= 1023, from its exponent bits.
 inline double pow2(std::int64_t k) {
-  return std::bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
+  return bit_cast<double>(static_cast<std::uint64_t>(k + 1023) << 52);
 }
 }  // namespace detail
 
@@ -67,9 +82,9 @@ inline double exp_negative(double x) {
   const double n = t - shifter;
   // ln2_hi/32 and ln2_lo/32 are exact, and n ln2_hi/32 is exact for |n| < 2^21.
   const double r = (x - n * (detail::ln2_hi / 32)) - n * (detail::ln2_lo / 32);
-  const auto bits = static_cast<std::int64_t>(std::bit_cast<std::uint64_t>(t) -
-                                              std::bit_cast<std::uint64_t>(shifter));
-  const double two_q = std::bit_cast<double>(static_cast<std::uint64_t>((bits >> 5) + 1023) << 52);
+  const auto bits = static_cast<std::int64_t>(detail::bit_cast<std::uint64_t>(t) -
+                                              detail::bit_cast<std::uint64_t>(shifter));
+  const double two_q = detail::bit_cast<double>(static_cast<std::uint64_t>((bits >> 5) + 1023) << 52);
   double p = 1.0 / 720.0;
   p = p * r + 1.0 / 120.0;
   p = p * r + 1.0 / 24.0;
