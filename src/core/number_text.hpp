@@ -8,7 +8,8 @@
 
 namespace boidloop {
 
-/// The shortest round-trip text of v: std::to_chars where the library has it, else the portable one.
+/// The shortest round-trip text of v: std::to_chars where the library has it, else the portable
+/// one.
 std::string shortest_text(double v);
 
 /// The same text from snprintf and strtod alone: the shortest %.*e that reads back as v, then

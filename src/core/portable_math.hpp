@@ -84,7 +84,8 @@ inline double exp_negative(double x) {
   const double r = (x - n * (detail::ln2_hi / 32)) - n * (detail::ln2_lo / 32);
   const auto bits = static_cast<std::int64_t>(detail::bit_cast<std::uint64_t>(t) -
                                               detail::bit_cast<std::uint64_t>(shifter));
-  const double two_q = detail::bit_cast<double>(static_cast<std::uint64_t>((bits >> 5) + 1023) << 52);
+  const double two_q =
+      detail::bit_cast<double>(static_cast<std::uint64_t>((bits >> 5) + 1023) << 52);
   double p = 1.0 / 720.0;
   p = p * r + 1.0 / 120.0;
   p = p * r + 1.0 / 24.0;
