@@ -77,6 +77,35 @@ if(BOIDLOOP_APPS)
   target_link_libraries(boidloop PRIVATE boidloop_cli)
 endif()
 
+# The browser viewer (web/): core and analysis compiled by emscripten into build/<preset>/web,
+# beside the page, which `boidloop view` serves. Off, or without emscripten, the rest still builds.
+find_program(BOIDLOOP_EMCMAKE emcmake)
+if(BOIDLOOP_EMCMAKE)
+  set(_web_default ON)
+else()
+  set(_web_default OFF)
+endif()
+option(BOIDLOOP_WEB "The viewer's WebAssembly engine (needs emscripten)" ${_web_default})
+set(BOIDLOOP_WEB_DIR ${CMAKE_BINARY_DIR}/web)
+if(BOIDLOOP_WEB)
+  include(ExternalProject)
+  # Debian's emscripten finds its node modules only through NODE_PATH.
+  set(_em_env ${CMAKE_COMMAND} -E env NODE_PATH=/usr/share/nodejs)
+  ExternalProject_Add(boidloop_web
+    SOURCE_DIR ${PROJECT_SOURCE_DIR}/web
+    BINARY_DIR ${CMAKE_BINARY_DIR}/wasm
+    CONFIGURE_COMMAND ${_em_env} ${BOIDLOOP_EMCMAKE} ${CMAKE_COMMAND} -S <SOURCE_DIR> -B <BINARY_DIR>
+                      -G Ninja -DCMAKE_BUILD_TYPE=Release -DBOIDLOOP_WEB_OUT=${BOIDLOOP_WEB_DIR}
+    BUILD_COMMAND ${_em_env} ${CMAKE_COMMAND} --build <BINARY_DIR>
+    INSTALL_COMMAND ""
+    BUILD_ALWAYS ON)
+endif()
+if(BOIDLOOP_APPS)
+  pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+  target_link_libraries(boidloop_cli PUBLIC PkgConfig::HTTPLIB)
+  target_compile_definitions(boidloop_cli PRIVATE BOIDLOOP_WEB_DIR="${BOIDLOOP_WEB_DIR}")
+endif()
+
 if(BOIDLOOP_TESTS)
   enable_testing()
   add_subdirectory(tests)

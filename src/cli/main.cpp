@@ -9,6 +9,7 @@
 #include "cli/info_command.hpp"
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
+#include "cli/view_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace boidloop::cli;
@@ -29,10 +30,12 @@ int main(int argc, char** argv) {
   InfoOptions info;
   AnalyzeOptions analyze;
   RenderOptions render;
+  ViewOptions view;
   CLI::App* run_cmd = add_run_command(app, run);
   CLI::App* info_cmd = add_info_command(app, info);
   CLI::App* analyze_cmd = add_analyze_command(app, analyze);
   CLI::App* render_cmd = add_render_command(app, render);
+  CLI::App* view_cmd = add_view_command(app, view);
 
   try {
     app.parse(argc, argv);
@@ -45,6 +48,7 @@ int main(int argc, char** argv) {
     if (info_cmd->parsed()) return info_command(info);
     if (analyze_cmd->parsed()) return analyze_command(analyze);
     if (render_cmd->parsed()) return render_command(render);
+    if (view_cmd->parsed()) return view_command(view);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "boidloop: error: %s\n", e.what());
     return 2;

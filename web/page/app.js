@@ -1,0 +1,253 @@
+// The viewer: starts the engine, runs steps_per_frame steps each display frame, draws, and shows
+// the measurements. window.boidloop holds the module and engine (the browser tests read them).
+(function (root) {
+  'use strict';
+
+  const $ = (id) => document.getElementById(id);
+  const MEASURE_EVERY_MS = 200;  // the measurements cost O(N_boids N_nodes): a few per second
+  const BAND_SPAN = 50;          // t_R shown by the band-sum plot
+  const MAX_STEPS_PER_FRAME = 1000;
+
+  const app = {
+    module: null,
+    engine: null,
+    playing: true,
+    stepsPerFrame: 5,
+    frames: 0,          // frames drawn since the page loaded
+    bandPoints: [],
+    rate: { steps: 0, frames: 0, since: 0, stepsPerSecond: 0, fps: 0 },
+    error: '',
+  };
+  root.boidloop = app;
+
+  function showError(text) {
+    app.error = text;
+    $('error').hidden = text === '';
+    $('error').textContent = text;
+  }
+
+  function fmt(v, digits = 3) {
+    if (!Number.isFinite(v)) return String(v);
+    return Math.abs(v) >= 1e4 || (Math.abs(v) < 1e-3 && v !== 0) ? v.toExponential(2)
+                                                                     : v.toFixed(digits);
+  }
+
+  // The state label and the numbers behind it (analysis/classify.hpp).
+  function stateText(c) {
+    if (c.flock === 'unclassified') return ['unclassified', c.reason];
+    let boundary = c.boundary === 'sprocket' ? `sprocket (m = ${c.sprocket_m})` : c.boundary;
+    if (c.boundary_rotating) boundary += ', rotating';
+    const numbers = `over t = ${fmt(c.t_start, 1)}–${fmt(c.t_end, 1)} (${c.n_samples} samples): ` +
+      `⟨polarization⟩ ${fmt(c.polarization)}, ⟨dispersion⟩ ${fmt(c.dispersion)}, ` +
+      `⟨v·θ̂⟩ ${fmt(c.boid_tangential)}, border fraction ${fmt(c.border_fraction)}, ` +
+      `m* = ${c.dominant_m} with A_m/A_0 ${fmt(c.dominant_relative)}, ` +
+      `⟨u·θ̂⟩ ${fmt(c.node_tangential)}`;
+    return [`${c.flock}, ${boundary}`, numbers];
+  }
+
+  function measure() {
+    const e = app.engine;
+    const o = e.observables();
+    const modes = e.modes();
+    $('m-polarization').textContent = fmt(o.polarization);
+    $('m-rotation').textContent =
+      `${o.rotation > 0 ? 'counter-clockwise' : o.rotation < 0 ? 'clockwise' : 'none'} ` +
+      `(L = ${fmt(o.angular_momentum)})`;
+    $('m-dispersion').textContent = fmt(o.dispersion);
+    $('m-escaped').textContent = String(o.escaped);
+    const [label, numbers] = stateText(e.classification());
+    $('m-state').textContent = label;
+    $('m-state-numbers').textContent = numbers;
+    const t = e.time();
+    const last = app.bandPoints[app.bandPoints.length - 1];
+    if (!last || t > last.t) {
+      app.bandPoints.push({ t, a: boidloopCharts.bandSum(modes, 3, 7),
+                            b: boidloopCharts.bandSum(modes, 10, 20) });
+      while (app.bandPoints.length > 2 && app.bandPoints[0].t < t - BAND_SPAN)
+        app.bandPoints.shift();
+    }
+    boidloopCharts.drawModes($('modes'), modes);
+    boidloopCharts.drawBands($('bands'), app.bandPoints, BAND_SPAN);
+  }
+
+  function drawView() {
+    const canvas = $('view');
+    const dpr = root.devicePixelRatio || 1;
+    const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
+    const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
+    if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
+    boidloopDraw.draw(canvas.getContext('2d'), app.engine, w, h);
+    $('m-time').textContent = app.engine.time().toFixed(2);
+  }
+
+  /// Advances n steps; a step that turns non-finite stops the run with its message.
+  function advance(n) {
+    const err = app.engine.step(n);
+    app.rate.steps += n;
+    if (err) {
+      setPlaying(false);
+      showError(`The simulation stopped: ${err}. Change a parameter and reset.`);
+    }
+  }
+
+  function setPlaying(on) {
+    app.playing = on;
+    $('play').textContent = on ? 'Pause' : 'Play';
+  }
+
+  let lastMeasure = 0;
+  function frame(now) {
+    if (app.playing) advance(app.stepsPerFrame);
+    drawView();
+    ++app.frames;
+    ++app.rate.frames;
+    if (now - app.rate.since >= 1000) {
+      const s = (now - app.rate.since) / 1000;
+      app.rate.stepsPerSecond = app.rate.steps / s;
+      app.rate.fps = app.rate.frames / s;
+      app.rate.steps = app.rate.frames = 0;
+      app.rate.since = now;
+      $('m-rate').textContent = app.rate.stepsPerSecond.toFixed(0);
+      $('m-fps').textContent = app.rate.fps.toFixed(1);
+    }
+    if (now - lastMeasure >= MEASURE_EVERY_MS) {
+      lastMeasure = now;
+      measure();
+    }
+    root.requestAnimationFrame(frame);
+  }
+
+  function reset() {
+    const seed = Number($('seed').value);
+    let err = app.engine.setChoice('start', $('start').value);
+    if (!err) err = app.engine.reset(seed);
+    showError(err ? `Reset refused: ${err}` : '');
+    app.bandPoints = [];
+    app.controls.refresh();
+    measure();
+    drawView();
+  }
+
+  function setStepsPerFrame(n) {
+    app.stepsPerFrame = Math.min(MAX_STEPS_PER_FRAME, Math.max(1, Math.round(n) || 1));
+    $('steps-per-frame').value = app.stepsPerFrame;
+  }
+
+  function download(blob, name) {
+    const a = document.createElement('a');
+    a.href = URL.createObjectURL(blob);
+    a.download = name;
+    document.body.appendChild(a);
+    a.click();
+    a.remove();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  }
+
+  function exportPng() {
+    drawView();
+    $('view').toBlob((blob) => download(blob, 'boidloop.png'), 'image/png');
+  }
+
+  function exportToml() {
+    download(new Blob([app.engine.configToml()], { type: 'text/plain' }), 'boidloop.toml');
+  }
+
+  /// Reads a config as `boidloop run` does and starts it: every key checked by name and value;
+  /// nothing changes when one is bad. Returns "" or the message.
+  function importToml(text) {
+    let values;
+    try {
+      values = boidloopToml.configValues(text, app.module.keys());
+    } catch (e) {
+      return e.message;
+    }
+    const err = app.engine.setParams(values);
+    if (err) return err;
+    $('seed').value = app.engine.getText('seed');
+    $('start').value = app.engine.getText('start');
+    reset();
+    return '';
+  }
+  app.importToml = importToml;
+
+  function applyPreset() {
+    const series = $('preset-series').value;
+    const i = Number($('preset-index').value) || 1;
+    const err = app.engine.setParams(boidloopControls.presetValues(app.module.keys(), series, i));
+    if (err) { showError(err); return; }
+    $('start').value = app.engine.getText('start');
+    reset();
+  }
+
+  function fillPresets() {
+    for (const [name, s] of Object.entries(boidloopControls.SERIES)) {
+      const o = document.createElement('option');
+      o.value = name;
+      o.textContent = `${name}: ${s.varied}`;
+      $('preset-series').appendChild(o);
+    }
+    const showIndex = () => {
+      const s = boidloopControls.SERIES[$('preset-series').value];
+      $('preset-index').innerHTML = '';
+      $('preset-index').hidden = !s;
+      if (!s) return;
+      for (let i = 1; i <= 11; ++i) {
+        const o = document.createElement('option');
+        o.value = String(i);
+        o.textContent = `${i}: ${s.varied} = ${Number((s.first * Math.pow(s.factor, i - 1)).toPrecision(3))}`;
+        $('preset-index').appendChild(o);
+      }
+    };
+    $('preset-series').addEventListener('change', () => { showIndex(); applyPreset(); });
+    $('preset-index').addEventListener('change', applyPreset);
+    showIndex();
+  }
+
+  function wire() {
+    $('play').addEventListener('click', () => setPlaying(!app.playing));
+    $('step').addEventListener('click', () => { setPlaying(false); advance(1); drawView(); measure(); });
+    $('reset').addEventListener('click', reset);
+    $('steps-per-frame').addEventListener('change', (e) => setStepsPerFrame(Number(e.target.value)));
+    $('export-png').addEventListener('click', exportPng);
+    $('export-toml').addEventListener('click', exportToml);
+    $('import-toml').addEventListener('change', async (e) => {
+      const file = e.target.files[0];
+      if (!file) return;
+      const err = importToml(await file.text());
+      $('import-status').textContent = err ? `${file.name}: ${err}` : `${file.name}: loaded`;
+      $('import-status').classList.toggle('bad', err !== '');
+      e.target.value = '';
+    });
+    document.addEventListener('keydown', (e) => {
+      if (e.target.closest('input, select, textarea') || e.ctrlKey || e.metaKey || e.altKey) return;
+      const actions = {
+        ' ': () => setPlaying(!app.playing),
+        s: () => $('step').click(),
+        r: reset,
+        '+': () => setStepsPerFrame(app.stepsPerFrame * 2),
+        '=': () => setStepsPerFrame(app.stepsPerFrame * 2),
+        '-': () => setStepsPerFrame(app.stepsPerFrame / 2),
+        p: exportPng,
+        c: exportToml,
+      };
+      const act = actions[e.key.toLowerCase()];
+      if (act) { e.preventDefault(); act(); }
+    });
+    fillPresets();
+  }
+
+  createBoidloop().then((mod) => {
+    app.module = mod;
+    app.engine = new mod.Engine();
+    app.controls = boidloopControls.build(mod, app.engine, $('params'), $('params-more'), () => {});
+    $('seed').value = app.engine.getText('seed');
+    $('start').value = app.engine.getText('start');
+    wire();
+    const query = new URLSearchParams(root.location.search);
+    if (query.get('paused') === '1') setPlaying(false);
+    if (query.get('steps')) setStepsPerFrame(Number(query.get('steps')));
+    app.ready = true;
+    measure();
+    root.requestAnimationFrame(frame);
+  }, (e) => showError(`The engine did not load: ${e}`));
+})(this);

@@ -1,0 +1,334 @@
+// The engine for the browser: core's Simulation and analysis' measures behind embind. Every value
+// a control sets goes through core's Params (set_number, set_choice, validate), so a bad value gets
+// the message the command line gives.
+
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <cstdint>
+#include <cstdio>
+#include <deque>
+#include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "analysis/boundary_modes.hpp"
+#include "analysis/classify.hpp"
+#include "analysis/observables.hpp"
+#include "core/checks.hpp"
+#include "core/number_text.hpp"
+#include "core/params.hpp"
+#include "core/simulation.hpp"
+
+namespace boidloop::web {
+
+using emscripten::val;
+
+/// Keys a running simulation cannot take: they fix the sizes or the initial conditions.
+bool applies_on_reset(const std::string& name) {
+  return name == "n_boids" || name == "n_nodes" || name == "start" || name == "init_radius" ||
+         name == "inner_radius" || name == "seed";
+}
+
+namespace {
+
+// A real as a TOML float: the shortest text, with ".0" when it would read as an integer.
+std::string toml_real(double v) {
+  std::string s = shortest_text(v);
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+constexpr int kModeMax = 40;
+
+}  // namespace
+
+class Engine {
+ public:
+  Engine() { reset(params_.seed); }
+
+  /// Starts again from the initial conditions of the chosen parameters and `seed`; an error
+  /// message (and the old run kept) when they are invalid, else "".
+  std::string reset(double seed) {
+    Params p = params_;
+    if (auto err = set_number(p, "seed", seed)) return *err;
+    if (auto err = validate(p)) return *err;
+    params_ = p;
+    sim_ = std::make_unique<Simulation>(params_);
+    samples_.clear();
+    t_ = t_base_ = 0;
+    step_base_ = 0;
+    failure_.clear();
+    sample();
+    return "";
+  }
+
+  /// Sets a numeric key; the running simulation takes it at once unless it needs a reset.
+  std::string set_param(const std::string& name, double value) {
+    Params p = params_;
+    if (auto err = set_number(p, name, value)) return *err;
+    return adopt(p);
+  }
+
+  /// Sets a choice key ("start", "integrator") from its spelling.
+  std::string set_choice(const std::string& name, const std::string& value) {
+    Params p = params_;
+    if (auto err = boidloop::set_choice(p, name, value)) return *err;
+    return adopt(p);
+  }
+
+  /// Sets several keys at once from an object {key: number or choice text}, checked together (a
+  /// config file or a preset); the first bad key's message, and nothing changed, or "". Keys that
+  /// need a reset wait for one; the others reach the running simulation at once.
+  std::string set_params(const val& values) {
+    Params p = params_;
+    const val names = val::global("Object").call<val>("keys", values);
+    const int n = names["length"].as<int>();
+    for (int i = 0; i < n; ++i) {
+      const std::string name = names[i].as<std::string>();
+      const val v = values[name];
+      const KeySpec* spec = find_key(name);
+      if (spec == nullptr) return "unknown key '" + name + "'";
+      std::optional<std::string> err;
+      if (spec->type == KeyType::choice) {
+        if (!v.isString()) return name + ": must be one of " + std::string(spec->choices);
+        err = boidloop::set_choice(p, name, v.as<std::string>());
+      } else {
+        if (!v.isNumber()) return name + ": must be a number";
+        err = set_number(p, name, v.as<double>());
+      }
+      if (err) return *err;
+    }
+    return adopt(p);
+  }
+
+  double get_param(const std::string& name) const { return get_number(params_, name); }
+  std::string get_text(const std::string& name) const { return boidloop::get_text(params_, name); }
+  /// The value the running simulation uses (differs from get_param for keys awaiting a reset).
+  double get_running(const std::string& name) const { return get_number(sim_->params(), name); }
+
+  /// Advances n steps, sampling the measures every sample_every steps; "" or the message of the
+  /// step that turned non-finite (the run then stays stopped until a reset).
+  std::string step(int n) {
+    if (!failure_.empty()) return failure_;
+    try {
+      for (int k = 0; k < n; ++k) {
+        sim_->step();
+        t_ = t_base_ + static_cast<double>(sim_->state().step - step_base_) * sim_->params().dt;
+        if (sim_->state().step % params_.sample_every == 0) sample();
+      }
+    } catch (const NonFiniteError& e) {
+      failure_ = e.what();
+    }
+    return failure_;
+  }
+
+  double time() const { return t_; }
+  double steps() const { return static_cast<double>(sim_->state().step); }
+  int n_boids() const { return sim_->state().n_boids(); }
+  int n_nodes() const { return sim_->state().n_nodes(); }
+
+  // Views into the state's arrays (valid until the next reset or memory growth).
+  val boid_x() const { return view(sim_->state().x); }
+  val boid_y() const { return view(sim_->state().y); }
+  val boid_vx() const { return view(sim_->state().vx); }
+  val boid_vy() const { return view(sim_->state().vy); }
+  val node_x() const { return view(sim_->state().nx); }
+  val node_y() const { return view(sim_->state().ny); }
+  val node_ux() const { return view(sim_->state().ux); }
+  val node_uy() const { return view(sim_->state().uy); }
+
+  /// hash(State) as 16 hex digits (a JS number cannot hold 64 bits).
+  std::string state_hash() const {
+    char buf[20];
+    std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(hash(sim_->state())));
+    return buf;
+  }
+
+  /// The observables of the current state.
+  val observables() const {
+    ObserveOptions opt;
+    opt.band = params_.border_band;
+    const Observables o = observe(sim_->state(), opt);
+    val r = val::object();
+    r.set("mean_speed", o.mean_speed);
+    r.set("polarization", o.polarization);
+    r.set("boid_tangential", o.boid_tangential);
+    r.set("node_tangential", o.node_tangential);
+    r.set("perimeter", o.perimeter);
+    r.set("area", o.area);
+    r.set("escaped", o.escaped);
+    r.set("rotation", o.rotation);
+    r.set("angular_momentum", o.angular_momentum);
+    r.set("dispersion", o.dispersion);
+    r.set("area_ratio", o.area_ratio);
+    r.set("border_fraction", o.border_fraction);
+    r.set("max_spring_strain", o.max_spring_strain);
+    return r;
+  }
+
+  /// A_m / R for m = 0..kModeMax of the current loop (MODEL.md, "Boundary shape measures").
+  val modes() const {
+    const BoundaryModes m = boundary_modes(sim_->state(), kModeMax);
+    return val::array(m.amplitude.begin(), m.amplitude.end());
+  }
+
+  /// The state label over the last `window` t_R of samples, with the numbers behind it.
+  val classification() const {
+    const std::vector<ClassifySample> all(samples_.begin(), samples_.end());
+    const Classification c = classify(window_of(all, params_.window), thresholds_from(params_));
+    val r = val::object();
+    r.set("flock", c.flock);
+    r.set("boundary", c.boundary);
+    r.set("sprocket_m", c.sprocket_m);
+    r.set("boundary_rotating", c.boundary_rotating);
+    r.set("reason", c.reason);
+    r.set("t_start", c.t_start);
+    r.set("t_end", c.t_end);
+    r.set("n_samples", c.n_samples);
+    r.set("polarization", c.polarization);
+    r.set("dispersion", c.dispersion);
+    r.set("boid_tangential", c.boid_tangential);
+    r.set("node_tangential", c.node_tangential);
+    r.set("border_fraction", c.border_fraction);
+    r.set("dominant_m", c.dominant_m);
+    r.set("dominant_relative", c.dominant_relative);
+    return r;
+  }
+
+  /// The chosen parameters as a config file `boidloop run` reads ([model], [run], [analysis]).
+  std::string config_toml() const {
+    std::string out =
+        "# boidloop parameters in the paper's dimensionless units (R = v0 = M_boids = 1, t_R = "
+        "1)\n";
+    for (const char* table : {"model", "run", "analysis"}) {
+      out += std::string("\n[") + table + "]\n";
+      for (const KeySpec& spec : key_specs()) {
+        if (spec.table != table) continue;
+        std::string value;
+        if (spec.type == KeyType::integer)
+          value = boidloop::get_text(params_, spec.name);
+        else if (spec.type == KeyType::real)
+          value = toml_real(get_number(params_, spec.name));
+        else
+          value = "\"" + boidloop::get_text(params_, spec.name) + "\"";
+        out += std::string(spec.name) + " = " + value + "  # " + std::string(spec.symbol) + ": " +
+               std::string(spec.meaning) + "\n";
+      }
+    }
+    return out;
+  }
+
+ private:
+  static val view(const std::vector<double>& v) {
+    return val(emscripten::typed_memory_view(v.size(), v.data()));
+  }
+
+  // Takes `p` as the chosen parameters, and into the running simulation all but the keys that
+  // wait for a reset (sizes and initial conditions keep the running values there).
+  std::string adopt(const Params& p) {
+    if (auto err = validate(p)) return *err;
+    {
+      Params live = p;
+      const Params& now = sim_->params();
+      for (const char* key : {"n_boids", "n_nodes", "init_radius", "inner_radius"})
+        set_number(live, key, get_number(now, key));
+      live.start = now.start;
+      live.seed = now.seed;
+      if (auto err = validate(live)) return *err;
+      // The time is counted from the last change of dt, so that it does not drift by sums.
+      t_base_ = t_;
+      step_base_ = sim_->state().step;
+      sim_->set_params(live);
+    }
+    params_ = p;
+    return "";
+  }
+
+  // One classifier sample; samples older than the window are dropped.
+  void sample() {
+    ObserveOptions opt;
+    opt.band = params_.border_band;
+    samples_.push_back(make_sample(sim_->state(), t_, kModeMax, opt));
+    while (!samples_.empty() && samples_.front().t < t_ - params_.window - 1e-9)
+      samples_.pop_front();
+  }
+
+  Params params_;
+  std::unique_ptr<Simulation> sim_;
+  std::deque<ClassifySample> samples_;
+  double t_ = 0;       // t / t_R
+  double t_base_ = 0;  // the time at step step_base_, since when dt has not changed
+  std::int64_t step_base_ = 0;
+  std::string failure_;
+};
+
+/// Every config key with its symbol, meaning and allowed range.
+val keys() {
+  val out = val::array();
+  int i = 0;
+  for (const KeySpec& s : key_specs()) {
+    val k = val::object();
+    k.set("name", std::string(s.name));
+    k.set("table", std::string(s.table));
+    k.set("symbol", std::string(s.symbol));
+    k.set("meaning", std::string(s.meaning));
+    k.set("type", s.type == KeyType::integer ? "integer"
+                  : s.type == KeyType::real  ? "real"
+                                             : "choice");
+    k.set("min", s.min);
+    k.set("max", s.max);
+    k.set("min_inclusive", s.min_inclusive);
+    k.set("choices", std::string(s.choices));
+    k.set("range", describe_range(s));
+    k.set("default", get_number(Params{}, s.name));
+    k.set("default_text", boidloop::get_text(Params{}, s.name));
+    out.set(i++, k);
+  }
+  return out;
+}
+
+/// The message validate() gives for the key set to value on the defaults, or "" (for tests).
+std::string check_value(const std::string& name, double value) {
+  Params p;
+  if (auto err = set_number(p, name, value)) return *err;
+  return validate(p).value_or("");
+}
+
+}  // namespace boidloop::web
+
+EMSCRIPTEN_BINDINGS(boidloop) {
+  using namespace boidloop::web;
+  emscripten::function("keys", &keys);
+  emscripten::function("checkValue", &check_value);
+  emscripten::function("appliesOnReset", &applies_on_reset);
+  emscripten::class_<Engine>("Engine")
+      .constructor<>()
+      .function("reset", &Engine::reset)
+      .function("setParam", &Engine::set_param)
+      .function("setChoice", &Engine::set_choice)
+      .function("setParams", &Engine::set_params)
+      .function("getParam", &Engine::get_param)
+      .function("getText", &Engine::get_text)
+      .function("getRunning", &Engine::get_running)
+      .function("step", &Engine::step)
+      .function("time", &Engine::time)
+      .function("steps", &Engine::steps)
+      .function("nBoids", &Engine::n_boids)
+      .function("nNodes", &Engine::n_nodes)
+      .function("boidX", &Engine::boid_x)
+      .function("boidY", &Engine::boid_y)
+      .function("boidVx", &Engine::boid_vx)
+      .function("boidVy", &Engine::boid_vy)
+      .function("nodeX", &Engine::node_x)
+      .function("nodeY", &Engine::node_y)
+      .function("nodeUx", &Engine::node_ux)
+      .function("nodeUy", &Engine::node_uy)
+      .function("stateHash", &Engine::state_hash)
+      .function("observables", &Engine::observables)
+      .function("modes", &Engine::modes)
+      .function("classification", &Engine::classification)
+      .function("configToml", &Engine::config_toml);
+}

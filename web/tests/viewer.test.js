@@ -1,0 +1,296 @@
+// Browser tests of the viewer: Debian's chromium, headless, driven by playwright-core, on the page
+// as `boidloop view` serves it and as opened from disk. The engine is read back through the
+// module (window.boidloop.engine) and compared with the native `boidloop run`.
+//
+// Environment (set by ctest): BOIDLOOP_EXE (the native command), BOIDLOOP_WEB_DIR (the built
+// page), BOIDLOOP_CHROMIUM (the browser; default /usr/bin/chromium), BOIDLOOP_TEST_TMP (scratch).
+'use strict';
+
+const { test, before, after } = require('node:test');
+const assert = require('node:assert/strict');
+const { spawn, execFileSync } = require('node:child_process');
+const fs = require('node:fs');
+const os = require('node:os');
+const path = require('node:path');
+const { pathToFileURL } = require('node:url');
+const { chromium } = require('playwright-core');
+
+const EXE = process.env.BOIDLOOP_EXE;
+const WEB_DIR = process.env.BOIDLOOP_WEB_DIR;
+const CHROMIUM = process.env.BOIDLOOP_CHROMIUM || '/usr/bin/chromium';
+const TMP = fs.mkdtempSync(path.join(process.env.BOIDLOOP_TEST_TMP || os.tmpdir(), 'viewer-'));
+const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu',
+  '--disable-background-networking', '--disable-component-update', '--disable-sync',
+  '--no-first-run'];
+
+let browser;
+let server;
+let baseUrl;
+
+// Starts `boidloop view --port 0` and resolves with the address it prints.
+function startServer() {
+  return new Promise((resolve, reject) => {
+    server = spawn(EXE, ['view', '--port', '0', '--root', WEB_DIR], { stdio: ['ignore', 'pipe', 'pipe'] });
+    let out = '';
+    server.stdout.on('data', (d) => {
+      out += d;
+      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
+      if (m) resolve(m[0]);
+    });
+    server.stderr.on('data', (d) => { out += d; });
+    server.on('exit', (code) => reject(new Error(`boidloop view exited ${code}: ${out}`)));
+  });
+}
+
+before(async () => {
+  assert.ok(EXE && WEB_DIR, 'BOIDLOOP_EXE and BOIDLOOP_WEB_DIR must be set');
+  baseUrl = await startServer();
+  browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+});
+
+after(async () => {
+  if (browser) await browser.close();
+  if (server && server.exitCode === null) server.kill('SIGTERM');
+  fs.rmSync(TMP, { recursive: true, force: true });
+});
+
+// A page of the viewer at `url`, ready (engine loaded); page.errors collects every console error
+// and uncaught exception.
+async function openPage(url) {
+  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
+  const page = await context.newPage();
+  page.errors = [];
+  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
+  page.on('pageerror', (e) => page.errors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.boidloop && window.boidloop.ready, null, { timeout: 30000 });
+  return page;
+}
+
+const paused = () => `${baseUrl}?paused=1`;
+
+// The state of the page's engine: boid and node arrays as plain lists.
+function pageState(page) {
+  return page.evaluate(() => {
+    const e = window.boidloop.engine;
+    const a = (v) => Array.from(v);
+    return { steps: e.steps(), boids: [a(e.boidX()), a(e.boidY()), a(e.boidVx()), a(e.boidVy())],
+             nodes: [a(e.nodeX()), a(e.nodeY()), a(e.nodeUx()), a(e.nodeUy())] };
+  });
+}
+
+// Runs the native command and reads its final_state.csv in the same layout as pageState.
+function nativeState(args) {
+  const out = path.join(TMP, `run-${Math.random().toString(36).slice(2)}`);
+  execFileSync(EXE, ['run', ...args, '--quiet', '--threads', '1', '--out', out], { stdio: 'pipe' });
+  const rows = fs.readFileSync(path.join(out, 'final_state.csv'), 'utf8').trim().split('\n').slice(1);
+  const s = { boids: [[], [], [], []], nodes: [[], [], [], []] };
+  for (const row of rows) {
+    const [kind, ...v] = row.split(',');
+    const into = kind === 'boid' ? s.boids : s.nodes;
+    v.forEach((text, k) => into[k].push(Number(text)));  // 17 digits: the exact double
+  }
+  return s;
+}
+
+// Every coordinate the same double (Object.is: also -0 and NaN by bits of meaning).
+function assertSameBits(web, native) {
+  for (const part of ['boids', 'nodes']) {
+    for (let k = 0; k < 4; ++k) {
+      const a = web[part][k], b = native[part][k];
+      assert.equal(a.length, b.length, `${part} count`);
+      const bad = a.findIndex((v, i) => !Object.is(v, b[i]));
+      assert.equal(bad, -1, `${part} column ${k} differs at ${bad}: ${a[bad]} vs ${b[bad]}`);
+    }
+  }
+}
+
+test('boidloop view serves the page, the engine as JavaScript', async () => {
+  const res = await fetch(`${baseUrl}boidloop.js`);
+  assert.equal(res.status, 200);
+  assert.match(res.headers.get('content-type'), /javascript/);
+  assert.equal((await fetch(`${baseUrl}no-such-file`)).status, 404);
+});
+
+test('the page loads without console errors and time advances', async () => {
+  const page = await openPage(baseUrl);
+  const t0 = await page.evaluate(() => window.boidloop.engine.time());
+  await page.waitForFunction((t) => window.boidloop.engine.time() > t + 0.05, t0);
+  await page.waitForFunction(() => Number(document.getElementById('m-rate').textContent) > 0);
+  assert.notEqual(await page.textContent('#m-state'), '–');
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
+
+test('the page works opened from disk (file://)', async () => {
+  const page = await openPage(pathToFileURL(path.join(WEB_DIR, 'index.html')).href);
+  const t0 = await page.evaluate(() => window.boidloop.engine.time());
+  await page.waitForFunction((t) => window.boidloop.engine.time() > t + 0.05, t0);
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
+
+test('a slider changes the parameter inside the running simulation', async () => {
+  const page = await openPage(paused());
+  const running = (k) => page.evaluate((key) => window.boidloop.engine.getRunning(key), k);
+  assert.equal(await running('alpha_align'), 3);
+  await page.focus('input[name="alpha_align-slider"]');
+  await page.keyboard.press('End');
+  assert.equal(await running('alpha_align'), 30);  // the slider's top, Table II's range
+  await page.keyboard.press('Home');
+  assert.equal(await running('alpha_align'), 0.1);
+  assert.equal(await page.inputValue('input[name="alpha_align"]'), '0.1');
+  // The slider is logarithmic: its middle is the geometric mean of its ends.
+  await page.$eval('input[name="alpha_align-slider"]', (r) => {
+    r.value = '500';
+    r.dispatchEvent(new Event('input'));
+  });
+  assert.equal(await running('alpha_align'), Number(Math.sqrt(0.1 * 30).toPrecision(3)));
+  await page.context().close();
+});
+
+test('n_boids waits for a reset; a bad value gets core\'s message and changes nothing', async () => {
+  const page = await openPage(paused());
+  await page.fill('input[name="n_boids"]', '123');
+  await page.press('input[name="n_boids"]', 'Enter');
+  assert.equal(await page.evaluate(() => window.boidloop.engine.nBoids()), 400);
+  assert.equal(await page.evaluate(() => window.boidloop.engine.getParam('n_boids')), 123);
+  await page.click('#reset');
+  assert.equal(await page.evaluate(() => window.boidloop.engine.nBoids()), 123);
+
+  await page.fill('input[name="d_align"]', '-1');
+  await page.press('input[name="d_align"]', 'Enter');
+  assert.match(await page.textContent('#param-d_align .message'), /d_align.*-1/);
+  assert.equal(await page.evaluate(() => window.boidloop.engine.getRunning('d_align')), 0.2);
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
+
+test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps', async () => {
+  const page = await openPage(paused());
+  await page.fill('#seed', '7');
+  await page.click('#reset');
+  await page.evaluate(() => window.boidloop.engine.step(1000));
+  const web = await pageState(page);
+  assert.equal(web.steps, 1000);
+  assertSameBits(web, nativeState(['--seed', '7', '--set', 't_max=5']));  // 5 / dt = 1000 steps
+  await page.context().close();
+});
+
+test('an exported config runs in boidloop run, to the same bits as the page', async () => {
+  const page = await openPage(paused());
+  // Parameters away from the defaults: a slider, a field that waits for a reset, the still start.
+  await page.focus('input[name="u_repel-slider"]');
+  for (let i = 0; i < 40; ++i) await page.keyboard.press('ArrowRight');
+  await page.fill('input[name="n_nodes"]', '120');
+  await page.press('input[name="n_nodes"]', 'Enter');
+  await page.selectOption('#start', 'still');
+  await page.fill('#seed', '11');
+  await page.click('#reset');
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-toml')]);
+  const config = path.join(TMP, 'exported.toml');
+  await download.saveAs(config);
+  const text = fs.readFileSync(config, 'utf8');
+  const u = await page.evaluate(() => window.boidloop.engine.getRunning('u_repel'));
+  assert.notEqual(u, 0.1);
+  assert.match(text, new RegExp(`^u_repel = ${String(u).replace('.', '\\.')}`, 'm'));
+  assert.match(text, /^start = "still"/m);
+  assert.match(text, /^seed = 11\b/m);
+
+  await page.evaluate(() => window.boidloop.engine.step(1000));
+  const web = await pageState(page);
+  assert.equal(web.nodes[0].length, 120);
+  assertSameBits(web, nativeState([config, '--set', 't_max=5']));
+  await page.context().close();
+});
+
+test('an imported config sets every key it names; a bad one changes nothing', async () => {
+  const page = await openPage(paused());
+  const good = '[model]\nd_align = 0.5\nn_boids = 200\n\n[run]\nseed = 3\nstart = "still"\n';
+  await page.setInputFiles('#import-toml', { name: 'good.toml', mimeType: 'text/plain', buffer: Buffer.from(good) });
+  await page.waitForFunction(() => /loaded/.test(document.getElementById('import-status').textContent));
+  const got = await page.evaluate(() => {
+    const e = window.boidloop.engine;
+    return [e.getRunning('d_align'), e.nBoids(), e.getText('seed'), e.getText('start')];
+  });
+  assert.deepEqual(got, [0.5, 200, '3', 'still']);
+  assert.equal(await page.inputValue('#seed'), '3');
+
+  const bad = '[model]\nd_align = 0.7\nd_alingn = 1\n';
+  await page.setInputFiles('#import-toml', { name: 'bad.toml', mimeType: 'text/plain', buffer: Buffer.from(bad) });
+  await page.waitForFunction(() => /bad\.toml/.test(document.getElementById('import-status').textContent));
+  assert.match(await page.textContent('#import-status'), /d_alingn/);
+  assert.equal(await page.evaluate(() => window.boidloop.engine.getRunning('d_align')), 0.5);
+  await page.context().close();
+});
+
+test('a Table II preset sets its series value and start', async () => {
+  const page = await openPage(paused());
+  await page.selectOption('#preset-series', 'fig1d');
+  await page.selectOption('#preset-index', '3');
+  const got = await page.evaluate(() => {
+    const e = window.boidloop.engine;
+    return [e.getRunning('d_align'), e.getText('start')];
+  });
+  assert.deepEqual(got, [Number((0.01 * 1.6 * 1.6).toPrecision(12)), 'still']);
+  await page.context().close();
+});
+
+test('keyboard shortcuts: space pauses, S steps once', async () => {
+  const page = await openPage(baseUrl);
+  await page.keyboard.press(' ');
+  assert.equal(await page.evaluate(() => window.boidloop.playing), false);
+  const n = await page.evaluate(() => window.boidloop.engine.steps());
+  await page.keyboard.press('s');
+  assert.equal(await page.evaluate(() => window.boidloop.engine.steps()), n + 1);
+  assert.match(await page.textContent('#keys-panel'), /Space/);
+  await page.context().close();
+});
+
+// Counts navy and red pixels of a PNG inside the page, and where the red ones are centred.
+function pixelCensus(page, png) {
+  return page.evaluate(async (b64) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width; c.height = img.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    let navy = 0, red = 0, rx = 0, ry = 0;
+    for (let i = 0; i < d.length; i += 4) {
+      const [r, g, b] = [d[i], d[i + 1], d[i + 2]];
+      if (r < 60 && g < 60 && b > 90 && b < 170) ++navy;
+      if (r > 200 && g < 70 && b < 70) {
+        ++red;
+        const p = i / 4;
+        rx += p % c.width; ry += Math.floor(p / c.width);
+      }
+    }
+    return { w: c.width, h: c.height, navy, red, rx: rx / red, ry: ry / red };
+  }, png.toString('base64'));
+}
+
+test('a screenshot shows boids and nodes, the loop centred', async () => {
+  const page = await openPage(paused());
+  await page.evaluate(() => window.boidloop.engine.step(200));
+  await page.keyboard.press('s');  // one more step, and a redraw
+  const shot = await page.locator('#view').screenshot();
+  const c = await pixelCensus(page, shot);
+  assert.ok(c.navy > 400, `navy pixels (boids): ${c.navy}`);
+  assert.ok(c.red > 400, `red pixels (nodes): ${c.red}`);
+  // The view is centred on the node centroid: the red ring's centre is the picture's.
+  assert.ok(Math.abs(c.rx - c.w / 2) < 0.05 * c.w, `red centre x ${c.rx} of ${c.w}`);
+  assert.ok(Math.abs(c.ry - c.h / 2) < 0.05 * c.h, `red centre y ${c.ry} of ${c.h}`);
+
+  const [download] = await Promise.all([page.waitForEvent('download'), page.click('#export-png')]);
+  const file = path.join(TMP, 'view.png');
+  await download.saveAs(file);
+  const png = fs.readFileSync(file);
+  assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
+  const e = await pixelCensus(page, png);
+  assert.ok(e.navy > 400 && e.red > 400, `exported picture: ${JSON.stringify(e)}`);
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
