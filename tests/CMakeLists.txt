@@ -42,3 +42,27 @@ if(BOIDLOOP_APPS)
     ENVIRONMENT "BOIDLOOP_GSD_FIXTURE=${gsd_fixture_dir};BOIDLOOP_GSD_FIXTURE_EXE=$<TARGET_FILE:gsd_fixture>;PYTHONDONTWRITEBYTECODE=1"
     TIMEOUT 300)
 endif()
+
+# The viewer in a browser (web/tests): Debian's chromium, headless, through playwright-core from
+# npm. Needs the WebAssembly build (emscripten) and chromium; without either the test reports
+# itself skipped and says why.
+if(BOIDLOOP_APPS)
+  find_program(BOIDLOOP_CHROMIUM chromium)
+  find_program(BOIDLOOP_NODE node)
+  if(BOIDLOOP_WEB AND BOIDLOOP_CHROMIUM AND BOIDLOOP_NODE)
+    add_test(NAME web_browser COMMAND bash ${PROJECT_SOURCE_DIR}/web/tests/run.sh)
+    set_tests_properties(web_browser PROPERTIES
+      ENVIRONMENT "BOIDLOOP_EXE=$<TARGET_FILE:boidloop>;BOIDLOOP_WEB_DIR=${BOIDLOOP_WEB_DIR};BOIDLOOP_CHROMIUM=${BOIDLOOP_CHROMIUM};BOIDLOOP_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}"
+      TIMEOUT 300)
+  else()
+    if(NOT BOIDLOOP_WEB)
+      set(_why "no emscripten (emcmake) found, or BOIDLOOP_WEB=OFF")
+    elseif(NOT BOIDLOOP_CHROMIUM)
+      set(_why "no chromium found")
+    else()
+      set(_why "no node found")
+    endif()
+    add_test(NAME web_browser COMMAND ${CMAKE_COMMAND} -E echo "web_browser skipped: ${_why}")
+    set_tests_properties(web_browser PROPERTIES SKIP_REGULAR_EXPRESSION "skipped")
+  endif()
+endif()

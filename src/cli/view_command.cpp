@@ -1,6 +1,7 @@
 #include "cli/view_command.hpp"
 
 #include <httplib.h>
+#include <sys/socket.h>
 
 #include <atomic>
 #include <chrono>
@@ -30,6 +31,12 @@ struct ViewServer::Impl {
 };
 
 ViewServer::ViewServer(const std::string& root) : impl_(std::make_unique<Impl>()) {
+  // SO_REUSEADDR alone: httplib's default adds SO_REUSEPORT, with which a second viewer would
+  // bind a port already served and never be told.
+  impl_->server.set_socket_options([](int sock) {
+    int yes = 1;
+    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
   impl_->server.set_mount_point("/", root);
   // The engine is JavaScript with the WebAssembly inside; say so, and never serve a stale one.
   impl_->server.set_file_extension_and_mimetype_mapping("js", "text/javascript");
