@@ -11,6 +11,7 @@
   const BASE_BEHIND = 1 / 3;    // centroid to base
   const NODE_RADIUS = 0.012;    // R
   const MIN_NODE_RADIUS_PX = 1.5;
+  const BATCH = 64;             // boids per filled path
   const NAVY = '#000080';
   const RED = '#ff0000';
 
@@ -30,8 +31,15 @@
 
     const len = BOID_LENGTH * scale;
     const half = 0.5 * BASE_WIDTH * len;
+    ctx.fillStyle = NAVY;
     ctx.beginPath();
     for (let i = 0; i < bx.length; ++i) {
+      // One path of many overlapping triangles fills in a time that grows faster than their
+      // number (0.8 s for 10^4 in software): they are filled in batches.
+      if (i % BATCH === 0 && i > 0) {
+        ctx.fill();
+        ctx.beginPath();
+      }
       const speed = Math.hypot(bvx[i], bvy[i]);
       let hx = 1, hy = 0;
       if (speed > 0 && Number.isFinite(speed)) { hx = bvx[i] / speed; hy = -bvy[i] / speed; }
@@ -43,7 +51,6 @@
       ctx.lineTo(qx + half * hy, qy - half * hx);
       ctx.closePath();
     }
-    ctx.fillStyle = NAVY;
     ctx.fill();
 
     const r = Math.max(MIN_NODE_RADIUS_PX, NODE_RADIUS * scale);
