@@ -6,6 +6,7 @@
   const $ = (id) => document.getElementById(id);
   const MEASURE_EVERY_MS = 200;  // the measurements cost O(N_boids N_nodes): a few per second
   const BAND_SPAN = 50;          // t_R shown by the band-sum plot
+  const BAND_DT = 0.1;           // t_R between its points
   const MAX_STEPS_PER_FRAME = 1000;
 
   const app = {
@@ -58,16 +59,22 @@
     const [label, numbers] = stateText(e.classification());
     $('m-state').textContent = label;
     $('m-state-numbers').textContent = numbers;
-    const t = e.time();
-    const last = app.bandPoints[app.bandPoints.length - 1];
-    if (!last || t > last.t) {
-      app.bandPoints.push({ t, a: boidloopCharts.bandSum(modes, 3, 7),
-                            b: boidloopCharts.bandSum(modes, 10, 20) });
-      while (app.bandPoints.length > 2 && app.bandPoints[0].t < t - BAND_SPAN)
-        app.bandPoints.shift();
-    }
+    bandPoint(modes);
     boidloopCharts.drawModes($('modes'), modes);
     boidloopCharts.drawBands($('bands'), app.bandPoints, BAND_SPAN);
+  }
+
+  /// A point of the band-sum plot when BAND_DT of model time has passed since the last one, so
+  /// that the plot's resolution in t does not depend on the speed of the machine.
+  function bandPoint(modes) {
+    const t = app.engine.time();
+    const last = app.bandPoints[app.bandPoints.length - 1];
+    if (last && t < last.t + BAND_DT) return;
+    if (!modes) modes = app.engine.modes();
+    app.bandPoints.push({ t, a: boidloopCharts.bandSum(modes, 3, 7),
+                          b: boidloopCharts.bandSum(modes, 10, 20) });
+    while (app.bandPoints.length > 2 && app.bandPoints[0].t < t - BAND_SPAN)
+      app.bandPoints.shift();
   }
 
   function drawView() {
@@ -97,7 +104,10 @@
 
   let lastMeasure = 0;
   function frame(now) {
-    if (app.playing) advance(app.stepsPerFrame);
+    if (app.playing) {
+      advance(app.stepsPerFrame);
+      bandPoint(null);
+    }
     drawView();
     ++app.frames;
     ++app.rate.frames;

@@ -53,7 +53,10 @@
     ctx.fillStyle = TEXT;
     for (const i of [1, 5, 10, 20, 30, 40]) {
       if (i > m) continue;
-      ctx.fillText(String(i), left + (i - 0.5) * bw - 3, h - 4);
+      // Centred under its bar, but never past the right edge.
+      const label = String(i);
+      const x = Math.min(left + (i - 0.5) * bw - 3, w - ctx.measureText(label).width - 1);
+      ctx.fillText(label, x, h - 4);
     }
     ctx.fillText(`A₀ = ${amplitude[0].toFixed(3)}`, w - 80, top + 8);
   }
