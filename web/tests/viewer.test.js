@@ -174,6 +174,14 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
   const web = await pageState(page);
   assert.equal(web.steps, 1000);
   assertSameBits(web, nativeState(['--seed', '7', '--set', 't_max=5']));  // 5 / dt = 1000 steps
+  // Seed 1 gives the golden hash of docs/determinism.md, as the native tests do.
+  await page.fill('#seed', '1');
+  await page.click('#reset');
+  const hash = await page.evaluate(() => {
+    window.boidloop.engine.step(1000);
+    return window.boidloop.engine.stateHash();
+  });
+  assert.equal(hash, '68b36bb830aa5087');
   await page.context().close();
 });
 
