@@ -64,7 +64,7 @@
       const units = slider ? slider[1] : (key.symbol === '-' ? '' : key.symbol);
       const reset = mod.appliesOnReset(key.name) ? ' <span title="applies on reset">⟳</span>' : '';
       box.appendChild(el('div', { class: 'label', title: `${key.name}: ${key.meaning}` },
-        `<span><span class="symbol">${symbol}</span>${reset} <span class="units">${units ? '/ ' + units : ''}</span></span>` +
+        `<span><span class="symbol">${symbol}</span>${reset} <span class="units">${units ? '[' + units + ']' : ''}</span></span>` +
         `<span class="units">${key.name}</span>`));
       const inputs = el('div', { class: 'inputs' });
       let range = null;
@@ -85,7 +85,8 @@
       box.appendChild(inputs);
       const message = el('div', { class: 'message' });
       box.appendChild(message);
-      box.appendChild(el('div', { class: 'meaning units' }, `${key.meaning}; ${key.range}`));
+      const span = slider ? `; slider ${slider[2]}–${slider[3]}${slider[4] ? ', logarithmic' : ''}` : '';
+      box.appendChild(el('div', { class: 'meaning units' }, `${key.meaning}; ${key.range}${span}`));
       (slider ? main : more).appendChild(box);
 
       const show = () => {
