@@ -210,6 +210,13 @@ test('an exported config runs in boidloop run, to the same bits as the page', as
   assert.equal(web.nodes[0].length, 120);
   assertSameBits(web, nativeState([config, '--set', 't_max=5']));
   await page.context().close();
+
+  // Imported into a fresh page, the file gives back the same parameters, key for key.
+  const fresh = await openPage(paused());
+  await fresh.setInputFiles('#import-toml', config);
+  await fresh.waitForFunction(() => /loaded/.test(document.getElementById('import-status').textContent));
+  assert.equal(await fresh.evaluate(() => window.boidloop.engine.configToml()), text);
+  await fresh.context().close();
 });
 
 test('an imported config sets every key it names; a bad one changes nothing', async () => {
