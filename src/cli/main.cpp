@@ -12,6 +12,7 @@
 #include "cli/run_command.hpp"
 #include "cli/sweep_command.hpp"
 #include "sweep/comm.hpp"
+#include "cli/view_command.hpp"
 
 int main(int argc, char** argv) {
   using namespace boidloop::cli;
@@ -34,12 +35,14 @@ int main(int argc, char** argv) {
   RenderOptions render;
   SweepCommandOptions sweep;
   PaperOptions paper;
+  ViewOptions view;
   CLI::App* run_cmd = add_run_command(app, run);
   CLI::App* info_cmd = add_info_command(app, info);
   CLI::App* analyze_cmd = add_analyze_command(app, analyze);
   CLI::App* render_cmd = add_render_command(app, render);
   CLI::App* sweep_cmd = add_sweep_command(app, sweep);
   CLI::App* paper_cmd = add_paper_command(app, paper);
+  CLI::App* view_cmd = add_view_command(app, view);
 
   try {
     app.parse(argc, argv);
@@ -54,6 +57,7 @@ int main(int argc, char** argv) {
     if (render_cmd->parsed()) return render_command(render);
     if (sweep_cmd->parsed()) return sweep_command(sweep);
     if (paper_cmd->parsed()) return paper_command(paper);
+    if (view_cmd->parsed()) return view_command(view);
   } catch (const std::exception& e) {
     // Under mpirun every rank reads the same input: one message is enough.
     if (boidloop::sweep::world_rank_from_environment() == 0)
