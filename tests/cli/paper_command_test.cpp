@@ -43,6 +43,11 @@ TEST_F(PaperCli, UnknownFigureAndBadJobsAreBadInput) {
   r = run({"paper", "fig3"});
   EXPECT_EQ(r.exit_code, 2) << r;
   EXPECT_TRUE(contains(r.err, "--out")) << r;
+  write("a_file", "x");
+  r = run({"paper", "fig3", "--out", "a_file"});
+  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_TRUE(contains(r.err, "--out a_file: cannot create it")) << r;
+  EXPECT_EQ(read("a_file"), "x");
 }
 
 TEST_F(PaperCli, SourceTreeWithoutPresetsIsNamed) {
