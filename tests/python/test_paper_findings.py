@@ -132,6 +132,8 @@ def test_fig4_growth_at_the_default_is_near_the_papers_0_2():
 
 
 def test_fig4_softer_boundary_grows_faster():
-    soft, _ = growth(10.0, 1e-4, "3_7")
-    default, _ = growth(10.0, 1e-3, "3_7")
+    # In m = 10..20, where the softest boundary's corrugations live: there the rates differ by a
+    # factor 2, in m = 3..7 by less than their spread over seeds (docs/reproduction.md).
+    soft, _ = growth(10.0, 1e-4, "10_20")
+    default, _ = growth(10.0, 1e-3, "10_20")
     assert soft > default, (soft, default)
