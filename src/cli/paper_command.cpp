@@ -35,8 +35,8 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       ->required()
       ->type_name("DIR");
   cmd->add_flag("--quick", o.quick,
-                "the reduced presets of configs/paper/quick/ (fewer points, 30 t_R): every "
-                "finding in a few minutes, for CI");
+                "the reduced presets of configs/paper/quick/ (40 runs of 30 t_R, into "
+                "DIR/runs-quick/): every finding in about a minute, for CI");
   cmd->add_option("--jobs,-j", o.jobs, "runs at a time, one thread each (default: one per core)")
       ->check(CLI::Range(1, 4096))
       ->type_name("N");
