@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <deque>
 #include <memory>
+#include <new>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -55,8 +56,16 @@ class Engine {
     Params p = params_;
     if (auto err = set_number(p, "seed", seed)) return *err;
     if (auto err = validate(p)) return *err;
+    // A page has at most 2 GiB: sizes the model allows may not fit, and the old run then stays.
+    std::unique_ptr<Simulation> sim;
+    try {
+      sim = std::make_unique<Simulation>(p);
+    } catch (const std::bad_alloc&) {
+      return "n_boids = " + std::to_string(p.n_boids) + ", n_nodes = " + std::to_string(p.n_nodes) +
+             ": not enough memory in this page (at most 2 GiB); the run is unchanged";
+    }
     params_ = p;
-    sim_ = std::make_unique<Simulation>(params_);
+    sim_ = std::move(sim);
     samples_.clear();
     t_ = t_base_ = 0;
     step_base_ = 0;
