@@ -255,8 +255,10 @@ class MpiSweep : public SweepCommand {
  protected:
   // `mpirun -np 2 boidloop ARGS` in dir(); returns mpirun's exit status and its output.
   std::pair<int, std::string> mpirun(const std::string& args) const {
-    const std::string cmd = "cd '" + dir().string() + "' && '" + which("mpirun") +
-                            "' --allow-run-as-root --oversubscribe -np 2 '" +
+    // Containers often forbid the cross-process copies OpenMPI would use for large messages.
+    const std::string cmd = "cd '" + dir().string() +
+                            "' && OMPI_MCA_btl_vader_single_copy_mechanism=none '" +
+                            which("mpirun") + "' --allow-run-as-root --oversubscribe -np 2 '" +
                             testing::boidloop_exe() + "' " + args + " > .capture/mpi.out 2>&1";
     const int rc = std::system(cmd.c_str());
     return {rc, read_file(dir() / ".capture" / "mpi.out")};
