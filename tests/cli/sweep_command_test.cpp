@@ -95,6 +95,19 @@ TEST_F(SweepCommand, WritesOneRowPerRun) {
   EXPECT_EQ(finished_runs(out()).size(), 6u);
 }
 
+TEST_F(SweepCommand, EachRunIsTheRunOfItsConfig) {
+  write("tiny.toml", kSpec);
+  ASSERT_EQ(sweep({"tiny.toml", "--out", "out", "--quiet"}).exit_code, 0);
+  // `boidloop run` of a run directory's config.toml repeats that run bit for bit.
+  const CliResult again = run({"run", "out/p0002-r1/config.toml", "--out", "again", "--quiet"});
+  ASSERT_EQ(again.exit_code, 0) << again;
+  EXPECT_EQ(read("again/final_state.csv"), read("out/p0002-r1/final_state.csv"));
+  const auto a = read_json("again/summary.json"), b = read_json("out/p0002-r1/summary.json");
+  EXPECT_EQ(a["params"], b["params"]);
+  EXPECT_EQ(a["analysis"], b["analysis"]);
+  EXPECT_DOUBLE_EQ(b["params"]["alpha_bend"].get<double>(), 1e-1);
+}
+
 TEST_F(SweepCommand, ProgressLinesWhenNotATerminal) {
   write("tiny.toml", kSpec);
   const CliResult r = sweep({"tiny.toml", "--out", "out", "--jobs", "1"});
