@@ -72,6 +72,8 @@ void Comm::broadcast(std::string& text) const {
   MPI_Bcast(&n, 1, MPI_LONG_LONG, 0, MPI_COMM_WORLD);
   text.resize(static_cast<std::size_t>(n));
   MPI_Bcast(text.data(), static_cast<int>(n), MPI_CHAR, 0, MPI_COMM_WORLD);
+#else
+  (void)text;  // one process: rank 0's text is already here
 #endif
 }
 
