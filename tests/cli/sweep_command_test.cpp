@@ -95,6 +95,19 @@ TEST_F(SweepCommand, WritesOneRowPerRun) {
   EXPECT_EQ(finished_runs(out()).size(), 6u);
 }
 
+TEST_F(SweepCommand, EachRunIsTheRunOfItsConfig) {
+  write("tiny.toml", kSpec);
+  ASSERT_EQ(sweep({"tiny.toml", "--out", "out", "--quiet"}).exit_code, 0);
+  // `boidloop run` of a run directory's config.toml repeats that run bit for bit.
+  const CliResult again = run({"run", "out/p0002-r1/config.toml", "--out", "again", "--quiet"});
+  ASSERT_EQ(again.exit_code, 0) << again;
+  EXPECT_EQ(read("again/final_state.csv"), read("out/p0002-r1/final_state.csv"));
+  const auto a = read_json("again/summary.json"), b = read_json("out/p0002-r1/summary.json");
+  EXPECT_EQ(a["params"], b["params"]);
+  EXPECT_EQ(a["analysis"], b["analysis"]);
+  EXPECT_DOUBLE_EQ(b["params"]["alpha_bend"].get<double>(), 1e-1);
+}
+
 TEST_F(SweepCommand, ProgressLinesWhenNotATerminal) {
   write("tiny.toml", kSpec);
   const CliResult r = sweep({"tiny.toml", "--out", "out", "--jobs", "1"});
@@ -255,8 +268,10 @@ class MpiSweep : public SweepCommand {
  protected:
   // `mpirun -np 2 boidloop ARGS` in dir(); returns mpirun's exit status and its output.
   std::pair<int, std::string> mpirun(const std::string& args) const {
-    const std::string cmd = "cd '" + dir().string() + "' && '" + which("mpirun") +
-                            "' --allow-run-as-root --oversubscribe -np 2 '" +
+    // Containers often forbid the cross-process copies OpenMPI would use for large messages.
+    const std::string cmd = "cd '" + dir().string() +
+                            "' && OMPI_MCA_btl_vader_single_copy_mechanism=none '" +
+                            which("mpirun") + "' --allow-run-as-root --oversubscribe -np 2 '" +
                             testing::boidloop_exe() + "' " + args + " > .capture/mpi.out 2>&1";
     const int rc = std::system(cmd.c_str());
     return {rc, read_file(dir() / ".capture" / "mpi.out")};
