@@ -11,8 +11,8 @@
 #include "cli/render_command.hpp"
 #include "cli/run_command.hpp"
 #include "cli/sweep_command.hpp"
-#include "sweep/comm.hpp"
 #include "cli/view_command.hpp"
+#include "sweep/comm.hpp"
 
 int main(int argc, char** argv) {
   using namespace boidloop::cli;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 
 namespace boidloop {
@@ -19,17 +20,30 @@ int GridGeometry::cy(double y) const {
 }
 
 namespace {
+// lo = min(lo, a[0..n)), hi = max(hi, ...), four lanes at a time (min and max are exact, so the
+// lanes may take the entries in any order).
+void min_max(const double* a, int n, double& lo, double& hi) {
+  v4d l = {lo, lo, lo, lo}, h = {hi, hi, hi, hi};
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
+    v4d v;
+    std::memcpy(&v, a + i, sizeof v);
+    l = v < l ? v : l;
+    h = v > h ? v : h;
+  }
+  for (int k = 0; k < 4; ++k) lo = std::min(lo, l[k]), hi = std::max(hi, h[k]);
+  for (; i < n; ++i) lo = std::min(lo, a[i]), hi = std::max(hi, a[i]);
+}
+
 void extend(const std::vector<double>& v, double& lo, double& hi, int threads) {
   const int n = static_cast<int>(v.size());
   const double* a = v.data();
+  if (!go_parallel(threads, n)) return min_max(a, n, lo, hi);
+  constexpr int chunk = 4096;
+  const int n_chunks = (n + chunk - 1) / chunk;
   double l = lo, h = hi;
-  if (go_parallel(threads, n)) {
-    // min and max are exact in any order: the same extent for any thread count.
 #pragma omp parallel for num_threads(threads) reduction(min : l) reduction(max : h)
-    for (int i = 0; i < n; ++i) l = std::min(l, a[i]), h = std::max(h, a[i]);
-  } else {
-    for (int i = 0; i < n; ++i) l = std::min(l, a[i]), h = std::max(h, a[i]);
-  }
+  for (int c = 0; c < n_chunks; ++c) min_max(a + c * chunk, std::min(chunk, n - c * chunk), l, h);
   lo = l, hi = h;
 }
 }  // namespace
@@ -89,14 +103,29 @@ void CellList::build(const GridGeometry& g, const std::vector<double>& x,
 void SortedByCell::build(const GridGeometry& g, const std::vector<double>& x,
                          const std::vector<double>& y) {
   const int n = static_cast<int>(x.size());
-  index.resize(static_cast<std::size_t>(n));
+  if (static_cast<int>(index.size()) != n) {
+    index.resize(static_cast<std::size_t>(n));
+    for (int i = 0; i < n; ++i) index[i] = i;
+  }
   cell.resize(static_cast<std::size_t>(n));
-  std::vector<std::int64_t> keys(static_cast<std::size_t>(n));  // cell, then index: unique
-  for (int i = 0; i < n; ++i)
-    keys[i] = static_cast<std::int64_t>(g.cy(y[i]) * g.nx + g.cx(x[i])) * n + i;
-  std::sort(keys.begin(), keys.end());
+  // Keys (cell, then index) are unique, so any sort gives the same order. They start in the
+  // last call's order: nodes move little between steps, so few keys are out of place and an
+  // insertion sort is linear; a start with many out of place takes a full sort instead.
+  keys_.resize(static_cast<std::size_t>(n));
+  int descents = 0;
+  for (int k = 0; k < n; ++k) {
+    const int i = index[k];
+    keys_[k] = static_cast<std::int64_t>(g.cy(y[i]) * g.nx + g.cx(x[i])) * n + i;
+    descents += k > 0 && keys_[k] < keys_[k - 1];
+  }
+  if (descents > 8 + n / 16) {
+    std::sort(keys_.begin(), keys_.end());
+  } else {
+    for (int k = 1; k < n; ++k)
+      for (int j = k; j > 0 && keys_[j] < keys_[j - 1]; --j) std::swap(keys_[j], keys_[j - 1]);
+  }
   for (int k = 0; k < n; ++k)
-    index[k] = static_cast<int>(keys[k] % n), cell[k] = static_cast<int>(keys[k] / n);
+    index[k] = static_cast<int>(keys_[k] % n), cell[k] = static_cast<int>(keys_[k] / n);
 }
 
 namespace {

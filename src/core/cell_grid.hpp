@@ -5,6 +5,7 @@
 // reach = 1 for the same pairs. When a cutoff spans the whole loop the grid has a few cells per
 // side and the search becomes all-pairs, still correct.
 
+#include <cstdint>
 #include <vector>
 
 #include "core/model.hpp"
@@ -57,6 +58,9 @@ struct SortedByCell {
   std::vector<int> index;  // particle index at each sorted position
   std::vector<int> cell;   // the cell of each sorted position
   void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y);
+
+ private:
+  std::vector<std::int64_t> keys_;  // scratch, in sorted order
 };
 
 /// The neighbour structure a step needs, with copies of the coordinates in cell order so that the

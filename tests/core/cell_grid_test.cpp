@@ -42,6 +42,22 @@ TEST(CellGrid, SortedByCellIsTheOrderOfTheCellList) {
   }
 }
 
+// A rebuild starts from the last order: after a small move (a few particles change cells: the
+// insertion sort) and after a new state altogether (the full sort), the order is the CellList's.
+TEST(CellGrid, SortedByCellRebuiltAfterAMoveIsTheOrderOfTheCellList) {
+  State s = testing::random_state(500, 150, 3, 0.01, 5.0, -2.0);
+  const GridGeometry g = make_geometry(s, 0.05, 10000);
+  SortedByCell sorted;
+  sorted.build(g, s.x, s.y);
+  for (int i = 0; i < 500; i += 25) s.x[i] += 0.03;  // some cross into the next cell
+  for (const State& t : {s, testing::random_state(500, 150, 4, 0.01, 5.0, -2.0)}) {
+    CellList cl;
+    cl.build(g, t.x, t.y);
+    sorted.build(g, t.x, t.y);
+    EXPECT_EQ(sorted.index, cl.index);
+  }
+}
+
 TEST(CellGrid, GeometryCoversTheExtentWithCellsNoSmallerThanTheCutoff) {
   const State s = testing::random_state(100, 50, 4, 0.01, -30.0, 12.0);
   const GridGeometry g = make_geometry(s, 0.2, 10000);
