@@ -35,16 +35,24 @@ void min_max(const double* a, int n, double& lo, double& hi) {
   for (; i < n; ++i) lo = std::min(lo, a[i]), hi = std::max(hi, a[i]);
 }
 
-void extend(const std::vector<double>& v, double& lo, double& hi, int threads) {
-  const int n = static_cast<int>(v.size());
-  const double* a = v.data();
-  if (!go_parallel(threads, n)) return min_max(a, n, lo, hi);
+// Grows e to hold the points (x[i], y[i]): on threads, both coordinates in one parallel region.
+void extend(const std::vector<double>& x, const std::vector<double>& y, Extent& e, int threads) {
+  const int n = static_cast<int>(x.size());
+  if (!go_parallel(threads, n)) {
+    min_max(x.data(), n, e.xlo, e.xhi);
+    min_max(y.data(), n, e.ylo, e.yhi);
+    return;
+  }
   constexpr int chunk = 4096;
   const int n_chunks = (n + chunk - 1) / chunk;
-  double l = lo, h = hi;
-#pragma omp parallel for num_threads(threads) reduction(min : l) reduction(max : h)
-  for (int c = 0; c < n_chunks; ++c) min_max(a + c * chunk, std::min(chunk, n - c * chunk), l, h);
-  lo = l, hi = h;
+  double xlo = e.xlo, xhi = e.xhi, ylo = e.ylo, yhi = e.yhi;
+#pragma omp parallel for num_threads(threads) reduction(min : xlo, ylo) reduction(max : xhi, yhi)
+  for (int c = 0; c < n_chunks; ++c) {
+    const int len = std::min(chunk, n - c * chunk);
+    min_max(x.data() + c * chunk, len, xlo, xhi);
+    min_max(y.data() + c * chunk, len, ylo, yhi);
+  }
+  e = Extent{xlo, xhi, ylo, yhi};
 }
 }  // namespace
 
@@ -57,10 +65,8 @@ Extent extent_of(const State& s, int threads) {
     e.xlo = e.xhi = s.x[0];
     e.ylo = e.yhi = s.y[0];
   }
-  extend(s.x, e.xlo, e.xhi, threads);
-  extend(s.nx, e.xlo, e.xhi, threads);
-  extend(s.y, e.ylo, e.yhi, threads);
-  extend(s.ny, e.ylo, e.yhi, threads);
+  extend(s.x, s.y, e, threads);
+  extend(s.nx, s.ny, e, threads);
   return e;
 }
 
@@ -86,16 +92,16 @@ void CellList::build(const GridGeometry& g, const std::vector<double>& x,
                      const std::vector<double>& y, int threads) {
   const int n = static_cast<int>(x.size());
   const int nc = g.n_cells();
-  start.assign(static_cast<std::size_t>(nc) + 1, 0);
   index.resize(static_cast<std::size_t>(n));
   fill.resize(static_cast<std::size_t>(n));  // the cell of each particle
   int* cell_of = fill.data();
   parallel_for(threads, n, [&](int i) { cell_of[i] = g.cy(y[i]) * g.nx + g.cx(x[i]); });
+  start.assign(static_cast<std::size_t>(nc) + 1, 0);
   for (int i = 0; i < n; ++i) ++start[cell_of[i] + 1];
   for (int c = 0; c < nc; ++c) start[c + 1] += start[c];
   // Scatter with start[c] as the cursor of cell c, which leaves start[c] = end of c; one shift
   // restores the starts.
-  for (int i = 0; i < n; ++i) index[start[fill[i]]++] = i;
+  for (int i = 0; i < n; ++i) index[start[cell_of[i]]++] = i;
   for (int c = nc; c > 0; --c) start[c] = start[c - 1];
   start[0] = 0;
 }
@@ -129,28 +135,29 @@ void SortedByCell::build(const GridGeometry& g, const std::vector<double>& x,
 }
 
 namespace {
-// Copies v in the order of `sorted` (a CellList or a SortedByCell).
-template <class Sorted>
-void gather(const Sorted& cl, const std::vector<double>& v, std::vector<double>& out, int threads) {
+// Copies v in the order of `sorted`.
+void gather(const SortedByCell& sorted, const std::vector<double>& v, std::vector<double>& out) {
   out.resize(v.size());
-  parallel_for(threads, static_cast<int>(v.size()), [&](int k) { out[k] = v[cl.index[k]]; });
+  for (std::size_t k = 0; k < v.size(); ++k) out[k] = v[sorted.index[k]];
 }
 
-// Copies v in the order of `cl`, followed by kScanPadding entries no pair search can find.
-void gather_padded(const CellList& cl, const std::vector<double>& v, std::vector<double>& out,
-                   int threads) {
-  out.resize(v.size() + kScanPadding);
-  parallel_for(threads, static_cast<int>(v.size()), [&](int k) { out[k] = v[cl.index[k]]; });
-  std::fill(out.end() - kScanPadding, out.end(), std::numeric_limits<double>::infinity());
-}
-
-// Copies (x, y) in the order of `cl`, as pairs.
-void gather_pairs(const CellList& cl, const std::vector<double>& x, const std::vector<double>& y,
-                  std::vector<v2d>& out, int threads) {
-  out.resize(x.size());
-  parallel_for(threads, static_cast<int>(x.size()), [&](int k) {
-    out[k] = v2d{x[cl.index[k]], y[cl.index[k]]};
+// The boids' coordinates and velocities in the order of `cl`: bx, by (followed by kScanPadding
+// entries no pair search can find), and bp, bv as pairs; one pass, one parallel region.
+void gather_boids(const CellList& cl, const State& s, NeighbourGrid& g, int threads) {
+  const int n = s.n_boids();
+  g.bx.resize(static_cast<std::size_t>(n) + kScanPadding);
+  g.by.resize(static_cast<std::size_t>(n) + kScanPadding);
+  g.bp.resize(static_cast<std::size_t>(n));
+  g.bv.resize(static_cast<std::size_t>(n));
+  parallel_for(threads, n, [&](int k) {
+    const int i = cl.index[k];
+    g.bx[k] = s.x[i], g.by[k] = s.y[i];
+    g.bp[k] = v2d{s.x[i], s.y[i]};
+    g.bv[k] = v2d{s.vx[i], s.vy[i]};
   });
+  const double far = std::numeric_limits<double>::infinity();
+  std::fill(g.bx.end() - kScanPadding, g.bx.end(), far);
+  std::fill(g.by.end() - kScanPadding, g.by.end(), far);
 }
 }  // namespace
 
@@ -159,12 +166,11 @@ void NeighbourGrid::build(const Model& m, const State& s, int threads) {
   const Extent e = extent_of(s, threads);
   geometry = make_geometry(e, m.cut_boid(), max_cells, 2);
   boids.build(geometry, s.x, s.y, threads);
-  gather_padded(boids, s.x, bx, threads), gather_padded(boids, s.y, by, threads);
-  gather_pairs(boids, s.x, s.y, bp, threads), gather_pairs(boids, s.vx, s.vy, bv, threads);
+  gather_boids(boids, s, *this, threads);
 
   fine = make_geometry(e, m.cut_interact(), max_cells, 1);
   nodes.build(fine, s.nx, s.ny);
-  gather(nodes, s.nx, nx, 1), gather(nodes, s.ny, ny, 1);
+  gather(nodes, s.nx, nx), gather(nodes, s.ny, ny);
 }
 
 }  // namespace boidloop

@@ -43,6 +43,7 @@ struct CellList {
   std::vector<int> start;  // n_cells + 1
   std::vector<int> index;  // particle index at each sorted position
   std::vector<int> fill;   // scratch of the sort: the cell of each particle
+  /// The same lists for any thread count (the cells on threads, the counting sort on one).
   void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y,
              int threads = 1);
 };
