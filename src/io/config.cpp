@@ -1,4 +1,5 @@
 #include "io/config.hpp"
+#include "io/toml_text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -99,48 +100,6 @@ std::string did_you_mean(std::string_view name, std::string_view table) {
   if (!table.empty() && spec != nullptr && spec->table != table)
     out += " (in [" + str(spec->table) + "])";
   return out + "?";
-}
-
-// A real as TOML and in messages: the shortest spelling that reads back as the same double,
-// always with a fraction or exponent so that TOML reads it back as a float.
-std::string show_real(double v) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  std::string s(buf.data(), r.ptr);
-  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
-  return s;
-}
-
-std::string toml_quoted(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20 || u == 0x7f) {
-      std::array<char, 8> buf{};
-      std::snprintf(buf.data(), buf.size(), "\\u%04x", u);
-      out += buf.data();
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
-// A TOML value as it would be written, on one line.
-std::string show(const toml::node& n) {
-  if (const auto* v = n.as_floating_point()) return show_real(v->get());
-  if (const auto* v = n.as_integer()) return std::to_string(v->get());
-  if (const auto* v = n.as_string()) return toml_quoted(v->get());
-  if (const auto* v = n.as_boolean()) return v->get() ? "true" : "false";
-  if (n.is_table()) return "{...}";
-  std::ostringstream os;
-  n.visit([&os](const auto& x) { os << x; });
-  std::string s = os.str();
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  return s;
 }
 
 // What a key accepts, after "expected".
@@ -308,7 +267,7 @@ Params parse_config(std::string_view text, const std::string& source) {
     if (auto err = assign(p, *spec, *e.node)) {
       const std::uint32_t value_line = e.node->source().begin.line;
       throw ConfigError(where(source, value_line != 0 ? value_line : line) + ": " + key + " = " +
-                        show(*e.node) + ": " + *err);
+                        show_value(*e.node) + ": " + *err);
     }
     line_of[key] = line;
   }

@@ -12,6 +12,7 @@
 #include <toml++/toml.h>
 
 #include "io/config.hpp"
+#include "io/toml_text.hpp"
 
 namespace boidloop::sweep {
 
@@ -67,27 +68,6 @@ std::string key_suggestion(std::string_view name) {
   return s.empty() ? "" : "; did you mean '" + s + "'?";
 }
 
-std::string show_real(double v) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  std::string s(buf.data(), r.ptr);
-  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
-  return s;
-}
-
-// A TOML value as written, on one line.
-std::string show(const toml::node& n) {
-  if (const auto* v = n.as_floating_point()) return show_real(v->get());
-  if (const auto* v = n.as_integer()) return std::to_string(v->get());
-  if (const auto* v = n.as_string()) return "\"" + v->get() + "\"";
-  if (const auto* v = n.as_boolean()) return v->get() ? "true" : "false";
-  std::ostringstream os;
-  n.visit([&os](const auto& x) { os << x; });
-  std::string s = os.str();
-  std::replace(s.begin(), s.end(), '\n', ' ');
-  return s;
-}
-
 // Reads a sweep file's pieces, each error prefixed "source:line: ".
 class SpecReader {
  public:
@@ -125,9 +105,10 @@ class SpecReader {
   // A number that must be a whole count in [1, kMaxCount].
   int count(const std::string& what, const toml::node& n) const {
     const auto* i = n.as_integer();
-    if (i == nullptr) fail(line_of(n), what + " = " + show(n) + ": must be an integer >= 1");
+    if (i == nullptr)
+      fail(line_of(n), what + " = " + io::show_value(n) + ": must be an integer >= 1");
     if (i->get() < 1 || static_cast<double>(i->get()) > kMaxCount)
-      fail(line_of(n), what + " = " + show(n) + ": must be an integer in [1, 1000000]");
+      fail(line_of(n), what + " = " + io::show_value(n) + ": must be an integer in [1, 1000000]");
     return static_cast<int>(i->get());
   }
 
@@ -138,8 +119,8 @@ class SpecReader {
     else if (const auto* i = n.as_integer())
       x = static_cast<double>(i->get());
     else
-      fail(line_of(n), what + " = " + show(n) + ": wrong type, expected a number");
-    if (!std::isfinite(x)) fail(line_of(n), what + " = " + show(n) + ": must be finite");
+      fail(line_of(n), what + " = " + io::show_value(n) + ": wrong type, expected a number");
+    if (!std::isfinite(x)) fail(line_of(n), what + " = " + io::show_value(n) + ": must be finite");
     return x;
   }
 
@@ -149,7 +130,7 @@ class SpecReader {
       const std::string what = "[sweep] " + key;
       const std::uint32_t line = line_of(*k);
       auto wrong = [&](const std::string& expected) {
-        fail(line, what + " = " + show(*v) + ": wrong type, expected " + expected);
+        fail(line, what + " = " + io::show_value(*v) + ": wrong type, expected " + expected);
       };
       if (key == "name") {
         if (!v->is_string()) wrong("a string");
@@ -161,7 +142,8 @@ class SpecReader {
         const auto* i = v->as_integer();
         if (i == nullptr) wrong("an integer");
         if (i->get() < 0 || static_cast<double>(i->get()) > 9007199254740991.0)
-          fail(line, what + " = " + show(*v) + ": must be an integer in [0, 9007199254740991]");
+          fail(line,
+               what + " = " + io::show_value(*v) + ": must be an integer in [0, 9007199254740991]");
         s.seed = static_cast<std::uint64_t>(i->get());
       } else if (key == "trajectories") {
         if (!v->is_boolean()) wrong("true or false");
@@ -169,7 +151,7 @@ class SpecReader {
       } else if (key == "combine") {
         const auto* c = v->as_string();
         if (c == nullptr || (c->get() != "product" && c->get() != "zip"))
-          fail(line, what + " = " + show(*v) + ": must be \"product\" or \"zip\"");
+          fail(line, what + " = " + io::show_value(*v) + ": must be \"product\" or \"zip\"");
         s.combine = c->get() == "zip" ? Combine::zip : Combine::product;
       } else if (key == "base") {
         if (!v->is_string()) wrong("a string (a config file, relative to the sweep file)");
@@ -187,18 +169,19 @@ class SpecReader {
     if (spec.type == KeyType::choice) {
       const auto* c = n.as_string();
       if (c == nullptr)
-        fail(line_of(n),
-             what + " = " + show(n) + ": wrong type, expected a string, " + describe_range(spec));
+        fail(line_of(n), what + " = " + io::show_value(n) + ": wrong type, expected a string, " +
+                             describe_range(spec));
       err = set_choice(p, spec.name, c->get());
     } else if (spec.type == KeyType::integer) {
       const auto* i = n.as_integer();
       if (i == nullptr)
-        fail(line_of(n), what + " = " + show(n) + ": wrong type, expected " + describe_range(spec));
+        fail(line_of(n),
+             what + " = " + io::show_value(n) + ": wrong type, expected " + describe_range(spec));
       err = set_number(p, spec.name, static_cast<double>(i->get()));
     } else {
       err = set_number(p, spec.name, real(what, n));
     }
-    if (err) fail(line_of(n), what + " = " + show(n) + ": " + *err);
+    if (err) fail(line_of(n), what + " = " + io::show_value(n) + ": " + *err);
   }
 
   void read_base(const toml::key& bk, const toml::node& bv, SweepSpec& s) const {
@@ -250,13 +233,13 @@ class SpecReader {
       const int n = count(what + " count", *t.get("count"));
       if (factor <= 0)
         fail(line_of(*t.get("factor")),
-             what + " factor = " + show(*t.get("factor")) + ": must be > 0");
+             what + " factor = " + io::show_value(*t.get("factor")) + ": must be > 0");
       for (int i = 0; i < n; ++i) out.push_back(first * std::pow(factor, i));
     } else {
       const toml::node* node = t.get(form);
       const toml::table* g = node->as_table();
       if (g == nullptr)
-        fail(line_of(*node), what + " " + str(form) + " = " + show(*node) +
+        fail(line_of(*node), what + " " + str(form) + " = " + io::show_value(*node) +
                                  ": must be a table { min = ..., max = ..., count = ... }");
       for (const auto& [k, v] : *g) {
         const std::string_view name = k.str();
@@ -275,11 +258,11 @@ class SpecReader {
       const double hi = real(w + ".max", *g->get("max"));
       const int n = count(w + ".count", *g->get("count"));
       if (lo > hi)
-        fail(line_of(*node),
-             w + ": min = " + show_real(lo) + " > max = " + show_real(hi) + ": min must be <= max");
+        fail(line_of(*node), w + ": min = " + io::show_real(lo) + " > max = " + io::show_real(hi) +
+                                 ": min must be <= max");
       const bool log = form == "log";
       if (log && lo <= 0)
-        fail(line_of(*node), w + ".min = " + show_real(lo) + ": a log grid needs min > 0");
+        fail(line_of(*node), w + ".min = " + io::show_real(lo) + ": a log grid needs min > 0");
       for (int i = 0; i < n; ++i) {
         const double f = n == 1 ? 0.0 : static_cast<double>(i) / (n - 1);
         double v = log ? lo * std::pow(hi / lo, f) : lo + (hi - lo) * f;
@@ -297,7 +280,8 @@ class SpecReader {
                            const KeySpec& spec) const {
     const toml::array* a = node.as_array();
     if (a == nullptr)
-      fail(line_of(node), what + " values = " + show(node) + ": must be a list, e.g. [1, 2, 3]");
+      fail(line_of(node),
+           what + " values = " + io::show_value(node) + ": must be a list, e.g. [1, 2, 3]");
     if (a->empty()) fail(line_of(node), what + " values = []: the list is empty");
     if (static_cast<double>(a->size()) > kMaxCount)
       fail(line_of(node), what + " values: more than 1000000 values");
@@ -324,8 +308,8 @@ class SpecReader {
                        "for several seeds per point");
       const toml::table* t = v->as_table();
       if (t == nullptr)
-        fail(line, "[vary] " + key + " = " + show(*v) + ": must be a table, e.g. " + what +
-                       " values = [...]");
+        fail(line, "[vary] " + key + " = " + io::show_value(*v) + ": must be a table, e.g. " +
+                       what + " values = [...]");
       std::vector<std::string_view> forms;
       for (const std::string_view f : kVaryForms)
         if (t->contains(f)) forms.push_back(f);
@@ -384,7 +368,7 @@ class SpecReader {
         fail(line, what + ": " + key + " cannot be derived (only numeric keys other than seed)");
       const auto* text = v->as_string();
       if (text == nullptr)
-        fail(line, what + " = " + show(*v) +
+        fail(line, what + " = " + io::show_value(*v) +
                        ": wrong type, expected an expression in quotes, e.g. \"0.1 * "
                        "sqrt(n_boids / 400)\"");
       for (const auto& vk : s.vary)
@@ -395,17 +379,18 @@ class SpecReader {
       try {
         e = Expression::parse(text->get());
       } catch (const ExpressionError& err) {
-        fail(line, what + " = " + show(*v) + ": " + err.what());
+        fail(line, what + " = " + io::show_value(*v) + ": " + err.what());
       }
       for (const std::string& name : e.names()) {
         const KeySpec* used = find_key(name);
         if (used == nullptr)
-          fail(line, what + " = " + show(*v) + ": unknown key '" + name + "' in the expression" +
-                         key_suggestion(name));
+          fail(line, what + " = " + io::show_value(*v) + ": unknown key '" + name +
+                         "' in the expression" + key_suggestion(name));
         if (used->type == KeyType::choice)
-          fail(line, what + " = " + show(*v) + ": '" + name + "' is a choice, not a number");
+          fail(line,
+               what + " = " + io::show_value(*v) + ": '" + name + "' is a choice, not a number");
         if (name == key)
-          fail(line, what + " = " + show(*v) + ": " + key + " cannot depend on itself");
+          fail(line, what + " = " + io::show_value(*v) + ": " + key + " cannot depend on itself");
       }
       s.derived.push_back({key, text->get(), std::move(e), line});
     }
@@ -434,7 +419,7 @@ class SpecReader {
       for (const auto& v : s.vary) runs *= static_cast<double>(v.values.size());
     }
     if (runs > kMaxRuns)
-      fail(0, "the sweep has " + show_real(runs) + " runs; at most 10000000 are allowed");
+      fail(0, "the sweep has " + io::show_real(runs) + " runs; at most 10000000 are allowed");
   }
 
  private:
