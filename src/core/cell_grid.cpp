@@ -161,11 +161,33 @@ void gather_boids(const CellList& cl, const State& s, NeighbourGrid& g, int thre
 }
 }  // namespace
 
-void NeighbourGrid::build(const Model& m, const State& s, int threads) {
+namespace {
+// Reorders each cell's boids by id (insertion sort: a cell holds a few boids) and lists the ids.
+void order_cells_by_id(const int* id, CellList& cl, std::vector<int>& ids, int threads) {
+  const int n = static_cast<int>(cl.index.size());
+  ids.resize(static_cast<std::size_t>(n));
+  int* index = cl.index.data();
+  if (id == nullptr) {
+    for (int k = 0; k < n; ++k) ids[k] = index[k];
+    return;
+  }
+  const int nc = static_cast<int>(cl.start.size()) - 1;
+  const int* start = cl.start.data();
+  parallel_for(threads, nc, [&](int c) {
+    for (int k = start[c] + 1; k < start[c + 1]; ++k)
+      for (int j = k; j > start[c] && id[index[j]] < id[index[j - 1]]; --j)
+        std::swap(index[j], index[j - 1]);
+  });
+  parallel_for(threads, n, [&](int k) { ids[k] = id[index[k]]; });
+}
+}  // namespace
+
+void NeighbourGrid::build(const Model& m, const State& s, int threads, const int* id) {
   const int max_cells = 4 * (s.n_boids() + s.n_nodes()) + 64;
   const Extent e = extent_of(s, threads);
   geometry = make_geometry(e, m.cut_boid(), max_cells, 2);
   boids.build(geometry, s.x, s.y, threads);
+  order_cells_by_id(id, boids, ids, threads);
   gather_boids(boids, s, *this, threads);
 
   fine = make_geometry(e, m.cut_interact(), max_cells, 1);

@@ -69,8 +69,9 @@ struct SortedByCell {
 /// for every pair search, and the nodes in the order of a fine grid with cells of the node-boid
 /// cutoff, 3 d_interact, which fixes the order of the node-boid pairs.
 struct NeighbourGrid {
-  GridGeometry geometry;  // cell >= max(d_align, 2 d_repel) / 2
-  CellList boids;
+  GridGeometry geometry;       // cell >= max(d_align, 2 d_repel) / 2
+  CellList boids;              // within a cell, boids by id (below)
+  std::vector<int> ids;        // the id of each boid in cell order: its index in the initial state
   std::vector<double> bx, by;  // boids in cell order (+ padding): for the pair search,
   std::vector<v2d> bp, bv;     // and positions and velocities as (x, y) pairs for the pair sums
 
@@ -78,8 +79,10 @@ struct NeighbourGrid {
   SortedByCell nodes;          // nodes in fine cell order
   std::vector<double> nx, ny;  // their positions in that order
 
-  /// Rebuilds everything from `s`; the same result for any thread count.
-  void build(const Model& m, const State& s, int threads = 1);
+  /// Rebuilds everything from `s`; the same result for any thread count. `id` gives each boid
+  /// of `s` its id (null: its index), which orders the boids within a cell, so that the order of
+  /// every sum depends on where the boids are and who they are, not on where `s` stores them.
+  void build(const Model& m, const State& s, int threads = 1, const int* id = nullptr);
   int n_boids() const { return static_cast<int>(bp.size()); }
 };
 

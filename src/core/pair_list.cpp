@@ -142,7 +142,7 @@ void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
       reserve_more(out, hi - lo);
       scan(out, g.nx[k], g.ny[k], lo, hi, x, y, cut2);
     }
-    // The node's boids in the order of the fine grid (by fine cell, then by index), which fixes
+    // The node's boids in the order of the fine grid (by fine cell, then by id), which fixes
     // the order in which each boid adds its nodes' forces, whatever grid found them.
     const int found = out.n - first;
     if (found < 2) continue;
@@ -151,7 +151,7 @@ void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) {
     for (int p = 0; p < found; ++p) {
       const int b = out.b[first + p];
       const std::int64_t fine_cell = fine.cy(y[b]) * fine.nx + fine.cx(x[b]);
-      keys[p] = (fine_cell * n_boids + g.boids.index[b]) * found + p;
+      keys[p] = (fine_cell * n_boids + g.ids[b]) * found + p;
     }
     std::sort(keys.begin(), keys.end());
     out.scratch_b.assign(out.b.begin() + first, out.b.begin() + out.n);

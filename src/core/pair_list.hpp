@@ -37,7 +37,7 @@ inline void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) 
 
 /// Node-boid pairs (a = node, at its position in g.nodes; b = boid, at its position in the grid's
 /// cell order) with 0 < r^2 < cut2, nodes in fine cell order, and each node's boids in fine cell
-/// order too (by fine cell, then by index).
+/// order too (by fine cell, then by id).
 void find_node_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out);
 
 }  // namespace boidloop

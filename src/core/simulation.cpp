@@ -14,6 +14,7 @@
 #include "core/initial.hpp"
 #include "core/integrator.hpp"
 #include "core/interact_forces.hpp"
+#include "core/parallel.hpp"
 
 namespace boidloop {
 
@@ -47,6 +48,38 @@ Simulation::Simulation(const Params& p, State initial)
                                 ", n_nodes = " + std::to_string(p.n_nodes));
   if (auto err = check_finite(state_, model_.dt))
     throw std::invalid_argument("initial state: " + *err);
+  id_.resize(static_cast<std::size_t>(state_.n_boids()));
+  for (int i = 0; i < state_.n_boids(); ++i) id_[i] = i;
+}
+
+const State& Simulation::state() const {
+  if (!view_stale_) return view_;
+  const int n = state_.n_boids();
+  view_.resize(n, state_.n_nodes());
+  for (int k = 0; k < n; ++k) {
+    const int i = id_[k];
+    view_.x[i] = state_.x[k], view_.y[i] = state_.y[k];
+    view_.vx[i] = state_.vx[k], view_.vy[i] = state_.vy[k];
+  }
+  view_.nx = state_.nx, view_.ny = state_.ny, view_.ux = state_.ux, view_.uy = state_.uy;
+  view_.step = state_.step;
+  view_stale_ = false;
+  return view_;
+}
+
+// Stores the boids in the order of the grid just built (its copies are that order already), so
+// that this step's forces and integration, and the next step's grid, read memory in sequence.
+// Which boid is which travels in id_; the grid orders boids by id within a cell, so the order of
+// every sum is the same as with the boids in their initial order.
+void Simulation::to_cell_order() {
+  const int n = state_.n_boids();
+  std::vector<int>& index = grid_.boids.index;
+  parallel_for(threads_, n, [&](int k) {
+    state_.x[k] = grid_.bx[k], state_.y[k] = grid_.by[k];
+    state_.vx[k] = grid_.bv[k][0], state_.vy[k] = grid_.bv[k][1];
+    index[k] = k;
+  });
+  id_.swap(grid_.ids);
 }
 
 void Simulation::set_params(const Params& p) {
@@ -58,7 +91,9 @@ void Simulation::set_params(const Params& p) {
 
 void Simulation::step() {
   PhaseClock clock(profile_);
-  grid_.build(model_, state_, threads_);
+  view_stale_ = true;
+  grid_.build(model_, state_, threads_, id_.data());
+  to_cell_order();
   forces_.reset(state_.n_boids(), state_.n_nodes(), threads_);
   clock.lap(Phase::grid);
 
@@ -77,7 +112,11 @@ void Simulation::step() {
   auto err = check_finite(state_, model_.dt);
   clock.lap(Phase::check);
   ++profile_.steps;
-  if (err) throw NonFiniteError(*err);
+  if (err) {
+    // The same check on the boids in initial order names the culprit by its initial index.
+    const auto named = check_finite(state(), model_.dt);
+    throw NonFiniteError(named ? *named : *err);
+  }
 }
 
 void Simulation::advance(std::int64_t n_steps) {

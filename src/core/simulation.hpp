@@ -37,7 +37,11 @@ class Simulation {
   void set_threads(int n) { threads_ = n < 1 ? 1 : n; }
   int threads() const { return threads_; }
 
-  const State& state() const { return state_; }
+  /// The state, boids in the order of the initial state (the simulation keeps them in the
+  /// order of the grid's cells, which keeps memory access in sequence; this view is rebuilt
+  /// when asked for after a step). The reference stays valid until the next step.
+  const State& state() const;
+  std::int64_t step_count() const { return state_.step; }
   const Params& params() const { return params_; }
   const Model& model() const { return model_; }
   const Profile& profile() const { return profile_; }
@@ -45,9 +49,14 @@ class Simulation {
   double time() const { return static_cast<double>(state_.step) * model_.dt; }
 
  private:
+  void to_cell_order();
+
   Params params_;
   Model model_;
-  State state_;
+  State state_;          // boids in the order of the last step's grid (cell order)
+  std::vector<int> id_;  // the initial index of each boid of state_
+  mutable State view_;   // state_ with the boids in initial order, for state()
+  mutable bool view_stale_ = true;
   NeighbourGrid grid_;  // scratch: rebuilt every step from state_
   Forces forces_;       // scratch
   ForceScratch scratch_;

@@ -42,15 +42,16 @@ io::GsdLog frame_log(const Observables& o) {
 Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const RunDirOptions& o) {
   const Params& p = sim.params();
   const std::int64_t end = steps_for(p.t_max, p.dt);
-  const std::int64_t first = sim.state().step;
+  const std::int64_t first = sim.step_count();
   Simulated r;
   r.info.threads = sim.threads();
   const auto t0 = std::chrono::steady_clock::now();
   auto record = [&](bool last) {
-    const State& s = sim.state();
-    const bool sample = s.step % p.sample_every == 0 || last || s.step == first;
-    const bool frame = gsd && (s.step % p.gsd_every == 0 || last || s.step == first);
+    const std::int64_t step = sim.step_count();
+    const bool sample = step % p.sample_every == 0 || last || step == first;
+    const bool frame = gsd && (step % p.gsd_every == 0 || last || step == first);
     if (!sample && !frame) return;
+    const State& s = sim.state();  // rebuilt only here, not every step
     ts.record(s, p.dt);
     r.last_good = s;
     if (frame) gsd->write_frame(s, sim.time(), frame_log(ts.samples().back().obs));
@@ -58,9 +59,9 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const Ru
   };
   record(first == end);
   try {
-    while (sim.state().step < end) {
+    while (sim.step_count() < end) {
       sim.step();
-      record(sim.state().step == end);
+      record(sim.step_count() == end);
     }
   } catch (const NonFiniteError& e) {
     r.info.status = "failed";
@@ -68,7 +69,7 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const Ru
   }
   r.info.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  r.info.steps = sim.state().step - first;
+  r.info.steps = sim.step_count() - first;
   r.info.t = static_cast<double>(r.last_good.step) * p.dt;
   return r;
 }
