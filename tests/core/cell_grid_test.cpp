@@ -103,5 +103,25 @@ TEST(CellGrid, NeighbourGridCopiesBoidsInCellOrder) {
   EXPECT_LT(ng.fine.cell * ng.fine.reach, ng.geometry.cell * ng.geometry.reach);
 }
 
+// Boids stored in another order but carrying their ids give the grid of the original order.
+TEST(CellGrid, IdsOrderTheBoidsWithinACellWhereverTheyAreStored) {
+  const State s = testing::random_state(300, 100, 8);
+  const Model m = derive(Params{});
+  State t = s;
+  std::vector<int> id(300);
+  for (int k = 0; k < 300; ++k) {
+    id[k] = (k * 7 + 3) % 300;  // a permutation
+    t.x[k] = s.x[id[k]], t.y[k] = s.y[id[k]], t.vx[k] = s.vx[id[k]], t.vy[k] = s.vy[id[k]];
+  }
+  NeighbourGrid a, b;
+  a.build(m, s);
+  b.build(m, t, 1, id.data());
+  EXPECT_EQ(b.ids, a.boids.index);
+  EXPECT_EQ(b.ids, a.ids);
+  EXPECT_EQ(b.bx, a.bx);
+  EXPECT_EQ(b.by, a.by);
+  for (int k = 0; k < 300; ++k) EXPECT_EQ(id[b.boids.index[k]], b.ids[k]);
+}
+
 }  // namespace
 }  // namespace boidloop
