@@ -9,16 +9,6 @@
 
 namespace boidloop {
 
-int GridGeometry::cx(double x) const {
-  const int c = static_cast<int>((x - x0) * inv_cell);
-  return std::clamp(c, 0, nx - 1);
-}
-
-int GridGeometry::cy(double y) const {
-  const int c = static_cast<int>((y - y0) * inv_cell);
-  return std::clamp(c, 0, ny - 1);
-}
-
 namespace {
 // lo = min(lo, a[0..n)), hi = max(hi, ...), four lanes at a time (min and max are exact, so the
 // lanes may take the entries in any order).

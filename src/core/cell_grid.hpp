@@ -20,8 +20,10 @@ struct GridGeometry {
   int nx = 1, ny = 1;
   int reach = 1;  // a cutoff spans at most this many cells
   int n_cells() const { return nx * ny; }
-  int cx(double x) const;  // column of x, clamped to [0, nx)
-  int cy(double y) const;
+  int cx(double x) const { return clamp_cell(static_cast<int>((x - x0) * inv_cell), nx); }
+  int cy(double y) const { return clamp_cell(static_cast<int>((y - y0) * inv_cell), ny); }
+  // The column (row) of x (y), clamped to [0, n): inline, as the pair searches call it per node.
+  static int clamp_cell(int c, int n) { return c < 0 ? 0 : c >= n ? n - 1 : c; }
 };
 
 /// The bounding box of every boid and node.
