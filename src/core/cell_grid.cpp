@@ -79,7 +79,7 @@ GridGeometry make_geometry(const Extent& e, double cutoff, int max_cells, int re
 }
 
 void CellList::build(const GridGeometry& g, const std::vector<double>& x,
-                     const std::vector<double>& y, int threads) {
+                     const std::vector<double>& y, int threads, const int* order) {
   const int n = static_cast<int>(x.size());
   const int nc = g.n_cells();
   index.resize(static_cast<std::size_t>(n));
@@ -91,7 +91,11 @@ void CellList::build(const GridGeometry& g, const std::vector<double>& x,
   for (int c = 0; c < nc; ++c) start[c + 1] += start[c];
   // Scatter with start[c] as the cursor of cell c, which leaves start[c] = end of c; one shift
   // restores the starts.
-  for (int i = 0; i < n; ++i) index[start[cell_of[i]]++] = i;
+  if (order == nullptr) {
+    for (int i = 0; i < n; ++i) index[start[cell_of[i]]++] = i;
+  } else {
+    for (int k = 0; k < n; ++k) index[start[cell_of[order[k]]]++] = order[k];
+  }
   for (int c = nc; c > 0; --c) start[c] = start[c - 1];
   start[0] = 0;
 }
@@ -176,8 +180,17 @@ void NeighbourGrid::build(const Model& m, const State& s, int threads, const int
   const int max_cells = 4 * (s.n_boids() + s.n_nodes()) + 64;
   const Extent e = extent_of(s, threads);
   geometry = make_geometry(e, m.cut_boid(), max_cells, 2);
-  boids.build(geometry, s.x, s.y, threads);
-  order_cells_by_id(id, boids, ids, threads);
+  if (id != nullptr && s.n_boids() <= kSortByIdMax) {
+    // Binning the boids in the order of their ids leaves every cell ordered by id at once.
+    by_id.resize(static_cast<std::size_t>(s.n_boids()));
+    for (int i = 0; i < s.n_boids(); ++i) by_id[id[i]] = i;
+    boids.build(geometry, s.x, s.y, threads, by_id.data());
+    ids.resize(by_id.size());
+    for (int k = 0; k < s.n_boids(); ++k) ids[k] = id[boids.index[k]];
+  } else {
+    boids.build(geometry, s.x, s.y, threads);
+    order_cells_by_id(id, boids, ids, threads);
+  }
   gather_boids(boids, s, *this, threads);
 
   fine = make_geometry(e, m.cut_interact(), max_cells, 1);

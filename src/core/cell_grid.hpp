@@ -40,19 +40,26 @@ inline GridGeometry make_geometry(const State& s, double cutoff, int max_cells, 
 }
 
 /// Particles binned by cell with a stable counting sort: the particles of cell c are
-/// index[start[c] .. start[c+1]) in increasing particle order.
+/// index[start[c] .. start[c+1]) in increasing particle order, or in the order in which they
+/// appear in `order` (a permutation of the particles) where one is given.
 struct CellList {
   std::vector<int> start;  // n_cells + 1
   std::vector<int> index;  // particle index at each sorted position
   std::vector<int> fill;   // scratch of the sort: the cell of each particle
   /// The same lists for any thread count (the cells on threads, the counting sort on one).
   void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y,
-             int threads = 1);
+             int threads = 1, const int* order = nullptr);
 };
 
 /// Entries past the end of the cell-ordered coordinate copies (bx, by), far from every particle,
 /// so that the pair search may read a few lanes past a range and find nothing there.
 inline constexpr int kScanPadding = 4;
+
+/// Up to this many boids, NeighbourGrid bins them in the order of their ids, which leaves every
+/// cell ordered by id at once (its reads and writes in random order stay in cache, on one
+/// thread); above it, in the order in which they are stored, cell order since the last step, and
+/// then sorts each cell by id on all threads. Both give the same grid.
+inline constexpr int kSortByIdMax = 16384;
 
 /// Particles in the order of their cells, cell by cell and by index within a cell (the order of
 /// CellList::index), without the per-cell ranges: for the few nodes on a fine grid whose cells
@@ -80,6 +87,7 @@ struct NeighbourGrid {
   GridGeometry fine;           // cell >= 3 d_interact
   SortedByCell nodes;          // nodes in fine cell order
   std::vector<double> nx, ny;  // their positions in that order
+  std::vector<int> by_id;      // scratch: the boids of the state in the order of their ids
 
   /// Rebuilds everything from `s`; the same result for any thread count. `id` gives each boid
   /// of `s` its id (null: its index), which orders the boids within a cell, so that the order of

@@ -105,22 +105,27 @@ TEST(CellGrid, NeighbourGridCopiesBoidsInCellOrder) {
 
 // Boids stored in another order but carrying their ids give the grid of the original order.
 TEST(CellGrid, IdsOrderTheBoidsWithinACellWhereverTheyAreStored) {
-  const State s = testing::random_state(300, 100, 8);
-  const Model m = derive(Params{});
-  State t = s;
-  std::vector<int> id(300);
-  for (int k = 0; k < 300; ++k) {
-    id[k] = (k * 7 + 3) % 300;  // a permutation
-    t.x[k] = s.x[id[k]], t.y[k] = s.y[id[k]], t.vx[k] = s.vx[id[k]], t.vy[k] = s.vy[id[k]];
+  // 300 boids are binned in the order of their ids, more than kSortByIdMax in the order in which
+  // they are stored and then sorted within each cell: both must give the grid of the ids.
+  for (const int n : {300, kSortByIdMax + 3000}) {
+    SCOPED_TRACE(n);
+    const State s = testing::random_state(n, 100, 8);
+    const Model m = derive(Params{});
+    State t = s;
+    std::vector<int> id(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      id[k] = static_cast<int>((k * 7LL + 3) % n);  // a permutation: n is not a multiple of 7
+      t.x[k] = s.x[id[k]], t.y[k] = s.y[id[k]], t.vx[k] = s.vx[id[k]], t.vy[k] = s.vy[id[k]];
+    }
+    NeighbourGrid a, b;
+    a.build(m, s);
+    b.build(m, t, 2, id.data());
+    EXPECT_EQ(b.ids, a.boids.index);
+    EXPECT_EQ(b.ids, a.ids);
+    EXPECT_EQ(b.bx, a.bx);
+    EXPECT_EQ(b.by, a.by);
+    for (int k = 0; k < n; ++k) ASSERT_EQ(id[b.boids.index[k]], b.ids[k]);
   }
-  NeighbourGrid a, b;
-  a.build(m, s);
-  b.build(m, t, 1, id.data());
-  EXPECT_EQ(b.ids, a.boids.index);
-  EXPECT_EQ(b.ids, a.ids);
-  EXPECT_EQ(b.bx, a.bx);
-  EXPECT_EQ(b.by, a.by);
-  for (int k = 0; k < 300; ++k) EXPECT_EQ(id[b.boids.index[k]], b.ids[k]);
 }
 
 }  // namespace
