@@ -1,0 +1,126 @@
+// The parts of the boid-boid phase at Table I (400 boids, after 1000 steps into the circulating
+// state), each on the same grid over and over, beside what the CPU needs for their arithmetic
+// alone: the floors of the roofline argument in docs/performance.md. Per pair (or candidate)
+// figures are in the counters. A part repeated on one state runs warmer than in a step, whose
+// branches see a new state each time, so the parts add up to less than the phase.
+// Run: build/release/bench/kernel_bench [--benchmark_repetitions=5]
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <vector>
+
+#include "core/boid_forces.hpp"
+#include "core/interact_forces.hpp"
+#include "core/simulation.hpp"
+
+namespace {
+
+using namespace boidloop;
+
+// The grid of the default state after 1000 steps, and its boid-boid pairs.
+struct Scene {
+  Params params;
+  Model model = derive(params);
+  NeighbourGrid grid;
+  PairList pairs;
+  Scene() {
+    Simulation sim(params);
+    sim.set_threads(1);
+    sim.advance(1000);
+    grid.build(model, sim.state(), 1);
+    const double cut = model.cut_boid();
+    find_boid_pairs(grid, cut * cut, pairs);
+  }
+  std::vector<double> r2() const { return {pairs.r2.begin(), pairs.r2.begin() + pairs.n}; }
+};
+
+const Scene& scene() {
+  static const Scene s;
+  return s;
+}
+
+void per_pair(benchmark::State& st, int n) {
+  st.counters["pairs"] = n;
+  st.counters["ns_per_pair"] = benchmark::Counter(
+      static_cast<double>(n) * static_cast<double>(st.iterations()),
+      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+// Runs f over every pair distance, keeping the results from being optimised away.
+template <class F>
+void over_pairs(benchmark::State& st, F f) {
+  const std::vector<double> r2 = scene().r2();
+  std::vector<double> k(r2.size());
+  const int n = static_cast<int>(r2.size());
+  for (auto _ : st) {
+    for (int p = 0; p < n; ++p) k[p] = f(r2[p]);
+    benchmark::DoNotOptimize(k.data());
+    benchmark::ClobberMemory();
+  }
+  per_pair(st, n);
+}
+
+// Eq. (4) as the step evaluates it: force / r = c e^{-r/d} / r from r^2.
+void BM_RepelLaw(benchmark::State& st) {
+  const RepelLaw law(scene().model);
+  over_pairs(st, [law](double r2) { return law.over_r(std::sqrt(r2)); });
+}
+
+// Its square root and division alone: what the divider must do for every pair.
+void BM_SqrtAndDivide(benchmark::State& st) {
+  const double c = RepelLaw(scene().model).c;
+  over_pairs(st, [c](double r2) { return c / std::sqrt(r2); });
+}
+
+// Its exponential alone.
+void BM_Exponential(benchmark::State& st) {
+  const double inv_d = RepelLaw(scene().model).inv_d;
+  over_pairs(st, [inv_d](double r2) { return pmath::exp_negative(-r2 * inv_d); });
+}
+
+void BM_PairSearch(benchmark::State& st) {
+  const Scene& s = scene();
+  const double cut = s.model.cut_boid();
+  PairList pairs;
+  for (auto _ : st) find_boid_pairs(s.grid, cut * cut, pairs);
+  per_pair(st, pairs.n);
+}
+
+// The whole boid-boid phase: search, kernel, pair-order sums and alignment.
+void BM_BoidForces(benchmark::State& st) {
+  const Scene& s = scene();
+  ForceScratch scratch;
+  Forces f;
+  f.reset(s.params.n_boids, s.params.n_nodes);
+  for (auto _ : st) add_boid_forces(s.model, s.grid, scratch, f, 1);
+  per_pair(st, s.pairs.n);
+}
+
+void BM_NodeBoidForces(benchmark::State& st) {
+  const Scene& s = scene();
+  ForceScratch scratch;
+  Forces f;
+  f.reset(s.params.n_boids, s.params.n_nodes);
+  for (auto _ : st) add_interact_forces(s.model, s.grid, scratch, f, 1);
+  st.counters["pairs"] = scratch.node_pairs.n;
+}
+
+void BM_Grid(benchmark::State& st) {
+  Simulation sim(scene().params);
+  sim.advance(1000);
+  NeighbourGrid g;
+  for (auto _ : st) g.build(scene().model, sim.state(), 1);
+}
+
+}  // namespace
+
+BENCHMARK(BM_RepelLaw)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SqrtAndDivide)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Exponential)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_PairSearch)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BoidForces)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_NodeBoidForces)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Grid)->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_MAIN();
