@@ -42,9 +42,9 @@ const Scene& scene() {
 
 void per_pair(benchmark::State& st, int n) {
   st.counters["pairs"] = n;
-  st.counters["ns_per_pair"] = benchmark::Counter(
-      static_cast<double>(n) * static_cast<double>(st.iterations()),
-      benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  st.counters["ns_per_pair"] =
+      benchmark::Counter(static_cast<double>(n) * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 // Runs f over every pair distance, keeping the results from being optimised away.

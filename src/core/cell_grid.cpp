@@ -108,14 +108,15 @@ void SortedByCell::build(const GridGeometry& g, const std::vector<double>& x,
     for (int i = 0; i < n; ++i) index[i] = i;
   }
   cell.resize(static_cast<std::size_t>(n));
-  // Keys (cell, then index) are unique, so any sort gives the same order. They start in the
-  // last call's order: nodes move little between steps, so few keys are out of place and an
-  // insertion sort is linear; a start with many out of place takes a full sort instead.
+  // Keys (the cell in the high 32 bits, then the index: no division takes them apart) are
+  // unique, so any sort gives the same order. They start in the last call's order: nodes move
+  // little between steps, so few keys are out of place and an insertion sort is linear; a start
+  // with many out of place takes a full sort instead.
   keys_.resize(static_cast<std::size_t>(n));
   int descents = 0;
   for (int k = 0; k < n; ++k) {
     const int i = index[k];
-    keys_[k] = static_cast<std::int64_t>(g.cy(y[i]) * g.nx + g.cx(x[i])) * n + i;
+    keys_[k] = static_cast<std::int64_t>(g.cy(y[i]) * g.nx + g.cx(x[i])) << 32 | i;
     descents += k > 0 && keys_[k] < keys_[k - 1];
   }
   if (descents > 8 + n / 16) {
@@ -125,7 +126,7 @@ void SortedByCell::build(const GridGeometry& g, const std::vector<double>& x,
       for (int j = k; j > 0 && keys_[j] < keys_[j - 1]; --j) std::swap(keys_[j], keys_[j - 1]);
   }
   for (int k = 0; k < n; ++k)
-    index[k] = static_cast<int>(keys_[k] % n), cell[k] = static_cast<int>(keys_[k] / n);
+    index[k] = static_cast<int>(keys_[k] & 0xffffffff), cell[k] = static_cast<int>(keys_[k] >> 32);
 }
 
 namespace {
