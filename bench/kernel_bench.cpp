@@ -87,22 +87,26 @@ void BM_PairSearch(benchmark::State& st) {
   per_pair(st, pairs.n);
 }
 
-// The whole boid-boid phase: search, kernel, pair-order sums and alignment.
-void BM_BoidForces(benchmark::State& st) {
+// Runs a force phase, add(model, grid, scratch, forces, threads), on the scene; returns its
+// scratch.
+template <class Add>
+ForceScratch time_forces(benchmark::State& st, Add add) {
   const Scene& s = scene();
   ForceScratch scratch;
   Forces f;
   f.reset(s.params.n_boids, s.params.n_nodes);
-  for (auto _ : st) add_boid_forces(s.model, s.grid, scratch, f, 1);
-  per_pair(st, s.pairs.n);
+  for (auto _ : st) add(s.model, s.grid, scratch, f, 1);
+  return scratch;
+}
+
+// The whole boid-boid phase: search, kernel, pair-order sums and alignment.
+void BM_BoidForces(benchmark::State& st) {
+  time_forces(st, [](auto&&... a) { add_boid_forces(a...); });
+  per_pair(st, scene().pairs.n);
 }
 
 void BM_NodeBoidForces(benchmark::State& st) {
-  const Scene& s = scene();
-  ForceScratch scratch;
-  Forces f;
-  f.reset(s.params.n_boids, s.params.n_nodes);
-  for (auto _ : st) add_interact_forces(s.model, s.grid, scratch, f, 1);
+  const ForceScratch scratch = time_forces(st, [](auto&&... a) { add_interact_forces(a...); });
   st.counters["pairs"] = scratch.node_pairs.n;
 }
 
