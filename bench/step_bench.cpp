@@ -1,6 +1,7 @@
 // One step at the default parameters, per phase: N_boids = 400, 1600, 6400 at R fixed (denser),
 // and at fixed density (R = sqrt(N/400) R_0, Params::similar_at_fixed_density) up to 1e6.
 // Rates are per second of wall time, which is what more threads shorten.
+// Each twice: pair_precision = double (BM_Step...) and mixed (BM_Step...Mixed).
 // Run: build/release/bench/step_bench [--benchmark_filter=...] [--benchmark_repetitions=5]
 
 #include <benchmark/benchmark.h>
@@ -40,25 +41,52 @@ void run(benchmark::State& st, const Params& p, int warmup) {
   report(st, sim, before);
 }
 
+Params with_precision(Params p, boidloop::PairPrecision precision) {
+  p.pair_precision = precision;
+  return p;
+}
+
+template <boidloop::PairPrecision kPrecision>
 void BM_StepFixedRadius(benchmark::State& st) {
-  Params p;
+  Params p = with_precision(Params{}, kPrecision);
   p.n_boids = static_cast<int>(st.range(0));
   run(st, p, p.n_boids <= 1600 ? 1000 : 200);
 }
 
+template <boidloop::PairPrecision kPrecision>
 void BM_StepFixedDensity(benchmark::State& st) {
-  const Params p = boidloop::similar_at_fixed_density(Params{}, static_cast<int>(st.range(0)));
+  const Params p = with_precision(
+      boidloop::similar_at_fixed_density(Params{}, static_cast<int>(st.range(0))), kPrecision);
   run(st, p, st.range(0) <= 6400 ? 500 : st.range(0) <= 102400 ? 50 : 10);
 }
 
+constexpr auto kDouble = boidloop::PairPrecision::double_precision;
+constexpr auto kMixed = boidloop::PairPrecision::mixed;
+
 }  // namespace
 
-BENCHMARK(BM_StepFixedRadius)
+// pair_precision = "double" (the reference arithmetic) ...
+BENCHMARK(BM_StepFixedRadius<kDouble>)
+    ->Name("BM_StepFixedRadius")
     ->ArgsProduct({{400, 1600, 6400}, {1, 2}})
     ->ArgNames({"N", "threads"})
     ->UseRealTime()
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_StepFixedDensity)
+BENCHMARK(BM_StepFixedDensity<kDouble>)
+    ->Name("BM_StepFixedDensity")
+    ->ArgsProduct({{400, 1600, 6400, 25600, 102400, 1000000}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+// ... and "mixed" (single-precision pair forces, double sums).
+BENCHMARK(BM_StepFixedRadius<kMixed>)
+    ->Name("BM_StepFixedRadiusMixed")
+    ->ArgsProduct({{400, 1600, 6400}, {1, 2}})
+    ->ArgNames({"N", "threads"})
+    ->UseRealTime()
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_StepFixedDensity<kMixed>)
+    ->Name("BM_StepFixedDensityMixed")
     ->ArgsProduct({{400, 1600, 6400, 25600, 102400, 1000000}, {1, 2}})
     ->ArgNames({"N", "threads"})
     ->UseRealTime()

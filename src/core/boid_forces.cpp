@@ -3,6 +3,7 @@
 #include "core/row_blocks.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace boidloop {
 
@@ -27,20 +28,51 @@ void repel_range(const RepelLaw& law_in, const double* __restrict r2, double* __
   }
 }
 
+// The same with pair_precision = mixed: Eq. (4) in single precision from the pair's double r^2,
+// k back in double. One pair (pull_from_below and the tail of repel_range_single) ...
+template <bool kAllNear>
+double repel_single(const RepelLaw& law, const RepelLawSingle& single, double r2) {
+  const double k = single.over_r(std::sqrt(RepelLawSingle::r2_of(r2)));
+  return kAllNear || r2 < law.cut2 ? k : 0.0;
+}
+
+// ... and eight at a time, lane by lane the same operations: a pair's k does not depend on where
+// it falls in the list.
+template <bool kAllNear>
+void repel_range_single(const RepelLaw& law, const RepelLawSingle& single,
+                        const double* __restrict r2, double* __restrict k, int lo, int hi) {
+  int p = lo;
+  for (; p + 8 <= hi; p += 8) {
+    v4d a, b;
+    std::memcpy(&a, r2 + p, sizeof a), std::memcpy(&b, r2 + p + 4, sizeof b);
+    const v8f x = at_least(concat(__builtin_convertvector(a, v4f), __builtin_convertvector(b, v4f)),
+                           1e-30f);  // RepelLawSingle::r2_of
+    const v8f kf = single.over_r(sqrt8(x));
+    v4d ka = __builtin_convertvector(__builtin_shufflevector(kf, kf, 0, 1, 2, 3), v4d);
+    v4d kb = __builtin_convertvector(__builtin_shufflevector(kf, kf, 4, 5, 6, 7), v4d);
+    if constexpr (!kAllNear) ka = keep_where(a < law.cut2, ka), kb = keep_where(b < law.cut2, kb);
+    std::memcpy(k + p, &ka, sizeof ka), std::memcpy(k + p + 4, &kb, sizeof kb);
+  }
+  for (; p < hi; ++p) k[p] = repel_single<kAllNear>(law, single, r2[p]);
+}
+
 // The kernel over a whole list, in chunks of 4096 pairs shared among threads (each pair's k is
 // its own: the same bits for any count).
-template <bool kAllNear>
-void repel_kernel(const RepelLaw& law, PairList& pairs, int threads) {
+template <bool kAllNear, bool kSingle>
+void repel_kernel(const RepelLaw& law, const RepelLawSingle& single, PairList& pairs, int threads) {
   const int n = pairs.size();
   pairs.k.resize(static_cast<std::size_t>(n));
-  if (!go_parallel(threads, n))
-    return repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), 0, n);
+  const auto range = [&](int lo, int hi) {
+    if constexpr (kSingle)
+      repel_range_single<kAllNear>(law, single, pairs.r2.data(), pairs.k.data(), lo, hi);
+    else
+      repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), lo, hi);
+  };
+  if (!go_parallel(threads, n)) return range(0, n);
   constexpr int chunk = 4096;
   const int n_chunks = (n + chunk - 1) / chunk;
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (int c = 0; c < n_chunks; ++c)
-    repel_range<kAllNear>(law, pairs.r2.data(), pairs.k.data(), c * chunk,
-                          std::min((c + 1) * chunk, n));
+  for (int c = 0; c < n_chunks; ++c) range(c * chunk, std::min((c + 1) * chunk, n));
 }
 
 // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay in
@@ -99,9 +131,10 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, in
 // lies in the rows below the block: what accumulate() would have added, found again from this
 // side (the mirror of the half stencil), with the same r^2, the same force and the same order of
 // addition (rows upwards, boids in cell order), before the block's own pairs add theirs.
-template <bool kAllNear, bool kAllAlign>
-void pull_from_below(const NeighbourGrid& g, const RepelLaw& law, double cut2, double align2,
-                     int row_lo, int row_hi, BoidSums* sums, unsigned char* __restrict aligns) {
+template <bool kAllNear, bool kAllAlign, bool kSingle>
+void pull_from_below(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingle& single,
+                     double cut2, double align2, int row_lo, int row_hi, BoidSums* sums,
+                     unsigned char* __restrict aligns) {
   const GridGeometry& geo = g.geometry;
   const int* start = g.boids.start.data();
   const double* x = g.bx.data();
@@ -121,8 +154,11 @@ void pull_from_below(const NeighbourGrid& g, const RepelLaw& law, double cut2, d
             const double dx = x[i] - x[j], dy = y[i] - y[j];
             const double r2 = dx * dx + dy * dy;
             if (!(r2 < cut2 && r2 > 0)) continue;
-            const double k =
-                kAllNear || r2 < law.cut2 ? law.over_r(std::sqrt(r2)) : 0.0;  // as repel_range
+            double k;  // as the kernel
+            if constexpr (kSingle)
+              k = repel_single<kAllNear>(law, single, r2);
+            else
+              k = kAllNear || r2 < law.cut2 ? law.over_r(std::sqrt(r2)) : 0.0;
             const v2d f = k * (pos[i] - pos[j]);
             if constexpr (kAllAlign) {
               in += concat(-f, vel[i]);
@@ -138,35 +174,38 @@ void pull_from_below(const NeighbourGrid& g, const RepelLaw& law, double cut2, d
     }
 }
 
-// Everything the boids of rows [row_lo, row_hi) receive from boid-boid pairs.
-template <bool kAllNear, bool kAllAlign>
-void block_forces(const NeighbourGrid& g, const RepelLaw& law, double cut2, double align2,
-                  int row_lo, int row_hi, int kernel_threads, PairList& pairs, BoidSums* sums,
-                  unsigned char* aligns) {
+// Everything the boids of rows [row_lo, row_hi) receive from boid-boid pairs. kSingle:
+// pair_precision = mixed.
+template <bool kAllNear, bool kAllAlign, bool kSingle>
+void block_forces(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingle& single,
+                  double cut2, double align2, int row_lo, int row_hi, int kernel_threads,
+                  PairList& pairs, BoidSums* sums, unsigned char* aligns) {
   find_boid_pairs(g, cut2, row_lo, row_hi, pairs);
   const int j_end = g.boids.start[row_hi * g.geometry.nx];
   std::fill(sums + pairs.a0, sums + j_end, BoidSums{v4d{0, 0, 0, 0}});  // only this block's
   std::fill(aligns + pairs.a0, aligns + j_end, 0);
-  repel_kernel<kAllNear>(law, pairs, kernel_threads);
+  repel_kernel<kAllNear, kSingle>(law, single, pairs, kernel_threads);
   if (row_lo > 0)
-    pull_from_below<kAllNear, kAllAlign>(g, law, cut2, align2, row_lo, row_hi, sums, aligns);
+    pull_from_below<kAllNear, kAllAlign, kSingle>(g, law, single, cut2, align2, row_lo, row_hi,
+                                                  sums, aligns);
   if (j_end == g.n_boids())
     accumulate<kAllAlign, true>(g, pairs, align2, j_end, sums, aligns);
   else
     accumulate<kAllAlign, false>(g, pairs, align2, j_end, sums, aligns);
 }
 
-template <bool kAllNear, bool kAllAlign>
-void all_blocks(const NeighbourGrid& g, const RepelLaw& law, double cut2, double align2,
-                ForceScratch& s, int threads, int block_boids) {
+template <bool kAllNear, bool kAllAlign, bool kSingle>
+void all_blocks(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingle& single,
+                double cut2, double align2, ForceScratch& s, int threads, int block_boids) {
   const std::vector<int> rows = row_blocks(g, block_boids);
   const int n_blocks = static_cast<int>(rows.size()) - 1;
   if (static_cast<int>(s.boid_pairs.size()) < n_blocks) s.boid_pairs.resize(n_blocks);
   // One block (a small or a dense system) still shares its kernel among the threads.
   const int kernel_threads = n_blocks == 1 ? threads : 1;
   auto one = [&](int b) {
-    block_forces<kAllNear, kAllAlign>(g, law, cut2, align2, rows[b], rows[b + 1], kernel_threads,
-                                      s.boid_pairs[b], s.sums.data(), s.aligns.data());
+    block_forces<kAllNear, kAllAlign, kSingle>(g, law, single, cut2, align2, rows[b], rows[b + 1],
+                                               kernel_threads, s.boid_pairs[b], s.sums.data(),
+                                               s.aligns.data());
   };
   if (threads > 1 && n_blocks > 1) {
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
@@ -186,15 +225,22 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
   const int nb = g.n_boids();
   s.sums.resize(static_cast<std::size_t>(nb));  // each block zeroes its own
   s.aligns.resize(static_cast<std::size_t>(nb));
+  const RepelLawSingle single(m);
   const bool all_near = law.cut2 >= cut2, all_align = align2 >= cut2;
+  const auto run = [&]<bool kAllNear, bool kAllAlign>() {
+    if (m.pair_precision == PairPrecision::mixed)
+      all_blocks<kAllNear, kAllAlign, true>(g, law, single, cut2, align2, s, threads, block_boids);
+    else
+      all_blocks<kAllNear, kAllAlign, false>(g, law, single, cut2, align2, s, threads, block_boids);
+  };
   if (all_near && all_align)
-    all_blocks<true, true>(g, law, cut2, align2, s, threads, block_boids);
+    run.template operator()<true, true>();
   else if (all_near)
-    all_blocks<true, false>(g, law, cut2, align2, s, threads, block_boids);
+    run.template operator()<true, false>();
   else if (all_align)
-    all_blocks<false, true>(g, law, cut2, align2, s, threads, block_boids);
+    run.template operator()<false, true>();
   else
-    all_blocks<false, false>(g, law, cut2, align2, s, threads, block_boids);
+    run.template operator()<false, false>();
 
   const BoidSums* sums = s.sums.data();
   const unsigned char* aligns = s.aligns.data();

@@ -49,6 +49,23 @@ struct RepelLaw {
   double over_r(double r) const { return c * pmath::exp_negative(-r * inv_d) / r; }
 };
 
+/// The same law in single precision (pair_precision = mixed), for F = float or v8f, lane by lane
+/// the same bits. The exponent is held above -80, inside exp_negative_single's range, which
+/// changes nothing within the cutoff (there it is above -2); lanes beyond it are discarded.
+struct RepelLawSingle {
+  float c, inv_d;
+  explicit RepelLawSingle(const Model& m)
+      : c(static_cast<float>(m.m_boid * m.u_repel / m.d_repel)),
+        inv_d(static_cast<float>(1.0 / m.d_repel)) {}
+  template <class F>
+  F over_r(F r) const {
+    return c * pmath::exp_negative_single(at_least(-r * inv_d, -80.0f)) / r;
+  }
+  /// r^2 from the double r^2 of the pair list: rounded once, and held above 1e-30 so that two
+  /// boids too close for single precision still meet a finite force (as in double).
+  static float r2_of(double r2) { return at_least(static_cast<float>(r2), 1e-30f); }
+};
+
 /// The node-boid law of Eq. (20) at 0 < r < 3 d_interact, as force / r: F_interact e^{-r/d} / r.
 struct InteractLaw {
   double f, inv_d, cut2;

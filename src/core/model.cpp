@@ -63,6 +63,7 @@ Model derive(const Params& p) {
   m.d_interact = p.d_interact;
   m.dt = p.dt;
   m.integrator = p.integrator;
+  m.pair_precision = p.pair_precision;
   return m;
 }
 

@@ -25,6 +25,7 @@ struct Model {
   double d_interact = 0;
   double dt = 0;
   Integrator integrator = Integrator::semi_implicit;
+  PairPrecision pair_precision = PairPrecision::double_precision;
 
   // Cutoffs, all strict (r < cutoff).
   double cut_repel() const { return 2.0 * d_repel; }        // Eq. (4)

@@ -14,7 +14,7 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // name, table, symbol, meaning, type, min, max, min_inclusive, choices
-constexpr std::array<KeySpec, 31> kSpecs{{
+constexpr std::array<KeySpec, 32> kSpecs{{
     {"n_boids", "model", "N_boids", "number of boids", KeyType::integer, 1, 1e7, true, ""},
     {"n_nodes", "model", "N_nodes", "number of boundary nodes", KeyType::integer, 5, 1e7, true, ""},
     {"mass_ratio", "model", "M_nodes/M_boids", "boundary to boid mass ratio", KeyType::real, 0,
@@ -42,6 +42,9 @@ constexpr std::array<KeySpec, 31> kSpecs{{
      1e9, true, ""},
     {"integrator", "run", "-", "semi_implicit (v then x with the new v) or explicit_euler",
      KeyType::choice, 0, 1, true, "semi_implicit|explicit_euler"},
+    {"pair_precision", "run", "-",
+     "boid-boid pair forces in double, or mixed (single per pair, double sums; faster)",
+     KeyType::choice, 0, 1, true, "double|mixed"},
     {"start", "run", "-", "initial boid velocities (Appendix A1)", KeyType::choice, 0, 1, true,
      "rotating|still"},
     {"init_radius", "run", "r/R", "boids start uniform in inner_radius < r < init_radius",
@@ -170,10 +173,15 @@ std::string_view to_string(Integrator i) {
   return i == Integrator::semi_implicit ? "semi_implicit" : "explicit_euler";
 }
 
+std::string_view to_string(PairPrecision p) {
+  return p == PairPrecision::double_precision ? "double" : "mixed";
+}
+
 double get_number(const Params& p, std::string_view name) {
   if (name == "seed") return static_cast<double>(p.seed);
   if (name == "start") return p.start == Start::rotating ? 0 : 1;
   if (name == "integrator") return p.integrator == Integrator::semi_implicit ? 0 : 1;
+  if (name == "pair_precision") return p.pair_precision == PairPrecision::double_precision ? 0 : 1;
   const Field* f = find_field(name);
   if (f == nullptr) return std::nan("");
   return f->real ? p.*(f->real) : static_cast<double>(p.*(f->integer));
@@ -182,6 +190,7 @@ double get_number(const Params& p, std::string_view name) {
 std::string get_text(const Params& p, std::string_view name) {
   if (name == "start") return std::string(to_string(p.start));
   if (name == "integrator") return std::string(to_string(p.integrator));
+  if (name == "pair_precision") return std::string(to_string(p.pair_precision));
   if (name == "seed") return std::to_string(p.seed);
   const KeySpec* s = find_key(name);
   if (s != nullptr && s->type == KeyType::integer)
@@ -221,6 +230,10 @@ std::optional<std::string> set_choice(Params& p, std::string_view name, std::str
   if (name == "integrator" && (value == "semi_implicit" || value == "explicit_euler")) {
     p.integrator =
         value == "semi_implicit" ? Integrator::semi_implicit : Integrator::explicit_euler;
+    return std::nullopt;
+  }
+  if (name == "pair_precision" && (value == "double" || value == "mixed")) {
+    p.pair_precision = value == "double" ? PairPrecision::double_precision : PairPrecision::mixed;
     return std::nullopt;
   }
   return std::string(name) + " = \"" + std::string(value) + "\": must be " + describe_range(*s);

@@ -12,6 +12,9 @@ namespace boidloop {
 
 enum class Start { rotating, still };
 enum class Integrator { semi_implicit, explicit_euler };
+/// The arithmetic of the boid-boid pair terms: IEEE double throughout (the reference), or each
+/// pair's force in single precision with every boid's total in double (docs/performance.md).
+enum class PairPrecision { double_precision, mixed };
 
 struct Params {
   // [model] -- Table I with the default series values of Table II.
@@ -32,6 +35,7 @@ struct Params {
   double dt = 0.005;    // dt / t_R
   double t_max = 50.0;  // t_max / t_R
   Integrator integrator = Integrator::semi_implicit;
+  PairPrecision pair_precision = PairPrecision::double_precision;
   Start start = Start::rotating;  // Appendix A1
   double init_radius = 0.9;       // boids start uniform in inner_radius < r < init_radius
   double inner_radius = 0.0;      // 0.5 gives the annulus of the authors' JS code
@@ -86,7 +90,8 @@ std::string get_text(const Params& p, std::string_view name);
 /// Sets the key from a number; returns an error message naming key, value and range, or nothing.
 std::optional<std::string> set_number(Params& p, std::string_view name, double value);
 
-/// Sets a choice key ("start", "integrator") from its spelling; error message or nothing.
+/// Sets a choice key ("start", "integrator", "pair_precision") from its spelling; error message or
+/// nothing.
 std::optional<std::string> set_choice(Params& p, std::string_view name, std::string_view value);
 
 /// The first out-of-range value in `p` as "key = value: must be ...", or nothing when all are
@@ -98,6 +103,7 @@ std::string describe_range(const KeySpec& spec);
 
 std::string_view to_string(Start s);
 std::string_view to_string(Integrator i);
+std::string_view to_string(PairPrecision p);
 
 /// The same physics at N boids and fixed boid density: the reference system of `base` (400 boids in
 /// a loop of radius R) grown to radius R sqrt(N/400) with unchanged local interactions, expressed

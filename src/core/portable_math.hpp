@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "core/simd.hpp"
+
 namespace boidloop::pmath {
 
 namespace detail {
@@ -94,6 +96,43 @@ inline double exp_negative(double x) {
   p = p * r + 1.0;
   const double er = 1.0 + r * p;
   return detail::exp2_32nds[bits & 31] * er * two_q;
+}
+
+namespace detail {
+inline int bits_of(float x) {
+  return bit_cast<int>(x);
+}
+inline float float_of(int bits) {
+  return bit_cast<float>(bits);
+}
+inline v8i bits_of(v8f x) {
+  return (v8i)x;
+}  // a cast between vectors keeps the bits
+inline v8f float_of(v8i bits) {
+  return (v8f)bits;
+}
+}  // namespace detail
+
+/// e^x for -80 <= x <= 0 in single precision, within 2 ulp, for F = float or v8f: the vector
+/// gives lane by lane the bits of the scalar. x = n ln2 + r with |r| <= ln2/2, so e^x = 2^n e^r
+/// with a degree-7 Taylor series for e^r (truncation below 6e-9, a tenth of an ulp).
+template <class F>
+inline F exp_negative_single(F x) {
+  constexpr float shifter = 12582912.0f;  // 1.5 * 2^23: t - shifter is x/ln2 rounded, exactly
+  constexpr float inv_ln2 = 1.44269504f;
+  constexpr float ln2_hi = 0.693359375f;  // 9 significant bits: n ln2_hi is exact for |n| < 2^15
+  constexpr float ln2_lo = -2.12194440e-4f;
+  const F t = x * inv_ln2 + shifter;
+  const F n = t - shifter;
+  const F r = (x - n * ln2_hi) - n * ln2_lo;
+  const auto two_n = detail::float_of((detail::bits_of(t) - detail::bits_of(shifter) + 127) << 23);
+  F p = r * (1.0f / 5040) + 1.0f / 720;
+  p = p * r + 1.0f / 120;
+  p = p * r + 1.0f / 24;
+  p = p * r + 1.0f / 6;
+  p = p * r + 0.5f;
+  p = p * r + 1.0f;
+  return (1.0f + r * p) * two_n;
 }
 
 /// e^x, within 2 ulp of the true value for every finite x (Cody-Waite reduction, degree-13 Taylor).

@@ -92,6 +92,67 @@ TEST(BoidForces, BlocksAndThreadsGiveTheSameBits) {
   }
 }
 
+Model with_precision(const Params& base, PairPrecision precision) {
+  Params p = base;
+  p.pair_precision = precision;
+  return derive(p);
+}
+
+// pair_precision = mixed evaluates Eq. (4) in single precision from the double r^2: the same
+// pairs, each force within single-precision round-off, so every total within a few single ulps
+// of the largest pair force; and not the double bits. For each kernel (every pair repels and
+// aligns; some only repel; some only align).
+TEST(BoidForces, MixedPrecisionAgreesWithDoubleToSinglePrecision) {
+  for (double d_align : {0.2, 0.01, 1.1}) {
+    Params p;
+    p.d_align = d_align;
+    p.d_repel = d_align > 1 ? 0.4 : 0.1;
+    const Model exact = with_precision(p, PairPrecision::double_precision);
+    const Model mixed = with_precision(p, PairPrecision::mixed);
+    const State s = testing::random_state(1000, 150, 31, 0.01, 2.5, -7.0);
+    const Forces a = grid_forces(mixed, s), b = grid_forces(exact, s);
+    const double scale = exact.m_boid * exact.u_repel / exact.d_repel;  // a pair's force at r = 0
+    double worst = 0;
+    for (int i = 0; i < 1000; ++i)
+      worst = std::max(worst, std::hypot(a.bx[i] - b.bx[i], a.by[i] - b.by[i]) / scale);
+    // A boid has about 10 repelling neighbours at d_repel = 0.1 and 200 at 0.4 here.
+    EXPECT_LT(worst, p.d_repel > 0.1 ? 1e-5 : 1e-6) << "d_align " << d_align;
+    EXPECT_GT(worst, 0) << "d_align " << d_align << ": the double bits in single precision?";
+  }
+}
+
+// The two shares of a pair are one k times opposite separations: momentum is kept but for the
+// round-off of the double sums, as in double.
+TEST(BoidForces, MixedPrecisionRepelConservesMomentum) {
+  Params p;
+  p.alpha_align = 0;
+  const Model m = with_precision(p, PairPrecision::mixed);
+  const State s = testing::random_state(400, 150, 12);
+  const Forces f = grid_forces(m, s);
+  double sx = 0, sy = 0, scale = 0;
+  for (int i = 0; i < 400; ++i) sx += f.bx[i], sy += f.by[i], scale += std::hypot(f.bx[i], f.by[i]);
+  EXPECT_LT(std::hypot(sx, sy), 1e-14 * scale);
+}
+
+TEST(BoidForces, MixedPrecisionBlocksAndThreadsGiveTheSameBits) {
+  for (double d_align : {0.2, 0.01, 1.1}) {
+    Params p;
+    p.d_align = d_align;
+    p.d_repel = d_align > 1 ? 0.4 : 0.1;
+    const Model m = with_precision(p, PairPrecision::mixed);
+    const State s = testing::random_state(3000, 150, 14);
+    const Forces one = grid_forces(m, s, 1, 1 << 30);
+    for (const int threads : {1, 2})
+      for (const int block_boids : {64, 700}) {
+        const Forces f = grid_forces(m, s, threads, block_boids);
+        int differ = 0;
+        for (int i = 0; i < 3000; ++i) differ += f.bx[i] != one.bx[i] || f.by[i] != one.by[i];
+        EXPECT_EQ(differ, 0) << "d_align " << d_align << ", " << threads << " threads, blocks of "
+                             << block_boids;
+      }
+  }
+}
+
 TEST(BoidForces, AlignSteersTowardTheNeighboursMeanVelocityAtSpeedV0) {
   Model m = derive(Params{});
   m.u_repel = 0;

@@ -64,6 +64,10 @@ TEST(Params, ChoicesAcceptTheirSpellingsOnly) {
   EXPECT_EQ(p.start, Start::still);
   EXPECT_FALSE(set_choice(p, "integrator", "explicit_euler"));
   EXPECT_EQ(p.integrator, Integrator::explicit_euler);
+  EXPECT_FALSE(set_choice(p, "pair_precision", "mixed"));
+  EXPECT_EQ(p.pair_precision, PairPrecision::mixed);
+  EXPECT_EQ(get_text(p, "pair_precision"), "mixed");
+  EXPECT_TRUE(set_choice(p, "pair_precision", "single"));
   auto err = set_choice(p, "start", "spinning");
   ASSERT_TRUE(err);
   EXPECT_NE(err->find("rotating|still"), std::string::npos);

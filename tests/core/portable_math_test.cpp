@@ -32,6 +32,34 @@ TEST(PortableMath, ExpIsWithinTwoUlpOfLibm) {
   EXPECT_LE(worst, 2);
 }
 
+// Distance in units in the last place between two finite positive floats.
+int ulps_single(float a, float b) {
+  const auto ia = std::bit_cast<std::int32_t>(a), ib = std::bit_cast<std::int32_t>(b);
+  return ia > ib ? ia - ib : ib - ia;
+}
+
+TEST(PortableMath, ExpNegativeSingleIsWithinTwoUlpAndTheVectorGivesTheScalarBits) {
+  int worst = 0, differ = 0;
+  for (int k = 0; k < 200000; k += 8) {
+    v8f x;
+    for (int l = 0; l < 8; ++l) {
+      // Half the samples in (-80, 0], half in the repel law's range (-2, 0].
+      const double u = rng::uniform(8, 0, k + l);
+      x[l] = static_cast<float>(k % 16 == 0 ? -80 * u : -2 * u);
+    }
+    const v8f e = pmath::exp_negative_single(x);
+    for (int l = 0; l < 8; ++l) {
+      const float exact = static_cast<float>(std::exp(static_cast<double>(x[l])));
+      worst = std::max(worst, ulps_single(pmath::exp_negative_single(x[l]), exact));
+      differ += std::bit_cast<std::int32_t>(e[l]) !=
+                std::bit_cast<std::int32_t>(pmath::exp_negative_single(x[l]));
+    }
+  }
+  EXPECT_LE(worst, 2);
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(pmath::exp_negative_single(0.0f), 1.0f);
+}
+
 TEST(PortableMath, ExpSpecialValues) {
   EXPECT_EQ(pmath::exp(0.0), 1.0);
   EXPECT_EQ(pmath::exp(-0.0), 1.0);

@@ -144,6 +144,20 @@ TEST(Simulation, OneAndTwoThreadsGiveTheSameBitsAfterAThousandSteps) {
   EXPECT_EQ(hash(one.state()), 0x68b36bb830aa5087ULL) << std::hex << hash(one.state());
 }
 
+// pair_precision = mixed is another arithmetic with its own golden hash, again the same for any
+// thread count.
+TEST(Simulation, MixedPairPrecisionHasItsOwnGoldenHashForAnyThreadCount) {
+  Params p;
+  p.pair_precision = PairPrecision::mixed;
+  Simulation one{p}, two{p};
+  two.set_threads(2);
+  one.advance(1000);
+  two.advance(1000);
+  EXPECT_EQ(one.state(), two.state());
+  EXPECT_NE(hash(one.state()), 0x68b36bb830aa5087ULL);  // not the double path's bits
+  EXPECT_EQ(hash(one.state()), 0xa6a7de5889d067bcULL) << std::hex << hash(one.state());
+}
+
 TEST(Simulation, SameSeedSameBits) {
   Params p;
   p.seed = 77;
