@@ -105,6 +105,15 @@ void BM_BoidForces(benchmark::State& st) {
   per_pair(st, scene().pairs.n);
 }
 
+// The same with pair_precision = mixed (Eq. (4) in single precision): the difference from
+// BM_BoidForces is what the kernel saves.
+void BM_BoidForcesMixed(benchmark::State& st) {
+  Model mixed = scene().model;
+  mixed.pair_precision = PairPrecision::mixed;
+  time_forces(st, [&mixed](const Model&, auto&&... a) { add_boid_forces(mixed, a...); });
+  per_pair(st, scene().pairs.n);
+}
+
 void BM_NodeBoidForces(benchmark::State& st) {
   const ForceScratch scratch = time_forces(st, [](auto&&... a) { add_interact_forces(a...); });
   st.counters["pairs"] = scratch.node_pairs.n;
@@ -124,6 +133,7 @@ BENCHMARK(BM_SqrtAndDivide)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Exponential)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairSearch)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BoidForces)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BoidForcesMixed)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NodeBoidForces)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Grid)->Unit(benchmark::kMicrosecond);
 

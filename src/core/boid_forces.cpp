@@ -48,8 +48,7 @@ void repel_range_single(const RepelLaw& law, const RepelLawSingle& single,
     const v8f x = at_least(concat(__builtin_convertvector(a, v4f), __builtin_convertvector(b, v4f)),
                            1e-30f);  // RepelLawSingle::r2_of
     const v8f kf = single.over_r(sqrt8(x));
-    v4d ka = __builtin_convertvector(__builtin_shufflevector(kf, kf, 0, 1, 2, 3), v4d);
-    v4d kb = __builtin_convertvector(__builtin_shufflevector(kf, kf, 4, 5, 6, 7), v4d);
+    v4d ka = low_to_double(kf), kb = high_to_double(kf);
     if constexpr (!kAllNear) ka = keep_where(a < law.cut2, ka), kb = keep_where(b < law.cut2, kb);
     std::memcpy(k + p, &ka, sizeof ka), std::memcpy(k + p + 4, &kb, sizeof kb);
   }

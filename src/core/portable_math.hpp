@@ -115,7 +115,9 @@ inline v8f float_of(v8i bits) {
 
 /// e^x for -80 <= x <= 0 in single precision, within 2 ulp, for F = float or v8f: the vector
 /// gives lane by lane the bits of the scalar. x = n ln2 + r with |r| <= ln2/2, so e^x = 2^n e^r
-/// with a degree-7 Taylor series for e^r (truncation below 6e-9, a tenth of an ulp).
+/// with a degree-7 Taylor series for e^r (truncation below 6e-9, a tenth of an ulp), evaluated
+/// by Estrin's scheme: three levels of independent products instead of Horner's chain of seven,
+/// which a loop of eight lanes waits on.
 template <class F>
 inline F exp_negative_single(F x) {
   constexpr float shifter = 12582912.0f;  // 1.5 * 2^23: t - shifter is x/ln2 rounded, exactly
@@ -126,13 +128,10 @@ inline F exp_negative_single(F x) {
   const F n = t - shifter;
   const F r = (x - n * ln2_hi) - n * ln2_lo;
   const auto two_n = detail::float_of((detail::bits_of(t) - detail::bits_of(shifter) + 127) << 23);
-  F p = r * (1.0f / 5040) + 1.0f / 720;
-  p = p * r + 1.0f / 120;
-  p = p * r + 1.0f / 24;
-  p = p * r + 1.0f / 6;
-  p = p * r + 0.5f;
-  p = p * r + 1.0f;
-  return (1.0f + r * p) * two_n;
+  const F r2 = r * r, r4 = r2 * r2;
+  const F a0 = 1.0f + r, a1 = 0.5f + r * (1.0f / 6);
+  const F a2 = 1.0f / 24 + r * (1.0f / 120), a3 = 1.0f / 720 + r * (1.0f / 5040);
+  return ((a0 + r2 * a1) + r4 * (a2 + r2 * a3)) * two_n;
 }
 
 /// e^x, within 2 ulp of the true value for every finite x (Cody-Waite reduction, degree-13 Taylor).

@@ -42,6 +42,24 @@ inline v8f at_least(v8f x, float lo) {
 inline float at_least(float x, float lo) {
   return x < lo ? lo : x;
 }
+
+/// Lanes 0-3 and 4-7 of v in double (exact). With AVX, by the instructions that convert a half:
+/// the compiler's own conversion of the upper half merges into a register of the previous loop
+/// iteration, which chains every iteration of a loop to the one before.
+inline v4d low_to_double(v8f v) {
+#ifdef __AVX__
+  return (v4d)_mm256_cvtps_pd(_mm256_castps256_ps128((__m256)v));
+#else
+  return __builtin_convertvector(__builtin_shufflevector(v, v, 0, 1, 2, 3), v4d);
+#endif
+}
+inline v4d high_to_double(v8f v) {
+#ifdef __AVX__
+  return (v4d)_mm256_cvtps_pd(_mm256_extractf128_ps((__m256)v, 1));
+#else
+  return __builtin_convertvector(__builtin_shufflevector(v, v, 4, 5, 6, 7), v4d);
+#endif
+}
 inline v8f sqrt8(v8f v) {
 #ifdef __AVX__
   return (v8f)_mm256_sqrt_ps((__m256)v);

@@ -155,7 +155,7 @@ TEST(Simulation, MixedPairPrecisionHasItsOwnGoldenHashForAnyThreadCount) {
   two.advance(1000);
   EXPECT_EQ(one.state(), two.state());
   EXPECT_NE(hash(one.state()), 0x68b36bb830aa5087ULL);  // not the double path's bits
-  EXPECT_EQ(hash(one.state()), 0xa6a7de5889d067bcULL) << std::hex << hash(one.state());
+  EXPECT_EQ(hash(one.state()), 0x6df75c60a504c4a2ULL) << std::hex << hash(one.state());
 }
 
 TEST(Simulation, SameSeedSameBits) {
