@@ -99,6 +99,7 @@ inline double exp_negative(double x) {
 }
 
 namespace detail {
+// The bits of a float (or of each lane: a cast between vectors keeps the bits), and back.
 inline int bits_of(float x) {
   return bit_cast<int>(x);
 }
@@ -107,7 +108,7 @@ inline float float_of(int bits) {
 }
 inline v8i bits_of(v8f x) {
   return (v8i)x;
-}  // a cast between vectors keeps the bits
+}
 inline v8f float_of(v8i bits) {
   return (v8f)bits;
 }

@@ -31,7 +31,7 @@ inline v8f concat(v4f a, v4f b) {
 }
 
 /// Lane by lane: v where the mask is set, else +0; the larger of x and lo (x itself where they
-/// are equal, as the scalar overload); the square root.
+/// are equal, as the scalar overload); the square root (IEEE, correctly rounded).
 inline v4d keep_where(v4l mask, v4d v) {
   return (v4d)((v4l)v & mask);
 }
@@ -41,6 +41,14 @@ inline v8f at_least(v8f x, float lo) {
 }
 inline float at_least(float x, float lo) {
   return x < lo ? lo : x;
+}
+inline v8f sqrt8(v8f v) {
+#ifdef __AVX__
+  return (v8f)_mm256_sqrt_ps((__m256)v);
+#else
+  for (int l = 0; l < 8; ++l) v[l] = std::sqrt(v[l]);
+  return v;
+#endif
 }
 
 /// Lanes 0-3 and 4-7 of v in double (exact). With AVX, by the instructions that convert a half:
@@ -58,14 +66,6 @@ inline v4d high_to_double(v8f v) {
   return (v4d)_mm256_cvtps_pd(_mm256_extractf128_ps((__m256)v, 1));
 #else
   return __builtin_convertvector(__builtin_shufflevector(v, v, 4, 5, 6, 7), v4d);
-#endif
-}
-inline v8f sqrt8(v8f v) {
-#ifdef __AVX__
-  return (v8f)_mm256_sqrt_ps((__m256)v);
-#else
-  for (int l = 0; l < 8; ++l) v[l] = std::sqrt(v[l]);
-  return v;
 #endif
 }
 
