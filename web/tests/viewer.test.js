@@ -182,6 +182,16 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
     return window.boidloop.engine.stateHash();
   });
   assert.equal(hash, '68b36bb830aa5087');
+  // So does pair_precision = "mixed", its own hash: here the vectors of its single-precision
+  // kernel are lowered lane by lane, natively they are AVX2 instructions.
+  await page.click('#param-panel summary');  // the run keys
+  await page.selectOption('select[name="pair_precision"]', 'mixed');
+  await page.click('#reset');
+  const mixed = await page.evaluate(() => {
+    window.boidloop.engine.step(1000);
+    return window.boidloop.engine.stateHash();
+  });
+  assert.equal(mixed, '6df75c60a504c4a2');
   await page.context().close();
 });
 
