@@ -43,14 +43,28 @@ TEST(BoidForces, RepelIsMinusTheGradientOfItsPotential) {
   EXPECT_GT(checked, 20);
 }
 
+Model with_precision(const Params& base, PairPrecision precision) {
+  Params p = base;
+  p.pair_precision = precision;
+  return derive(p);
+}
+
+constexpr PairPrecision kPrecisions[] = {PairPrecision::double_precision, PairPrecision::mixed};
+
+// The two shares of a pair are one k times opposite separations (in either precision): momentum
+// is kept but for the round-off of the double sums.
 TEST(BoidForces, RepelConservesMomentum) {
-  Model m = derive(Params{});
-  m.alpha_align = 0;
-  const State s = testing::random_state(400, 150, 12);
-  const Forces f = grid_forces(m, s);
-  double sx = 0, sy = 0, scale = 0;
-  for (int i = 0; i < 400; ++i) sx += f.bx[i], sy += f.by[i], scale += std::hypot(f.bx[i], f.by[i]);
-  EXPECT_LT(std::hypot(sx, sy), 1e-14 * scale);
+  for (const PairPrecision precision : kPrecisions) {
+    Params p;
+    p.alpha_align = 0;
+    const Model m = with_precision(p, precision);
+    const State s = testing::random_state(400, 150, 12);
+    const Forces f = grid_forces(m, s);
+    double sx = 0, sy = 0, scale = 0;
+    for (int i = 0; i < 400; ++i)
+      sx += f.bx[i], sy += f.by[i], scale += std::hypot(f.bx[i], f.by[i]);
+    EXPECT_LT(std::hypot(sx, sy), 1e-14 * scale) << to_string(precision);
+  }
 }
 
 TEST(BoidForces, GridEqualsAllPairs) {
@@ -70,32 +84,27 @@ TEST(BoidForces, GridEqualsAllPairs) {
 
 // Blocks of rows change who finds a pair, never the order in which a boid adds its shares: one
 // block, many small ones, one thread or two all give the same bits, for each of the kernels
-// (every pair repels and aligns; some only repel; some only align).
+// (every pair repels and aligns; some only repel; some only align), in either precision.
 TEST(BoidForces, BlocksAndThreadsGiveTheSameBits) {
-  for (double d_align : {0.2, 0.01, 1.1}) {
-    Params p;
-    p.d_align = d_align;
-    p.d_repel = d_align > 1 ? 0.4 : 0.1;
-    const Model m = derive(p);
-    const State s = testing::random_state(3000, 150, 14);
-    const Forces one = grid_forces(m, s, 1, 1 << 30);
-    struct Cut {
-      int threads, block_boids;
-    };
-    for (const Cut c : {Cut{1, 64}, Cut{2, 64}, Cut{2, 700}, Cut{2, 1 << 30}}) {
-      const Forces f = grid_forces(m, s, c.threads, c.block_boids);
-      int differ = 0;
-      for (int i = 0; i < 3000; ++i) differ += f.bx[i] != one.bx[i] || f.by[i] != one.by[i];
-      EXPECT_EQ(differ, 0) << "d_align " << d_align << ", " << c.threads << " threads, blocks of "
-                           << c.block_boids;
+  for (const PairPrecision precision : kPrecisions)
+    for (double d_align : {0.2, 0.01, 1.1}) {
+      Params p;
+      p.d_align = d_align;
+      p.d_repel = d_align > 1 ? 0.4 : 0.1;
+      const Model m = with_precision(p, precision);
+      const State s = testing::random_state(3000, 150, 14);
+      const Forces one = grid_forces(m, s, 1, 1 << 30);
+      struct Cut {
+        int threads, block_boids;
+      };
+      for (const Cut c : {Cut{1, 64}, Cut{2, 64}, Cut{2, 700}, Cut{2, 1 << 30}}) {
+        const Forces f = grid_forces(m, s, c.threads, c.block_boids);
+        int differ = 0;
+        for (int i = 0; i < 3000; ++i) differ += f.bx[i] != one.bx[i] || f.by[i] != one.by[i];
+        EXPECT_EQ(differ, 0) << to_string(precision) << ", d_align " << d_align << ", " << c.threads
+                             << " threads, blocks of " << c.block_boids;
+      }
     }
-  }
-}
-
-Model with_precision(const Params& base, PairPrecision precision) {
-  Params p = base;
-  p.pair_precision = precision;
-  return derive(p);
 }
 
 // pair_precision = mixed evaluates Eq. (4) in single precision from the double r^2: the same
@@ -118,38 +127,6 @@ TEST(BoidForces, MixedPrecisionAgreesWithDoubleToSinglePrecision) {
     // A boid has about 10 repelling neighbours at d_repel = 0.1 and 200 at 0.4 here.
     EXPECT_LT(worst, p.d_repel > 0.1 ? 1e-5 : 1e-6) << "d_align " << d_align;
     EXPECT_GT(worst, 0) << "d_align " << d_align << ": the double bits in single precision?";
-  }
-}
-
-// The two shares of a pair are one k times opposite separations: momentum is kept but for the
-// round-off of the double sums, as in double.
-TEST(BoidForces, MixedPrecisionRepelConservesMomentum) {
-  Params p;
-  p.alpha_align = 0;
-  const Model m = with_precision(p, PairPrecision::mixed);
-  const State s = testing::random_state(400, 150, 12);
-  const Forces f = grid_forces(m, s);
-  double sx = 0, sy = 0, scale = 0;
-  for (int i = 0; i < 400; ++i) sx += f.bx[i], sy += f.by[i], scale += std::hypot(f.bx[i], f.by[i]);
-  EXPECT_LT(std::hypot(sx, sy), 1e-14 * scale);
-}
-
-TEST(BoidForces, MixedPrecisionBlocksAndThreadsGiveTheSameBits) {
-  for (double d_align : {0.2, 0.01, 1.1}) {
-    Params p;
-    p.d_align = d_align;
-    p.d_repel = d_align > 1 ? 0.4 : 0.1;
-    const Model m = with_precision(p, PairPrecision::mixed);
-    const State s = testing::random_state(3000, 150, 14);
-    const Forces one = grid_forces(m, s, 1, 1 << 30);
-    for (const int threads : {1, 2})
-      for (const int block_boids : {64, 700}) {
-        const Forces f = grid_forces(m, s, threads, block_boids);
-        int differ = 0;
-        for (int i = 0; i < 3000; ++i) differ += f.bx[i] != one.bx[i] || f.by[i] != one.by[i];
-        EXPECT_EQ(differ, 0) << "d_align " << d_align << ", " << threads << " threads, blocks of "
-                             << block_boids;
-      }
   }
 }
 
