@@ -6,6 +6,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <string>
+
 #include "core/simulation.hpp"
 
 namespace {
@@ -60,36 +62,31 @@ void BM_StepFixedDensity(benchmark::State& st) {
   run(st, p, st.range(0) <= 6400 ? 500 : st.range(0) <= 102400 ? 50 : 10);
 }
 
-constexpr auto kDouble = boidloop::PairPrecision::double_precision;
-constexpr auto kMixed = boidloop::PairPrecision::mixed;
+// The two tables for one arithmetic: R fixed, and fixed density up to 10^6 boids.
+template <boidloop::PairPrecision kPrecision>
+void register_tables(const std::string& suffix) {
+  benchmark::RegisterBenchmark(("BM_StepFixedRadius" + suffix).c_str(),
+                               BM_StepFixedRadius<kPrecision>)
+      ->ArgsProduct({{400, 1600, 6400}, {1, 2}})
+      ->ArgNames({"N", "threads"})
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark(("BM_StepFixedDensity" + suffix).c_str(),
+                               BM_StepFixedDensity<kPrecision>)
+      ->ArgsProduct({{400, 1600, 6400, 25600, 102400, 1000000}, {1, 2}})
+      ->ArgNames({"N", "threads"})
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
+}
 
 }  // namespace
 
-// pair_precision = "double" (the reference arithmetic) ...
-BENCHMARK(BM_StepFixedRadius<kDouble>)
-    ->Name("BM_StepFixedRadius")
-    ->ArgsProduct({{400, 1600, 6400}, {1, 2}})
-    ->ArgNames({"N", "threads"})
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_StepFixedDensity<kDouble>)
-    ->Name("BM_StepFixedDensity")
-    ->ArgsProduct({{400, 1600, 6400, 25600, 102400, 1000000}, {1, 2}})
-    ->ArgNames({"N", "threads"})
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
-// ... and "mixed" (single-precision pair forces, double sums).
-BENCHMARK(BM_StepFixedRadius<kMixed>)
-    ->Name("BM_StepFixedRadiusMixed")
-    ->ArgsProduct({{400, 1600, 6400}, {1, 2}})
-    ->ArgNames({"N", "threads"})
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_StepFixedDensity<kMixed>)
-    ->Name("BM_StepFixedDensityMixed")
-    ->ArgsProduct({{400, 1600, 6400, 25600, 102400, 1000000}, {1, 2}})
-    ->ArgNames({"N", "threads"})
-    ->UseRealTime()
-    ->Unit(benchmark::kMicrosecond);
-
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  register_tables<boidloop::PairPrecision::double_precision>("");  // the reference arithmetic
+  register_tables<boidloop::PairPrecision::mixed>("Mixed");        // single-precision repel law
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -175,23 +175,20 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
   assert.equal(web.steps, 1000);
   assertSameBits(web, nativeState(['--seed', '7', '--set', 't_max=5']));  // 5 / dt = 1000 steps
   // Seed 1 gives the golden hash of docs/determinism.md, as the native tests do.
+  const hashAfterReset = async () => {
+    await page.click('#reset');
+    return page.evaluate(() => {
+      window.boidloop.engine.step(1000);
+      return window.boidloop.engine.stateHash();
+    });
+  };
   await page.fill('#seed', '1');
-  await page.click('#reset');
-  const hash = await page.evaluate(() => {
-    window.boidloop.engine.step(1000);
-    return window.boidloop.engine.stateHash();
-  });
-  assert.equal(hash, '68b36bb830aa5087');
+  assert.equal(await hashAfterReset(), '68b36bb830aa5087');
   // So does pair_precision = "mixed", its own hash: here the vectors of its single-precision
   // kernel are lowered lane by lane, natively they are AVX2 instructions.
   await page.click('#param-panel summary');  // the run keys
   await page.selectOption('select[name="pair_precision"]', 'mixed');
-  await page.click('#reset');
-  const mixed = await page.evaluate(() => {
-    window.boidloop.engine.step(1000);
-    return window.boidloop.engine.stateHash();
-  });
-  assert.equal(mixed, '6df75c60a504c4a2');
+  assert.equal(await hashAfterReset(), '6df75c60a504c4a2');
   await page.context().close();
 });
 
