@@ -59,6 +59,7 @@ Params unusual_params() {
   p.k_spring = 12345.678901234567;
   p.start = Start::still;
   p.integrator = Integrator::explicit_euler;
+  p.pair_precision = PairPrecision::mixed;
   p.seed = 9007199254740991ull;
   p.sample_every = 7;
   return p;
