@@ -2,7 +2,8 @@
 // state), each on the same grid over and over, beside what the CPU needs for their arithmetic
 // alone: the floors of the roofline argument in docs/performance.md. Per pair (or candidate)
 // figures are in the counters. A part repeated on one state runs warmer than in a step, whose
-// branches see a new state each time, so the parts add up to less than the phase.
+// branches see a new state each time, so the parts add up to less than the phase; the
+// ...FreshStates benchmarks run the whole phase on a new state each time.
 // Run: build/release/bench/kernel_bench [--benchmark_repetitions=5]
 
 #include <benchmark/benchmark.h>
@@ -38,6 +39,23 @@ struct Scene {
 const Scene& scene() {
   static const Scene s;
   return s;
+}
+
+// The grids of the 64 steps after the scene's: a phase run on each in turn meets a state its
+// branches have not just seen, as in a step.
+const std::vector<NeighbourGrid>& fresh_grids() {
+  static const std::vector<NeighbourGrid> grids = [] {
+    std::vector<NeighbourGrid> out(64);
+    Simulation sim(scene().params);
+    sim.set_threads(1);
+    sim.advance(1000);
+    for (NeighbourGrid& g : out) {
+      sim.step();
+      g.build(scene().model, sim.state(), 1);
+    }
+    return out;
+  }();
+  return grids;
 }
 
 void per_pair(benchmark::State& st, int n) {
@@ -114,6 +132,26 @@ void BM_BoidForcesMixed(benchmark::State& st) {
   per_pair(st, scene().pairs.n);
 }
 
+// The whole phase again, on a new state each time (fresh_grids): what the repeated state hides.
+// (Its ns_per_pair divides by the scene's pairs; each of the 64 states has about as many.)
+void fresh_states(benchmark::State& st, PairPrecision precision) {
+  const std::vector<NeighbourGrid>& grids = fresh_grids();
+  Model m = scene().model;
+  m.pair_precision = precision;
+  ForceScratch scratch;
+  Forces f;
+  f.reset(scene().params.n_boids, scene().params.n_nodes);
+  std::size_t k = 0;
+  for (auto _ : st) add_boid_forces(m, grids[k++ % grids.size()], scratch, f, 1);
+  per_pair(st, scene().pairs.n);
+}
+void BM_BoidForcesFreshStates(benchmark::State& st) {
+  fresh_states(st, PairPrecision::double_precision);
+}
+void BM_BoidForcesMixedFreshStates(benchmark::State& st) {
+  fresh_states(st, PairPrecision::mixed);
+}
+
 void BM_NodeBoidForces(benchmark::State& st) {
   const ForceScratch scratch = time_forces(st, [](auto&&... a) { add_interact_forces(a...); });
   st.counters["pairs"] = scratch.node_pairs.n;
@@ -134,6 +172,8 @@ BENCHMARK(BM_Exponential)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_PairSearch)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BoidForces)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BoidForcesMixed)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BoidForcesFreshStates)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_BoidForcesMixedFreshStates)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_NodeBoidForces)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Grid)->Unit(benchmark::kMicrosecond);
 
