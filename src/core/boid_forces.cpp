@@ -29,7 +29,7 @@ void repel_range(const RepelLaw& law_in, const double* __restrict r2, double* __
 }
 
 // The same with pair_precision = mixed: Eq. (4) in single precision from the pair's double r^2,
-// k back in double. One pair (pull_from_below and the tail of repel_range_single) ...
+// k back in double. One pair (the tail of repel_range_single) ...
 template <bool kAllNear>
 double repel_single(const RepelLaw& law, const RepelLawSingle& single, double r2) {
   const double k = single.over_r(std::sqrt(RepelLawSingle::r2_of(r2)));
@@ -76,7 +76,7 @@ void repel_kernel(const RepelLaw& law, const RepelLawSingle& single, PairList& p
 
 // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay in
 // registers; the partner j receives its share at once, unless it lies beyond j_end, in the next
-// block, which gathers that share itself (pull_from_below). Every boid thus receives its
+// block, which gathers that share itself (add_from_below). Every boid thus receives its
 // contributions in pair order, the same for any thread count. The four sums (fx, fy, wx, wy) of a
 // boid travel as one vector, lane by lane the same operations as four scalars. kAllAlign: every
 // listed pair aligns (d_align >= 2 d_repel, as at Table I); the bits are the same either way.
@@ -127,84 +127,87 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, in
 }
 
 // The shares that the boids of the block's first `reach` rows receive from pairs whose first boid
-// lies in the rows below the block: what accumulate() would have added, found again from this
-// side (the mirror of the half stencil), with the same r^2, the same force and the same order of
-// addition (rows upwards, boids in cell order), before the block's own pairs add theirs.
-template <bool kAllNear, bool kAllAlign, bool kSingle>
-void pull_from_below(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingle& single,
-                     double cut2, double align2, int row_lo, int row_hi, BoidSums* sums,
-                     unsigned char* __restrict aligns) {
-  const GridGeometry& geo = g.geometry;
-  const int* start = g.boids.start.data();
-  const double* x = g.bx.data();
-  const double* y = g.by.data();
+// lies in the rows below the block: what accumulate() would have added, from the same pairs found
+// again from this side (find_boid_pairs_from_below) with the same r^2 and force, and in the same
+// order of addition (rows upwards, boids in cell order), before the block's own pairs add theirs.
+template <bool kAllAlign>
+void add_from_below(const NeighbourGrid& g, const PairList& pairs, double align2, BoidSums* sums,
+                    unsigned char* __restrict aligns) {
   const v2d* pos = g.bp.data();
   const v2d* vel = g.bv.data();
-  const int reach = geo.reach;
-  for (int cy = row_lo; cy < std::min(row_lo + reach, row_hi); ++cy)
-    for (int cx = 0; cx < geo.nx; ++cx) {
-      const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, geo.nx - 1);
-      const int c = cy * geo.nx + cx;
-      for (int j = start[c]; j < start[c + 1]; ++j) {
-        v4d in = sums[j].fw;
-        unsigned char in_aligns = aligns[j];
-        for (int row = std::max(cy - reach, 0); row < row_lo; ++row)
-          for (int i = start[row * geo.nx + x0]; i < start[row * geo.nx + x1 + 1]; ++i) {
-            const double dx = x[i] - x[j], dy = y[i] - y[j];
-            const double r2 = dx * dx + dy * dy;
-            if (!(r2 < cut2 && r2 > 0)) continue;
-            double k;  // as the kernel
-            if constexpr (kSingle)
-              k = repel_single<kAllNear>(law, single, r2);
-            else
-              k = kAllNear || r2 < law.cut2 ? law.over_r(std::sqrt(r2)) : 0.0;
-            const v2d f = k * (pos[i] - pos[j]);
-            if constexpr (kAllAlign) {
-              in += concat(-f, vel[i]);
-              in_aligns = 1;
-            } else {
-              const bool aligned = r2 < align2;
-              in += concat(-f, (aligned ? 1.0 : 0.0) * vel[i]);
-              in_aligns |= aligned;
-            }
-          }
-        sums[j].fw = in, aligns[j] = in_aligns;
+  const int* first = pairs.first.data();
+  const int* partner = pairs.b.data();
+  const double* k = pairs.k.data();
+  const double* r2 = pairs.r2.data();
+  const int n_first = static_cast<int>(pairs.first.size()) - 1;
+  for (int l = 0; l < n_first; ++l) {
+    const int j = pairs.a0 + l;
+    v4d in = sums[j].fw;
+    unsigned char in_aligns = aligns[j];
+    const v2d pj = pos[j];
+    for (int p = first[l]; p < first[l + 1]; ++p) {
+      const int i = partner[p];
+      const v2d f = k[p] * (pos[i] - pj);  // as accumulate() computes it from i's side
+      if constexpr (kAllAlign) {
+        in += concat(-f, vel[i]);
+        in_aligns = 1;
+      } else {
+        const bool aligned = r2[p] < align2;
+        in += concat(-f, (aligned ? 1.0 : 0.0) * vel[i]);
+        in_aligns |= aligned;
       }
     }
+    sums[j].fw = in, aligns[j] = in_aligns;
+  }
 }
+
+// Boids whose pairs are listed at once: their list (about 10 pairs a boid at Table I's density,
+// 20 bytes a pair) then fits the second-level cache with room to spare.
+constexpr int kChunkBoids = 2048;
 
 // Everything the boids of rows [row_lo, row_hi) receive from boid-boid pairs. kSingle:
 // pair_precision = mixed.
 template <bool kAllNear, bool kAllAlign, bool kSingle>
 void block_forces(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingle& single,
                   double cut2, double align2, int row_lo, int row_hi, int kernel_threads,
-                  PairList& pairs, BoidSums* sums, unsigned char* aligns) {
-  find_boid_pairs(g, cut2, row_lo, row_hi, pairs);
+                  PairList& pairs, PairList& from_below, BoidSums* sums, unsigned char* aligns) {
+  const int j_begin = g.boids.start[row_lo * g.geometry.nx];
   const int j_end = g.boids.start[row_hi * g.geometry.nx];
-  std::fill(sums + pairs.a0, sums + j_end, BoidSums{v4d{0, 0, 0, 0}});  // only this block's
-  std::fill(aligns + pairs.a0, aligns + j_end, 0);
-  repel_kernel<kAllNear, kSingle>(law, single, pairs, kernel_threads);
-  if (row_lo > 0)
-    pull_from_below<kAllNear, kAllAlign, kSingle>(g, law, single, cut2, align2, row_lo, row_hi,
-                                                  sums, aligns);
-  if (j_end == g.n_boids())
-    accumulate<kAllAlign, true>(g, pairs, align2, j_end, sums, aligns);
-  else
-    accumulate<kAllAlign, false>(g, pairs, align2, j_end, sums, aligns);
+  std::fill(sums + j_begin, sums + j_end, BoidSums{v4d{0, 0, 0, 0}});  // only this block's
+  std::fill(aligns + j_begin, aligns + j_end, 0);
+  if (row_lo > 0) {
+    find_boid_pairs_from_below(g, cut2, row_lo, row_hi, from_below);
+    repel_kernel<kAllNear, kSingle>(law, single, from_below, kernel_threads);
+    add_from_below<kAllAlign>(g, from_below, align2, sums, aligns);
+  }
+  // The block's own pairs a few rows at a time, so that the list stays in the second-level cache:
+  // its first boids come in the same order as in one pass, and so does every boid's sum.
+  const int nx = g.geometry.nx;
+  for (int r0 = row_lo, r1; r0 < row_hi; r0 = r1) {
+    r1 = r0 + 1;
+    while (r1 < row_hi && g.boids.start[r1 * nx] - g.boids.start[r0 * nx] < kChunkBoids) ++r1;
+    find_boid_pairs(g, cut2, r0, r1, pairs);
+    repel_kernel<kAllNear, kSingle>(law, single, pairs, kernel_threads);
+    if (j_end == g.n_boids())
+      accumulate<kAllAlign, true>(g, pairs, align2, j_end, sums, aligns);
+    else
+      accumulate<kAllAlign, false>(g, pairs, align2, j_end, sums, aligns);
+  }
 }
 
 template <bool kAllNear, bool kAllAlign, bool kSingle>
 void all_blocks(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingle& single,
-                double cut2, double align2, ForceScratch& s, int threads, int block_boids) {
-  const std::vector<int> rows = row_blocks(g, block_boids);
+                double cut2, double align2, ForceScratch& s, int threads, BlockCut block_cut) {
+  const std::vector<int> rows = row_blocks(g, block_cut);
   const int n_blocks = static_cast<int>(rows.size()) - 1;
-  if (static_cast<int>(s.boid_pairs.size()) < n_blocks) s.boid_pairs.resize(n_blocks);
+  if (static_cast<int>(s.boid_pairs.size()) < n_blocks)
+    s.boid_pairs.resize(n_blocks), s.pairs_from_below.resize(n_blocks);
   // One block (a small or a dense system) still shares its kernel among the threads.
   const int kernel_threads = n_blocks == 1 ? threads : 1;
   auto one = [&](int b) {
-    block_forces<kAllNear, kAllAlign, kSingle>(g, law, single, cut2, align2, rows[b], rows[b + 1],
-                                               kernel_threads, s.boid_pairs[b], s.sums.data(),
-                                               s.aligns.data());
+    block_forces<kAllNear, kAllAlign, kSingle>(
+        g, law, single, cut2, align2, rows[b], rows[b + 1], kernel_threads, s.boid_pairs[b],
+        s.pairs_from_below[b], s.sums.data(), s.aligns.data());
   };
   if (threads > 1 && n_blocks > 1) {
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
@@ -217,7 +220,7 @@ void all_blocks(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingl
 }  // namespace
 
 void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Forces& f,
-                     int threads, int block_boids) {
+                     int threads, BlockCut block_cut) {
   const RepelLaw law(m);
   const double align2 = m.d_align * m.d_align;
   const double cut = m.cut_boid(), cut2 = cut * cut;
@@ -228,9 +231,9 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
   const bool all_near = law.cut2 >= cut2, all_align = align2 >= cut2;
   const auto run = [&]<bool kAllNear, bool kAllAlign>() {
     if (m.pair_precision == PairPrecision::mixed)
-      all_blocks<kAllNear, kAllAlign, true>(g, law, single, cut2, align2, s, threads, block_boids);
+      all_blocks<kAllNear, kAllAlign, true>(g, law, single, cut2, align2, s, threads, block_cut);
     else
-      all_blocks<kAllNear, kAllAlign, false>(g, law, single, cut2, align2, s, threads, block_boids);
+      all_blocks<kAllNear, kAllAlign, false>(g, law, single, cut2, align2, s, threads, block_cut);
   };
   if (all_near && all_align)
     run.template operator()<true, true>();

@@ -8,10 +8,10 @@
 namespace boidloop {
 
 /// Align and repel on every boid, pairs found through the grid; adds into f.bx, f.by. The work is
-/// cut into blocks of rows of at least `block_boids` boids (row_blocks), shared among `threads`;
-/// the bits are the same for any thread count and any block size.
+/// cut into blocks of rows (row_blocks), shared among `threads`; the bits are the same for any
+/// thread count and any cut.
 void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& scratch, Forces& f,
-                     int threads, int block_boids = kBlockBoids);
+                     int threads, BlockCut cut = {});
 
 /// The same over all pairs in index order, O(N^2): the reference the grid is tested against.
 void add_boid_forces_all_pairs(const Model& m, const State& s, Forces& f);

@@ -31,7 +31,9 @@ struct BoidSums {
 
 /// Scratch of the pair forces, kept between steps to avoid allocation.
 struct ForceScratch {
-  std::vector<PairList> boid_pairs;  // one list per block of rows (row_blocks)
+  // Per block of rows (row_blocks): its own pairs, and those joining it to the rows below (each
+  // list keeps its size from step to step: one list for both would regrow, and zero, every step).
+  std::vector<PairList> boid_pairs, pairs_from_below;
   PairList node_pairs;
   std::vector<BoidSums> sums;
   std::vector<unsigned char> aligns;  // 1 where a boid has a neighbour within d_align (Eq. 7)

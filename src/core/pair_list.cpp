@@ -77,10 +77,24 @@ inline void scan(PairList& out, double xa, double ya, int lo, int hi, const doub
   out.n = n;
 }
 
+constexpr int kMaxReach = 8;
+
+// The boids of rows [row_a, row_b) in the columns within `reach` of cx, one contiguous range a
+// row (cells of a row are consecutive): lo[r], hi[r] for row row_a + r. Returns their count.
+int rows_about(const GridGeometry& geo, const int* start, int cx, int row_a, int row_b, int reach,
+               int* lo, int* hi) {
+  const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, geo.nx - 1);
+  int count = 0;
+  for (int row = row_a, r = 0; row < row_b; ++row, ++r) {
+    lo[r] = start[row * geo.nx + x0], hi[r] = start[row * geo.nx + x1 + 1];
+    count += hi[r] - lo[r];
+  }
+  return count;
+}
+
 }  // namespace
 
 void find_boid_pairs(const NeighbourGrid& g, double cut2, int row_lo, int row_hi, PairList& out) {
-  constexpr int kMaxReach = 8;
   const GridGeometry& geo = g.geometry;
   const int* start = g.boids.start.data();
   const int a0 = start[row_lo * geo.nx], a1 = start[row_hi * geo.nx];
@@ -96,21 +110,47 @@ void find_boid_pairs(const NeighbourGrid& g, double cut2, int row_lo, int row_hi
       if (start[c] == start[c + 1]) continue;  // many cells are empty when boids crowd the wall
       // Half the stencil: this row from the cell itself to `reach` cells east, then the `reach`
       // rows above from `reach` cells west to `reach` east; each a contiguous range of boids.
-      const int x0 = std::max(cx - reach, 0), x1 = std::min(cx + reach, geo.nx - 1);
-      const int east_hi = start[cy * geo.nx + x1 + 1];
-      const int y1 = std::min(cy + reach, geo.ny - 1);
+      const int east_hi = start[cy * geo.nx + std::min(cx + reach, geo.nx - 1) + 1];
       // The rows north, found once per cell; room for every candidate of the cell at once.
+      const int rows = std::min(cy + reach, geo.ny - 1) - cy;
       int lo[kMaxReach], hi[kMaxReach];
-      int rows = 0, per_boid = east_hi - start[c];
-      for (int ny = cy + 1; ny <= y1; ++ny, ++rows) {
-        lo[rows] = start[ny * geo.nx + x0], hi[rows] = start[ny * geo.nx + x1 + 1];
-        per_boid += hi[rows] - lo[rows];
-      }
-      reserve_more(out, (start[c + 1] - start[c]) * per_boid);
+      const int north = rows_about(geo, start, cx, cy + 1, cy + 1 + rows, reach, lo, hi);
+      reserve_more(out, (start[c + 1] - start[c]) * (east_hi - start[c] + north));
       for (int i = start[c]; i < start[c + 1]; ++i) {
         out.first[i - a0] = out.n;
         scan(out, x[i], y[i], i + 1, east_hi, x, y, cut2);
         for (int r = 0; r < rows; ++r) scan(out, x[i], y[i], lo[r], hi[r], x, y, cut2);
+      }
+    }
+  }
+  out.first[a1 - a0] = out.n;
+}
+
+void find_boid_pairs_from_below(const NeighbourGrid& g, double cut2, int row_lo, int row_hi,
+                                PairList& out) {
+  const GridGeometry& geo = g.geometry;
+  const int* start = g.boids.start.data();
+  const int reach = std::min(geo.reach, kMaxReach);
+  const int top = std::min(row_lo + reach, row_hi);
+  const int a0 = start[row_lo * geo.nx], a1 = start[top * geo.nx];
+  out.n = 0;
+  out.a0 = a0;
+  out.first.resize(static_cast<std::size_t>(a1 - a0) + 1);
+  const double* x = g.bx.data();
+  const double* y = g.by.data();
+  for (int cy = row_lo; cy < top; ++cy) {
+    // The rows below the block that reach this row, upwards: the mirror of the north rows above.
+    const int bottom = std::max(cy - reach, 0), rows = row_lo - bottom;
+    for (int cx = 0; cx < geo.nx; ++cx) {
+      const int c = cy * geo.nx + cx;
+      if (start[c] == start[c + 1]) continue;
+      int lo[kMaxReach], hi[kMaxReach];
+      const int south = rows_about(geo, start, cx, bottom, row_lo, reach, lo, hi);
+      reserve_more(out, (start[c + 1] - start[c]) * south);
+      for (int b = start[c]; b < start[c + 1]; ++b) {
+        out.first[b - a0] = out.n;
+        // x_b - x_i is -(x_i - x_b) exactly, so r^2 has the bits the search below measured.
+        for (int r = 0; r < rows; ++r) scan(out, x[b], y[b], lo[r], hi[r], x, y, cut2);
       }
     }
   }

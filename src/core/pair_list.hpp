@@ -35,6 +35,13 @@ inline void find_boid_pairs(const NeighbourGrid& g, double cut2, PairList& out) 
   find_boid_pairs(g, cut2, 0, g.geometry.ny, out);
 }
 
+/// The pairs that join the first `reach` rows of [row_lo, row_hi) to the rows below row_lo, seen
+/// from above: a = the boid in the block (grouped by a, from a0 = the block's first boid), b =
+/// its partner below, rows upwards and in cell order within a row, each with the r^2 that
+/// find_boid_pairs over the rows below measured for it. Empty when row_lo = 0.
+void find_boid_pairs_from_below(const NeighbourGrid& g, double cut2, int row_lo, int row_hi,
+                                PairList& out);
+
 /// Node-boid pairs (a = node, at its position in g.nodes; b = boid, at its position in the grid's
 /// cell order) with 0 < r^2 < cut2, nodes in fine cell order, and each node's boids in fine cell
 /// order too (by fine cell, then by id).

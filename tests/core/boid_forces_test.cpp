@@ -9,13 +9,13 @@
 namespace boidloop {
 namespace {
 
-Forces grid_forces(const Model& m, const State& s, int threads = 1, int block_boids = kBlockBoids) {
+Forces grid_forces(const Model& m, const State& s, int threads = 1, BlockCut cut = {}) {
   NeighbourGrid g;
   g.build(m, s);
   Forces f;
   f.reset(s.n_boids(), s.n_nodes());
   ForceScratch scratch;
-  add_boid_forces(m, g, scratch, f, threads, block_boids);
+  add_boid_forces(m, g, scratch, f, threads, cut);
   return f;
 }
 
@@ -82,6 +82,21 @@ TEST(BoidForces, GridEqualsAllPairs) {
   }
 }
 
+// Above kChunkBoids (2048) a block lists its pairs a few rows at a time, and blocks of rows find
+// the pairs across their cuts from both sides: every pair is still counted once.
+TEST(BoidForces, GridEqualsAllPairsInChunksAndBlocks) {
+  const Model m = derive(Params{});
+  const State s = testing::random_state(5000, 150, 16);
+  const Forces b = brute_forces(m, s);
+  for (const BlockCut cut : {BlockCut{}, BlockCut{1024, 1}}) {
+    const Forces a = grid_forces(m, s, 2, cut);
+    int differ = 0;
+    for (int i = 0; i < 5000; ++i)
+      differ += std::hypot(a.bx[i] - b.bx[i], a.by[i] - b.by[i]) > 1e-12;
+    EXPECT_EQ(differ, 0) << "blocks of " << cut.boids << " boids";
+  }
+}
+
 // Blocks of rows change who finds a pair, never the order in which a boid adds its shares: one
 // block, many small ones, one thread or two all give the same bits, for each of the kernels
 // (every pair repels and aligns; some only repel; some only align), in either precision.
@@ -93,16 +108,21 @@ TEST(BoidForces, BlocksAndThreadsGiveTheSameBits) {
       p.d_repel = d_align > 1 ? 0.4 : 0.1;
       const Model m = with_precision(p, precision);
       const State s = testing::random_state(3000, 150, 14);
-      const Forces one = grid_forces(m, s, 1, 1 << 30);
+      const Forces one = grid_forces(m, s, 1, {1 << 30});
       struct Cut {
-        int threads, block_boids;
+        int threads;
+        BlockCut blocks;
       };
-      for (const Cut c : {Cut{1, 64}, Cut{2, 64}, Cut{2, 700}, Cut{2, 1 << 30}}) {
-        const Forces f = grid_forces(m, s, c.threads, c.block_boids);
+      // Blocks of one reach of rows (two of the ~21 rows here) share all their rows with the
+      // blocks about them.
+      for (const Cut c : {Cut{1, {64, 1}}, Cut{2, {64, 1}}, Cut{2, {700, 1}}, Cut{2, {64, 3}},
+                          Cut{2, {1 << 30}}}) {
+        const Forces f = grid_forces(m, s, c.threads, c.blocks);
         int differ = 0;
         for (int i = 0; i < 3000; ++i) differ += f.bx[i] != one.bx[i] || f.by[i] != one.by[i];
         EXPECT_EQ(differ, 0) << to_string(precision) << ", d_align " << d_align << ", " << c.threads
-                             << " threads, blocks of " << c.block_boids;
+                             << " threads, blocks of " << c.blocks.boids << " boids and "
+                             << c.blocks.rows_per_reach << " reaches of rows";
       }
     }
 }

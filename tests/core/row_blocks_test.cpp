@@ -20,20 +20,26 @@ int boids_in(const NeighbourGrid& g, int row_lo, int row_hi) {
 
 TEST(RowBlocks, CoverEveryRowInOrderWithAtLeastTheMinimumEach) {
   const NeighbourGrid g = grid_of(3000);
-  const std::vector<int> rows = row_blocks(g, 400);
-  ASSERT_GE(rows.size(), 4u);  // 3000 boids in blocks of >= 400: several blocks
-  EXPECT_EQ(rows.front(), 0);
-  EXPECT_EQ(rows.back(), g.geometry.ny);
-  for (std::size_t b = 0; b + 1 < rows.size(); ++b) {
-    EXPECT_LT(rows[b], rows[b + 1]);
-    EXPECT_GE(boids_in(g, rows[b], rows[b + 1]), 400) << "block " << b;
+  for (const BlockCut cut : {BlockCut{400, 1}, BlockCut{1, 4}, BlockCut{400, 3}}) {
+    const std::vector<int> rows = row_blocks(g, cut);
+    // 3000 boids over 21 rows, in blocks of >= 400 boids, or of >= 8 or 6 rows: several blocks
+    ASSERT_GE(rows.size(), 3u) << cut.boids << ", " << cut.rows_per_reach;
+    EXPECT_EQ(rows.front(), 0);
+    EXPECT_EQ(rows.back(), g.geometry.ny);
+    for (std::size_t b = 0; b + 1 < rows.size(); ++b) {
+      EXPECT_GE(rows[b + 1] - rows[b], cut.rows_per_reach * g.geometry.reach) << "block " << b;
+      EXPECT_GE(boids_in(g, rows[b], rows[b + 1]), cut.boids) << "block " << b;
+    }
   }
 }
 
-TEST(RowBlocks, FewerBoidsThanTheMinimumMakeOneBlock) {
+TEST(RowBlocks, FewerBoidsOrRowsThanTheMinimumMakeOneBlock) {
   const NeighbourGrid g = grid_of(300);
-  EXPECT_EQ(row_blocks(g, 400), (std::vector<int>{0, g.geometry.ny}));
+  EXPECT_EQ(row_blocks(g, {400, 1}), (std::vector<int>{0, g.geometry.ny}));
   EXPECT_EQ(row_blocks(g), (std::vector<int>{0, g.geometry.ny}));
+  const NeighbourGrid many = grid_of(3000);
+  const int reaches = many.geometry.ny / many.geometry.reach;
+  EXPECT_EQ(row_blocks(many, {1, reaches / 2 + 1}), (std::vector<int>{0, many.geometry.ny}));
 }
 
 }  // namespace
