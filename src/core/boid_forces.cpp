@@ -74,6 +74,27 @@ void repel_kernel(const RepelLaw& law, const RepelLawSingle& single, PairList& p
   for (int c = 0; c < n_chunks; ++c) range(c * chunk, std::min((c + 1) * chunk, n));
 }
 
+// What a pass over a pair list reads: the boids' positions and velocities in cell order, and the
+// list's groups, partners, forces / r and r^2; n_first groups.
+struct PairArrays {
+  const v2d* pos;
+  const v2d* vel;
+  const int* first;
+  const int* partner;
+  const double* k;
+  const double* r2;
+  int n_first;
+};
+PairArrays arrays_of(const NeighbourGrid& g, const PairList& pairs) {
+  return {g.bp.data(),
+          g.bv.data(),
+          pairs.first.data(),
+          pairs.b.data(),
+          pairs.k.data(),
+          pairs.r2.data(),
+          static_cast<int>(pairs.first.size()) - 1};
+}
+
 // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay in
 // registers; the partner j receives its share at once, unless it lies beyond j_end, in the next
 // block, which gathers that share itself (add_from_below). Every boid thus receives its
@@ -84,13 +105,7 @@ void repel_kernel(const RepelLaw& law, const RepelLawSingle& single, PairList& p
 template <bool kAllAlign, bool kLast>
 void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, int j_end,
                 BoidSums* sums, unsigned char* __restrict aligns) {
-  const v2d* pos = g.bp.data();
-  const v2d* vel = g.bv.data();
-  const int* first = pairs.first.data();
-  const int* partner = pairs.b.data();
-  const double* k = pairs.k.data();
-  const double* r2 = pairs.r2.data();
-  const int n_first = static_cast<int>(pairs.first.size()) - 1;
+  const auto [pos, vel, first, partner, k, r2, n_first] = arrays_of(g, pairs);
   for (int l = 0; l < n_first; ++l) {
     const int i = pairs.a0 + l;
     v2d own_f{0, 0}, own_w{0, 0};
@@ -133,13 +148,7 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, in
 template <bool kAllAlign>
 void add_from_below(const NeighbourGrid& g, const PairList& pairs, double align2, BoidSums* sums,
                     unsigned char* __restrict aligns) {
-  const v2d* pos = g.bp.data();
-  const v2d* vel = g.bv.data();
-  const int* first = pairs.first.data();
-  const int* partner = pairs.b.data();
-  const double* k = pairs.k.data();
-  const double* r2 = pairs.r2.data();
-  const int n_first = static_cast<int>(pairs.first.size()) - 1;
+  const auto [pos, vel, first, partner, k, r2, n_first] = arrays_of(g, pairs);
   for (int l = 0; l < n_first; ++l) {
     const int j = pairs.a0 + l;
     v4d in = sums[j].fw;
