@@ -157,7 +157,11 @@ void gather_boids(const CellList& cl, const State& s, NeighbourGrid& g, int thre
 }  // namespace
 
 namespace {
-// Reorders each cell's boids by id (insertion sort: a cell holds a few boids) and lists the ids.
+// Reorders each cell's boids by id and lists the ids: an insertion sort that runs over the boids of
+// many cells at once, each boid moving back only within its own cell (cl.fill holds the cell of
+// each particle). Most boids stay in the cell they had, in id order already, so the test that
+// moves one back almost never passes; a loop per cell, over a boid or two, would mispredict its
+// end at nearly every cell.
 void order_cells_by_id(const int* id, CellList& cl, std::vector<int>& ids, int threads) {
   const int n = static_cast<int>(cl.index.size());
   ids.resize(static_cast<std::size_t>(n));
@@ -166,12 +170,20 @@ void order_cells_by_id(const int* id, CellList& cl, std::vector<int>& ids, int t
     for (int k = 0; k < n; ++k) ids[k] = index[k];
     return;
   }
-  const int nc = static_cast<int>(cl.start.size()) - 1;
   const int* start = cl.start.data();
-  parallel_for(threads, nc, [&](int c) {
-    for (int k = start[c] + 1; k < start[c + 1]; ++k)
-      for (int j = k; j > start[c] && id[index[j]] < id[index[j - 1]]; --j)
-        std::swap(index[j], index[j - 1]);
+  const int* cell_of = cl.fill.data();
+  constexpr int kCellsAtOnce = 4096;
+  const int nc = static_cast<int>(cl.start.size()) - 1;
+  parallel_pieces(threads, (nc + kCellsAtOnce - 1) / kCellsAtOnce, n, [&](int chunk) {
+    const int k_end = start[std::min((chunk + 1) * kCellsAtOnce, nc)];
+    for (int k = start[chunk * kCellsAtOnce] + 1; k < k_end; ++k) {
+      const int moving = index[k], key = id[moving], lo = start[cell_of[moving]];
+      int j = k;
+      // Both tests at once, without a branch between them: the second reads index[j - 1] while
+      // j > lo, and index[j] itself (to no effect) once j = lo.
+      while ((j > lo) & (id[index[j - (j > lo)]] > key)) index[j] = index[j - 1], --j;
+      index[j] = moving;
+    }
   });
   parallel_for(threads, n, [&](int k) { ids[k] = id[index[k]]; });
 }

@@ -45,7 +45,7 @@ inline GridGeometry make_geometry(const State& s, double cutoff, int max_cells, 
 struct CellList {
   std::vector<int> start;  // n_cells + 1
   std::vector<int> index;  // particle index at each sorted position
-  std::vector<int> fill;   // scratch of the sort: the cell of each particle
+  std::vector<int> fill;   // the cell of each particle (the counting sort's keys)
   /// The same lists for any thread count (the cells on threads, the counting sort on one).
   void build(const GridGeometry& g, const std::vector<double>& x, const std::vector<double>& y,
              int threads = 1, const int* order = nullptr);
