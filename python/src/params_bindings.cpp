@@ -9,6 +9,7 @@
 
 #include "bindings.hpp"
 #include "core/model.hpp"
+#include "core/params_toml.hpp"
 #include "io/config.hpp"
 
 namespace boidloop::python {
@@ -35,11 +36,10 @@ PyObject* params_type_error = nullptr;
 
 // The key's value as the Python type a config file would give it.
 py::object get_key(const Params& p, const KeySpec& spec) {
-  if (spec.type == KeyType::choice) return py::str(get_text(p, spec.name));
-  if (spec.name == "seed") return py::int_(p.seed);
-  if (spec.type == KeyType::integer)
-    return py::int_(static_cast<long long>(get_number(p, spec.name)));
-  return py::float_(get_number(p, spec.name));
+  if (spec.type == KeyType::choice) return py::str(get_text(p, spec));
+  // Every integer range ends below 2^53, so the double holds the integer exactly.
+  if (spec.type == KeyType::integer) return py::int_(static_cast<long long>(spec.get(p)));
+  return py::float_(spec.get(p));
 }
 
 std::string describe_value(const py::handle& value) {
@@ -84,9 +84,13 @@ py::dict key_table() {
     py::dict row;
     row["table"] = std::string(s.table);
     row["symbol"] = std::string(s.symbol);
+    row["unit"] = std::string(s.unit);
     row["meaning"] = std::string(s.meaning);
+    row["equation"] = std::string(s.equation);
     row["type"] = s.type == KeyType::integer ? "int" : s.type == KeyType::real ? "float" : "str";
     row["range"] = describe_range(s);
+    row["default"] = get_key(Params{}, s);
+    row["needs_reset"] = s.needs_reset;
     d[py::str(std::string(s.name))] = row;
   }
   return d;
@@ -167,8 +171,13 @@ void bind_params(py::module_& m) {
   cls.def(py::init([](const py::kwargs& kwargs) { return params_from_kwargs(kwargs); }));
   for (const KeySpec& s : key_specs()) {
     const std::string name(s.name);
-    const std::string doc = std::string(s.meaning) + " [" + std::string(s.symbol) + "; " +
-                            describe_range(s) + "; table [" + std::string(s.table) + "]]";
+    const std::string symbol = symbol_with_unit(s);
+    const std::string doc =
+        meaning_with_equation(s) + ".\n\n" +
+        (symbol.empty() ? std::string() : "Paper symbol and unit: " + symbol + ". ") +
+        "Allowed: " + describe_range(s) + ". Default: " + get_text(Params{}, s) +
+        ". Config table: [" + std::string(s.table) + "]." +
+        (s.needs_reset ? " Fixes the start: set before a run." : "");
     cls.def_property(
         name.c_str(), [spec = &s](const Params& p) { return get_key(p, *spec); },
         // One key at a time, then the cross-key rules, so a Params object is always valid.
@@ -182,7 +191,7 @@ void bind_params(py::module_& m) {
   }
   cls.def("to_dict", &to_dict, "Every key and its value, in config-file order.");
   cls.def(
-      "to_toml", [](const Params& p) { return io::to_toml(p); },
+      "to_toml", [](const Params& p) { return params_toml(p); },
       "The config file of these parameters (what `boidloop run` writes as config.toml); "
       "Params.from_toml reads it back exactly.");
   cls.def(
@@ -204,8 +213,10 @@ void bind_params(py::module_& m) {
           "as `boidloop info` lists them: dicts with id, description, value, limit, upper (value "
           "must be < limit; else >=), severity ('hard': Simulation refuses unless "
           "allow_unstable=True; 'soft': a constraint of the paper) and ok.");
-  cls.def_static("keys", &key_table,
-                 "Every key: its table, paper symbol, meaning, Python type and allowed range.");
+  cls.def_static(
+      "keys", &key_table,
+      "Every key: its table, paper symbol, unit, meaning, equation, Python type, allowed "
+      "range, default and whether it fixes the start (needs_reset).");
   cls.def("__repr__", &repr);
   cls.def(py::self == py::self);
   cls.def("__copy__", [](const Params& p) { return p; });

@@ -16,7 +16,8 @@ def test_defaults_are_table_one_and_keys_keep_their_types():
     assert p.start == "rotating" and p.integrator == "semi_implicit"
     assert p.seed == 1
     assert list(p.to_dict()) == list(boidloop.Params.keys())
-    assert boidloop.Params.keys()["d_align"]["symbol"] == "d_align/R"
+    assert boidloop.Params.keys()["d_align"]["symbol"] == "d_align"
+    assert boidloop.Params.keys()["d_align"]["unit"] == "R"
 
 
 def test_keywords_and_attributes_set_keys():

@@ -17,7 +17,12 @@ CLI::App* add_info_command(CLI::App& app, InfoOptions& o) {
       "Show every parameter of a config with its paper symbol and range, the derived quantities, "
       "each constraint of the Appendix with its verdict, and the linear theory of Sec. III C.");
   add_config_options(*cmd, o.config);
-  cmd->add_flag("--json", o.json, "print the same as JSON");
+  cmd->add_flag("--json", o.json,
+                "print the same as JSON, with every key's description under \"keys\"");
+  cmd->add_flag("--schema", o.schema,
+                "print a JSON Schema of a config file (for editors that check TOML against one)");
+  cmd->add_flag("--markdown", o.markdown,
+                "print the table of every key as Markdown (the README's \"Configuration keys\")");
   return cmd;
 }
 
@@ -35,9 +40,9 @@ std::string info_text(const Params& p) {
   os << "Parameters (units R = v0 = M_boids = 1)\n";
   for (const auto& s : key_specs()) {
     std::snprintf(buf, sizeof buf, "  [%-5s] %-13s = %-14s %-28s %s; %s\n",
-                  std::string(s.table).c_str(), std::string(s.name).c_str(),
-                  get_text(p, s.name).c_str(), std::string(s.symbol).c_str(),
-                  std::string(s.meaning).c_str(), describe_range(s).c_str());
+                  std::string(s.table).c_str(), std::string(s.name).c_str(), get_text(p, s).c_str(),
+                  symbol_with_unit(s).c_str(), meaning_with_equation(s).c_str(),
+                  describe_range(s).c_str());
     os << buf;
   }
   const Model m = derive(p);
@@ -71,10 +76,35 @@ std::string info_text(const Params& p) {
   return os.str();
 }
 
+std::string keys_markdown() {
+  std::string out =
+      "| table | key | symbol [unit] | meaning | default | allowed |\n"
+      "|---|---|---|---|---|---|\n";
+  const Params defaults;
+  for (const KeySpec& s : key_specs()) {
+    const std::string symbol = symbol_with_unit(s);
+    const std::string value = get_text(defaults, s);
+    out += "| " + std::string(s.table) + " | `" + std::string(s.name) + "` | " +
+           (symbol.empty() ? "–" : symbol) + " | " + meaning_with_equation(s) + " | " +
+           (s.type == KeyType::choice ? "`" + value + "`" : value) + " | " + describe_range(s) +
+           (s.needs_reset ? "; fixes the start" : "") + " |\n";
+  }
+  return out;
+}
+
 int info_command(const InfoOptions& o) {
+  if (o.schema) {
+    std::printf("%s\n", io::config_schema().dump(2).c_str());
+    return 0;
+  }
+  if (o.markdown) {
+    std::fputs(keys_markdown().c_str(), stdout);
+    return 0;
+  }
   const Params p = resolve_params(o.config);
   if (o.json) {
     const nlohmann::json j = {{"params", io::params_json(p)},
+                              {"keys", io::keys_json()},
                               {"derived", io::derived_json(p)},
                               {"constraints", io::constraints_json(p)}};
     std::printf("%s\n", j.dump(2).c_str());

@@ -1,9 +1,11 @@
 #include "core/params.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "core/number_text.hpp"
 
@@ -12,132 +14,290 @@ namespace boidloop {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+// The largest integer below which every integer is an exact double: the seed's upper end.
+constexpr double kMaxExactInteger = 9007199254740991.0;
 
-// name, table, symbol, meaning, type, min, max, min_inclusive, choices
-constexpr std::array<KeySpec, 32> kSpecs{{
-    {"n_boids", "model", "N_boids", "number of boids", KeyType::integer, 1, 1e7, true, ""},
-    {"n_nodes", "model", "N_nodes", "number of boundary nodes", KeyType::integer, 5, 1e7, true, ""},
-    {"mass_ratio", "model", "M_nodes/M_boids", "boundary to boid mass ratio", KeyType::real, 0,
-     kInf, false, ""},
-    {"alpha_align", "model", "alpha_align t_R", "alignment and propulsion rate, Eq. (5)",
-     KeyType::real, 0, kInf, true, ""},
-    {"d_align", "model", "d_align/R", "alignment distance, Eq. (7)", KeyType::real, 0, kInf, false,
-     ""},
-    {"u_repel", "model", "U_repel/v0^2", "repulsion strength, Eq. (4)", KeyType::real, 0, kInf,
-     true, ""},
-    {"d_repel", "model", "d_repel/R", "repulsion length; cutoff 2 d_repel, Eq. (4)", KeyType::real,
-     0, kInf, false, ""},
-    {"alpha_bend", "model", "alpha_bend/(M_boids v0^2 R)", "bending moment, Eq. (15)",
-     KeyType::real, 0, kInf, true, ""},
-    {"gamma_damp", "model", "gamma_damp t_R", "node velocity damping, Eq. (19)", KeyType::real, 0,
-     kInf, true, ""},
-    {"k_spring", "model", "k_s t_R^2/m_node", "spring constant per node mass, Eq. (18)",
-     KeyType::real, 0, kInf, false, ""},
-    {"f_interact", "model", "F_interact R/(M_boids v0^2)", "node-boid force strength, Eq. (20)",
-     KeyType::real, 0, kInf, true, ""},
-    {"d_interact", "model", "d_interact/R", "node-boid length; cutoff 3 d_interact, Eq. (20)",
-     KeyType::real, 0, kInf, false, ""},
-    {"dt", "run", "dt/t_R", "time step", KeyType::real, 0, kInf, false, ""},
-    {"t_max", "run", "t_max/t_R", "duration; the run takes round(t_max/dt) steps", KeyType::real, 0,
-     1e9, true, ""},
-    {"integrator", "run", "-", "semi_implicit (v then x with the new v) or explicit_euler",
-     KeyType::choice, 0, 1, true, "semi_implicit|explicit_euler"},
-    {"pair_precision", "run", "-",
-     "boid-boid pair forces in double, or mixed (single per pair, double sums; faster)",
-     KeyType::choice, 0, 1, true, "double|mixed"},
-    {"start", "run", "-", "initial boid velocities (Appendix A1)", KeyType::choice, 0, 1, true,
-     "rotating|still"},
-    {"init_radius", "run", "r/R", "boids start uniform in inner_radius < r < init_radius",
-     KeyType::real, 0, 1, false, ""},
-    {"inner_radius", "run", "r/R", "inner radius of the starting annulus", KeyType::real, 0, 1,
-     true, ""},
-    {"seed", "run", "-", "seed of the counter-based generator", KeyType::integer, 0,
-     9007199254740991.0, true, ""},
-    {"sample_every", "run", "steps", "steps between samples of timeseries.csv", KeyType::integer, 1,
-     1e9, true, ""},
-    {"gsd_every", "run", "steps", "steps between frames of trajectory.gsd; 0: none",
-     KeyType::integer, 0, 1e9, true, ""},
-    {"window", "analysis", "t_R", "time averages and classification over the last window",
-     KeyType::real, 0, kInf, false, ""},
-    {"border_band", "analysis", "R", "band along the loop counted as near the boundary",
-     KeyType::real, 0, kInf, false, ""},
-    {"bullet_dispersion", "analysis", "v0", "bullet: velocity dispersion below this", KeyType::real,
-     0, kInf, false, ""},
-    {"bullet_polarization", "analysis", "-", "bullet: polarization above this", KeyType::real, 0, 1,
-     true, ""},
-    {"circulating_tangential", "analysis", "v0",
-     "circulating: |mean tangential boid velocity| above this", KeyType::real, 0, kInf, true, ""},
-    {"circulating_border", "analysis", "-",
-     "circulating: fraction of boids within border_band of the loop above this", KeyType::real, 0,
-     1, true, ""},
-    {"circle_max", "analysis", "A_m/A_0", "circle: every mode m >= 2 below this", KeyType::real, 0,
-     kInf, false, ""},
-    {"sprocket_min", "analysis", "A_m/A_0", "sprocket: dominant mode m >= 3 above this",
-     KeyType::real, 0, kInf, false, ""},
-    {"sprocket_dominance", "analysis", "-", "sprocket: dominant mode over the second largest",
-     KeyType::real, 1, kInf, true, ""},
-    {"rotating_tangential", "analysis", "v0",
-     "boundary rotating: |mean tangential node velocity| above this", KeyType::real, 0, kInf, true,
-     ""},
-}};
+template <class T>
+double as_number(T v) {
+  if constexpr (std::is_enum_v<T>)
+    return static_cast<double>(static_cast<int>(v));
+  else
+    return static_cast<double>(v);
+}
 
-struct Field {
-  std::string_view name;
-  double Params::*real = nullptr;
-  int Params::*integer = nullptr;
+template <auto Member>
+double read(const Params& p) {
+  return as_number(p.*Member);
+}
+
+template <auto Member>
+void write(Params& p, double v) {
+  using T = std::remove_cvref_t<decltype(p.*Member)>;
+  if constexpr (std::is_enum_v<T>)
+    p.*Member = static_cast<T>(static_cast<int>(v));
+  else
+    p.*Member = static_cast<T>(v);
+}
+
+// An entry of the table, bound to its member of Params.
+template <auto Member>
+constexpr KeySpec key(KeySpec s) {
+  s.get = &read<Member>;
+  s.set = &write<Member>;
+  return s;
+}
+
+constexpr KeySpec integer(KeySpec s, double min, double max) {
+  s.type = KeyType::integer;
+  s.min = min;
+  s.max = max;
+  return s;
+}
+
+// A real key in (min, max] (open_min) or [min, max].
+constexpr KeySpec real(KeySpec s, double min, bool open_min, double max = kInf) {
+  s.type = KeyType::real;
+  s.min = min;
+  s.min_inclusive = !open_min;
+  s.max = max;
+  return s;
+}
+
+constexpr KeySpec choice(KeySpec s, std::string_view choices) {
+  s.type = KeyType::choice;
+  s.choices = choices;
+  s.min = 0;
+  s.max = static_cast<double>(std::count(choices.begin(), choices.end(), '|'));
+  return s;
+}
+
+constexpr bool kOpen = true;     // the lower end excluded
+constexpr bool kClosed = false;  // the lower end included
+
+// The table: every key, in file order. Defaults are the member initialisers of Params.
+constexpr std::array kSpecs{
+    // [model]: Table I with the default series values of Table II.
+    key<&Params::n_boids>(integer({.name = "n_boids",
+                                   .table = "model",
+                                   .symbol = "N_boids",
+                                   .meaning = "number of boids",
+                                   .needs_reset = true,
+                                   .slider = {10, 10000, true}},
+                                  1, 1e7)),
+    key<&Params::n_nodes>(integer({.name = "n_nodes",
+                                   .table = "model",
+                                   .symbol = "N_nodes",
+                                   .meaning = "number of boundary nodes",
+                                   .needs_reset = true,
+                                   .slider = {20, 1000, true}},
+                                  5, 1e7)),
+    key<&Params::mass_ratio>(real({.name = "mass_ratio",
+                                   .table = "model",
+                                   .symbol = "M_nodes/M_boids",
+                                   .meaning = "boundary to boid mass ratio",
+                                   .slider = {0.3, 100, true}},
+                                  0, kOpen)),
+    key<&Params::alpha_align>(real({.name = "alpha_align",
+                                    .table = "model",
+                                    .symbol = "alpha_align",
+                                    .unit = "1/t_R",
+                                    .meaning = "alignment and propulsion rate",
+                                    .equation = "Eq. (5)",
+                                    .slider = {0.1, 30, true}},
+                                   0, kClosed)),
+    key<&Params::d_align>(real({.name = "d_align",
+                                .table = "model",
+                                .symbol = "d_align",
+                                .unit = "R",
+                                .meaning = "alignment distance",
+                                .equation = "Eq. (7)",
+                                .slider = {0.003, 5, true}},
+                               0, kOpen)),
+    key<&Params::u_repel>(real({.name = "u_repel",
+                                .table = "model",
+                                .symbol = "U_repel",
+                                .unit = "v0^2",
+                                .meaning = "repulsion strength",
+                                .equation = "Eq. (4)",
+                                .slider = {0.003, 5, true}},
+                               0, kClosed)),
+    key<&Params::d_repel>(real({.name = "d_repel",
+                                .table = "model",
+                                .symbol = "d_repel",
+                                .unit = "R",
+                                .meaning = "repulsion length; cutoff 2 d_repel",
+                                .equation = "Eq. (4)",
+                                .slider = {0.01, 1, true}},
+                               0, kOpen)),
+    key<&Params::alpha_bend>(real({.name = "alpha_bend",
+                                   .table = "model",
+                                   .symbol = "alpha_bend",
+                                   .unit = "M_boids v0^2 R",
+                                   .meaning = "bending moment",
+                                   .equation = "Eq. (15)",
+                                   .slider = {1e-5, 1, true}},
+                                  0, kClosed)),
+    key<&Params::gamma_damp>(real({.name = "gamma_damp",
+                                   .table = "model",
+                                   .symbol = "gamma_damp",
+                                   .unit = "1/t_R",
+                                   .meaning = "node velocity damping",
+                                   .equation = "Eq. (19)",
+                                   .slider = {1e-3, 10, true}},
+                                  0, kClosed)),
+    key<&Params::k_spring>(real({.name = "k_spring",
+                                 .table = "model",
+                                 .symbol = "k_s/m_node",
+                                 .unit = "1/t_R^2",
+                                 .meaning = "spring constant per node mass",
+                                 .equation = "Eq. (18)",
+                                 .slider = {100, 1e6, true}},
+                                0, kOpen)),
+    key<&Params::f_interact>(real({.name = "f_interact",
+                                   .table = "model",
+                                   .symbol = "F_interact",
+                                   .unit = "M_boids v0^2/R",
+                                   .meaning = "node-boid force strength",
+                                   .equation = "Eq. (20)",
+                                   .slider = {0.01, 100, true}},
+                                  0, kClosed)),
+    key<&Params::d_interact>(real({.name = "d_interact",
+                                   .table = "model",
+                                   .symbol = "d_interact",
+                                   .unit = "R",
+                                   .meaning = "node-boid length; cutoff 3 d_interact",
+                                   .equation = "Eq. (20)",
+                                   .slider = {0.002, 0.2, true}},
+                                  0, kOpen)),
+    // [run]
+    key<&Params::dt>(real({.name = "dt",
+                           .table = "run",
+                           .symbol = "dt",
+                           .unit = "t_R",
+                           .meaning = "time step",
+                           .slider = {1e-4, 0.02, true}},
+                          0, kOpen)),
+    key<&Params::t_max>(real({.name = "t_max",
+                              .table = "run",
+                              .symbol = "t_max",
+                              .unit = "t_R",
+                              .meaning = "duration; the run takes round(t_max/dt) steps"},
+                             0, kClosed, 1e9)),
+    key<&Params::integrator>(
+        choice({.name = "integrator",
+                .table = "run",
+                .meaning = "semi_implicit (v then x with the new v) or explicit_euler"},
+               "semi_implicit|explicit_euler")),
+    key<&Params::pair_precision>(
+        choice({.name = "pair_precision",
+                .table = "run",
+                .meaning = "boid-boid pair forces in double, or mixed (single per pair, double "
+                           "sums; faster)"},
+               "double|mixed")),
+    key<&Params::start>(choice({.name = "start",
+                                .table = "run",
+                                .meaning = "initial boid velocities",
+                                .equation = "Appendix A1",
+                                .needs_reset = true},
+                               "rotating|still")),
+    key<&Params::init_radius>(real({.name = "init_radius",
+                                    .table = "run",
+                                    .symbol = "r_init",
+                                    .unit = "R",
+                                    .meaning = "boids start uniform in inner_radius < r < "
+                                               "init_radius",
+                                    .needs_reset = true,
+                                    .slider = {0.05, 1, false}},
+                                   0, kOpen, 1)),
+    key<&Params::inner_radius>(real({.name = "inner_radius",
+                                     .table = "run",
+                                     .symbol = "r_inner",
+                                     .unit = "R",
+                                     .meaning = "inner radius of the starting annulus",
+                                     .needs_reset = true,
+                                     .slider = {0, 0.95, false}},
+                                    0, kClosed, 1)),
+    key<&Params::seed>(integer({.name = "seed",
+                                .table = "run",
+                                .meaning = "seed of the counter-based generator",
+                                .needs_reset = true},
+                               0, kMaxExactInteger)),
+    key<&Params::sample_every>(integer({.name = "sample_every",
+                                        .table = "run",
+                                        .unit = "steps",
+                                        .meaning = "steps between samples of timeseries.csv"},
+                                       1, 1e9)),
+    key<&Params::gsd_every>(integer({.name = "gsd_every",
+                                     .table = "run",
+                                     .unit = "steps",
+                                     .meaning = "steps between frames of trajectory.gsd; 0: none"},
+                                    0, 1e9)),
+    // [analysis]: time averages and the state classifier (analysis/classify.hpp), calibrated in
+    // docs/classification.md.
+    key<&Params::window>(real({.name = "window",
+                               .table = "analysis",
+                               .unit = "t_R",
+                               .meaning = "time averages and classification over the last window"},
+                              0, kOpen)),
+    key<&Params::border_band>(real({.name = "border_band",
+                                    .table = "analysis",
+                                    .unit = "R",
+                                    .meaning = "band along the loop counted as near the boundary"},
+                                   0, kOpen)),
+    key<&Params::bullet_dispersion>(real({.name = "bullet_dispersion",
+                                          .table = "analysis",
+                                          .unit = "v0",
+                                          .meaning = "bullet: velocity dispersion below this"},
+                                         0, kOpen)),
+    key<&Params::bullet_polarization>(real({.name = "bullet_polarization",
+                                            .table = "analysis",
+                                            .meaning = "bullet: polarization above this"},
+                                           0, kClosed, 1)),
+    key<&Params::circulating_tangential>(
+        real({.name = "circulating_tangential",
+              .table = "analysis",
+              .unit = "v0",
+              .meaning = "circulating: |mean tangential boid velocity| above this"},
+             0, kClosed)),
+    key<&Params::circulating_border>(
+        real({.name = "circulating_border",
+              .table = "analysis",
+              .meaning = "circulating: fraction of boids within border_band of the loop above "
+                         "this"},
+             0, kClosed, 1)),
+    key<&Params::circle_max>(real({.name = "circle_max",
+                                   .table = "analysis",
+                                   .unit = "A_0",
+                                   .meaning = "circle: every mode A_m, m >= 2, below this"},
+                                  0, kOpen)),
+    key<&Params::sprocket_min>(real({.name = "sprocket_min",
+                                     .table = "analysis",
+                                     .unit = "A_0",
+                                     .meaning = "sprocket: dominant mode A_m, m >= 3, above this"},
+                                    0, kOpen)),
+    key<&Params::sprocket_dominance>(
+        real({.name = "sprocket_dominance",
+              .table = "analysis",
+              .meaning = "sprocket: dominant mode over the second largest"},
+             1, kClosed)),
+    key<&Params::rotating_tangential>(
+        real({.name = "rotating_tangential",
+              .table = "analysis",
+              .unit = "v0",
+              .meaning = "boundary rotating: |mean tangential node velocity| above this"},
+             0, kClosed)),
 };
 
-// The numeric keys and where they live in Params (choices and seed are handled by name).
-constexpr std::array<Field, 28> kFields{{
-    {"n_boids", nullptr, &Params::n_boids},
-    {"n_nodes", nullptr, &Params::n_nodes},
-    {"mass_ratio", &Params::mass_ratio},
-    {"alpha_align", &Params::alpha_align},
-    {"d_align", &Params::d_align},
-    {"u_repel", &Params::u_repel},
-    {"d_repel", &Params::d_repel},
-    {"alpha_bend", &Params::alpha_bend},
-    {"gamma_damp", &Params::gamma_damp},
-    {"k_spring", &Params::k_spring},
-    {"f_interact", &Params::f_interact},
-    {"d_interact", &Params::d_interact},
-    {"dt", &Params::dt},
-    {"t_max", &Params::t_max},
-    {"init_radius", &Params::init_radius},
-    {"inner_radius", &Params::inner_radius},
-    {"sample_every", nullptr, &Params::sample_every},
-    {"gsd_every", nullptr, &Params::gsd_every},
-    {"window", &Params::window},
-    {"border_band", &Params::border_band},
-    {"bullet_dispersion", &Params::bullet_dispersion},
-    {"bullet_polarization", &Params::bullet_polarization},
-    {"circulating_tangential", &Params::circulating_tangential},
-    {"circulating_border", &Params::circulating_border},
-    {"circle_max", &Params::circle_max},
-    {"sprocket_min", &Params::sprocket_min},
-    {"sprocket_dominance", &Params::sprocket_dominance},
-    {"rotating_tangential", &Params::rotating_tangential},
-}};
-
-const Field* find_field(std::string_view name) {
-  for (const auto& f : kFields)
-    if (f.name == name) return &f;
-  return nullptr;
+bool in_range(const KeySpec& s, double v) {
+  if (!std::isfinite(v)) return false;
+  const bool lo = s.min_inclusive ? v >= s.min : v > s.min;
+  const bool hi = s.max_inclusive ? v <= s.max : v < s.max;
+  return lo && hi && (s.type == KeyType::real || v == std::floor(v));
 }
 
 // The shortest text that reads back as the same double.
 std::string format_number(double v) {
   return shortest_text(v);
-}
-
-bool in_range(const KeySpec& s, double v) {
-  if (std::isnan(v)) return false;
-  const bool lo = s.min_inclusive ? v >= s.min : v > s.min;
-  return lo && v <= s.max;
-}
-
-std::string range_error(const KeySpec& s, std::string_view shown) {
-  return std::string(s.name) + " = " + std::string(shown) + ": must be " + describe_range(s);
 }
 
 }  // namespace
@@ -161,41 +321,80 @@ std::string describe_range(const KeySpec& s) {
     return os.str();
   }
   os << (s.min_inclusive ? ">= " : "> ") << format_number(s.min);
-  if (std::isfinite(s.max)) os << " and <= " << format_number(s.max);
+  if (std::isfinite(s.max))
+    os << (s.max_inclusive ? " and <= " : " and < ") << format_number(s.max);
   return os.str();
 }
 
+std::string symbol_with_unit(const KeySpec& s) {
+  if (s.unit.empty()) return std::string(s.symbol);
+  // Appended piece by piece: GCC 12 sees a false overlap in "[" + std::string(...).
+  std::string out(s.symbol);
+  if (!out.empty()) out += ' ';
+  out += '[';
+  out += s.unit;
+  out += ']';
+  return out;
+}
+
+std::string meaning_with_equation(const KeySpec& s) {
+  if (s.equation.empty()) return std::string(s.meaning);
+  return std::string(s.meaning) + ", " + std::string(s.equation);
+}
+
+std::string range_error(const KeySpec& s, std::string_view shown) {
+  // Every range is of finite numbers; "inf: must be > 0" alone would read as a contradiction.
+  // NaN and infinities are named as such.
+  const bool infinite =
+      shown.find("inf") != std::string_view::npos || shown.find("nan") != std::string_view::npos;
+  return std::string(s.name) + " = " + std::string(shown) + ": must be " +
+         (infinite && s.type != KeyType::choice ? "finite and " : "") + describe_range(s);
+}
+
+std::string_view choice_text(const KeySpec& spec, int index) {
+  std::string_view rest = spec.choices;
+  for (int i = 0; !rest.empty(); ++i) {
+    const auto bar = rest.find('|');
+    if (i == index) return rest.substr(0, bar);
+    if (bar == std::string_view::npos) break;
+    rest = rest.substr(bar + 1);
+  }
+  return {};
+}
+
 std::string_view to_string(Start s) {
-  return s == Start::rotating ? "rotating" : "still";
+  return choice_text(*find_key("start"), static_cast<int>(s));
 }
 
 std::string_view to_string(Integrator i) {
-  return i == Integrator::semi_implicit ? "semi_implicit" : "explicit_euler";
+  return choice_text(*find_key("integrator"), static_cast<int>(i));
 }
 
 std::string_view to_string(PairPrecision p) {
-  return p == PairPrecision::double_precision ? "double" : "mixed";
+  return choice_text(*find_key("pair_precision"), static_cast<int>(p));
 }
 
 double get_number(const Params& p, std::string_view name) {
-  if (name == "seed") return static_cast<double>(p.seed);
-  if (name == "start") return p.start == Start::rotating ? 0 : 1;
-  if (name == "integrator") return p.integrator == Integrator::semi_implicit ? 0 : 1;
-  if (name == "pair_precision") return p.pair_precision == PairPrecision::double_precision ? 0 : 1;
-  const Field* f = find_field(name);
-  if (f == nullptr) return std::nan("");
-  return f->real ? p.*(f->real) : static_cast<double>(p.*(f->integer));
+  const KeySpec* s = find_key(name);
+  return s == nullptr ? std::nan("") : s->get(p);
+}
+
+std::string get_text(const Params& p, const KeySpec& s) {
+  const double v = s.get(p);
+  switch (s.type) {
+    case KeyType::integer:
+      return std::to_string(static_cast<long long>(v));
+    case KeyType::choice:
+      return std::string(choice_text(s, static_cast<int>(v)));
+    case KeyType::real:
+      break;
+  }
+  return format_number(v);
 }
 
 std::string get_text(const Params& p, std::string_view name) {
-  if (name == "start") return std::string(to_string(p.start));
-  if (name == "integrator") return std::string(to_string(p.integrator));
-  if (name == "pair_precision") return std::string(to_string(p.pair_precision));
-  if (name == "seed") return std::to_string(p.seed);
   const KeySpec* s = find_key(name);
-  if (s != nullptr && s->type == KeyType::integer)
-    return std::to_string(static_cast<long long>(get_number(p, name)));
-  return format_number(get_number(p, name));
+  return s == nullptr ? std::string() : get_text(p, *s);
 }
 
 std::optional<std::string> set_number(Params& p, std::string_view name, double value) {
@@ -204,46 +403,30 @@ std::optional<std::string> set_number(Params& p, std::string_view name, double v
   if (s->type == KeyType::choice)
     return std::string(name) + ": must be " + describe_range(*s) + ", not a number";
   if (!in_range(*s, value)) return range_error(*s, format_number(value));
-  if (s->type == KeyType::integer && value != std::floor(value))
-    return range_error(*s, format_number(value));
-  if (name == "seed") {
-    p.seed = static_cast<std::uint64_t>(value);
-    return std::nullopt;
-  }
-  const Field* f = find_field(name);
-  if (f->real)
-    p.*(f->real) = value;
-  else
-    p.*(f->integer) = static_cast<int>(value);
+  s->set(p, value);
   return std::nullopt;
 }
 
 std::optional<std::string> set_choice(Params& p, std::string_view name, std::string_view value) {
   const KeySpec* s = find_key(name);
   if (s == nullptr) return "unknown key '" + std::string(name) + "'";
-  if (s->type != KeyType::choice)
-    return std::string(name) + " = \"" + std::string(value) + "\": must be " + describe_range(*s);
-  if (name == "start" && (value == "rotating" || value == "still")) {
-    p.start = value == "rotating" ? Start::rotating : Start::still;
-    return std::nullopt;
+  std::string quoted(1, '"');
+  quoted += value;
+  quoted += '"';
+  if (s->type != KeyType::choice) return range_error(*s, quoted);
+  for (int i = 0; i <= static_cast<int>(s->max); ++i) {
+    if (choice_text(*s, i) == value) {
+      s->set(p, i);
+      return std::nullopt;
+    }
   }
-  if (name == "integrator" && (value == "semi_implicit" || value == "explicit_euler")) {
-    p.integrator =
-        value == "semi_implicit" ? Integrator::semi_implicit : Integrator::explicit_euler;
-    return std::nullopt;
-  }
-  if (name == "pair_precision" && (value == "double" || value == "mixed")) {
-    p.pair_precision = value == "double" ? PairPrecision::double_precision : PairPrecision::mixed;
-    return std::nullopt;
-  }
-  return std::string(name) + " = \"" + std::string(value) + "\": must be " + describe_range(*s);
+  return range_error(*s, quoted);
 }
 
 std::optional<std::string> validate(const Params& p) {
   for (const auto& s : kSpecs) {
-    if (s.type == KeyType::choice || s.name == "seed") continue;
-    const double v = get_number(p, s.name);
-    if (!in_range(s, v)) return range_error(s, get_text(p, s.name));
+    if (s.type == KeyType::choice) continue;  // an enum holds only its choices
+    if (!in_range(s, s.get(p))) return range_error(s, get_text(p, s));
   }
   // Steps are counted in 64-bit integers; 1e12 steps is far beyond any run and far inside them.
   if (!(p.t_max / p.dt <= 1e12))

@@ -2,6 +2,7 @@
 // Params: every input of the model, in the paper's dimensionless groups (units R = v0 = M_boids =
 // 1, so t_R = 1). Nothing here is derived; see model.hpp for m_boid, m_node, delta_s, k_s.
 
+#include <array>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -61,18 +62,38 @@ struct Params {
 /// How a config key is typed in a file.
 enum class KeyType { integer, real, choice };
 
-/// One config key: where it lives, what it means, its allowed range. The io/ layer parses with this
-/// table, `boidloop info` and the README print it, and validate() enforces it.
+/// The tables of a config file, in file order.
+inline constexpr std::array<std::string_view, 3> kParamTables{"model", "run", "analysis"};
+
+/// Where the viewer's slider of a key runs (logarithmic where it spans decades); lo == hi: none.
+struct SliderRange {
+  double lo = 0;
+  double hi = 0;
+  bool log = false;
+};
+
+/// One config key, the only description of it: every surface (config files, --set, sweep files,
+/// the TOML writer, `boidloop info` and its JSON Schema, summary.json, Python, the viewer) reads
+/// the key from this entry, so that a new key is one member of Params and one entry in the table.
 struct KeySpec {
-  std::string_view name;     // e.g. "d_align"
-  std::string_view table;    // "model" or "run"
-  std::string_view symbol;   // paper symbol or group, e.g. "d_align/R"
-  std::string_view meaning;  // one line
-  KeyType type;
-  double min;  // allowed range (integer and real keys)
-  double max;
-  bool min_inclusive;
-  std::string_view choices;  // "rotating|still" for choice keys
+  std::string_view name{};      // e.g. "d_align", as in the paper
+  std::string_view table{};     // one of kParamTables
+  std::string_view symbol{};    // the paper's symbol, e.g. "d_align" ("" when the paper has none)
+  std::string_view unit{};      // the unit the value is given in, e.g. "R" ("" when a pure number)
+  std::string_view meaning{};   // one line
+  std::string_view equation{};  // the paper's equation, e.g. "Eq. (7)", or ""
+  KeyType type = KeyType::real;
+  double min = 0;  // allowed range of integer and real keys
+  double max = 0;
+  bool min_inclusive = true;
+  bool max_inclusive = true;
+  std::string_view choices{};  // "rotating|still": the spellings, in the order of the enum's values
+  bool needs_reset = false;    // sizes and the start: a running simulation cannot take a new value
+  SliderRange slider{};
+  // The member of Params: as a double (integers exactly, a choice as its index), and set from one
+  // that is already in range.
+  double (*get)(const Params&) = nullptr;
+  void (*set)(Params&, double) = nullptr;
 };
 
 /// The table of every key, in file order.
@@ -81,25 +102,39 @@ std::span<const KeySpec> key_specs();
 /// The spec of `name`, or nullptr.
 const KeySpec* find_key(std::string_view name);
 
-/// The key's value in `p`, as a double (integers exactly, choices as their index).
+/// The key's value in `p`, as a double (integers exactly, choices as their index); NaN for an
+/// unknown key.
 double get_number(const Params& p, std::string_view name);
 
-/// The key's value in `p` as text, as a config file would spell it.
+/// The key's value in `p` as text, as a config file would spell it (a choice without quotes).
 std::string get_text(const Params& p, std::string_view name);
+std::string get_text(const Params& p, const KeySpec& spec);
 
 /// Sets the key from a number; returns an error message naming key, value and range, or nothing.
 std::optional<std::string> set_number(Params& p, std::string_view name, double value);
 
-/// Sets a choice key ("start", "integrator", "pair_precision") from its spelling; error message or
-/// nothing.
+/// Sets a choice key from its spelling; error message or nothing.
 std::optional<std::string> set_choice(Params& p, std::string_view name, std::string_view value);
+
+/// The spelling of a choice key's value `index` ("" when out of range).
+std::string_view choice_text(const KeySpec& spec, int index);
+
+/// The message for `shown` (the value as the user wrote it) out of the key's range:
+/// "key = shown: must be <range>". Every surface reports a bad value with it.
+std::string range_error(const KeySpec& spec, std::string_view shown);
 
 /// The first out-of-range value in `p` as "key = value: must be ...", or nothing when all are
 /// valid.
 std::optional<std::string> validate(const Params& p);
 
-/// The text of a range, e.g. "> 0", "an integer in [5, 10000000]".
+/// The text of a range, e.g. "> 0", "an integer in [5, 10000000]", "one of rotating|still".
 std::string describe_range(const KeySpec& spec);
+
+/// "d_align [R]", "N_boids", "" (the symbol with its unit, as comments and tables show it).
+std::string symbol_with_unit(const KeySpec& spec);
+
+/// "alignment distance, Eq. (7)": the meaning with the equation.
+std::string meaning_with_equation(const KeySpec& spec);
 
 std::string_view to_string(Start s);
 std::string_view to_string(Integrator i);
@@ -107,7 +142,8 @@ std::string_view to_string(PairPrecision p);
 
 /// The same physics at N boids and fixed boid density: the reference system of `base` (400 boids in
 /// a loop of radius R) grown to radius R sqrt(N/400) with unchanged local interactions, expressed
-/// in units of the new radius. Lengths and times scale by s = sqrt(400/N); see docs/units.md.
+/// in units of the new radius. Lengths and times scale by s = sqrt(400/N); see docs/model.md,
+/// "Fixed density".
 Params similar_at_fixed_density(const Params& base, int n_boids);
 
 }  // namespace boidloop

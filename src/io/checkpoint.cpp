@@ -11,6 +11,7 @@
 #include <system_error>
 #include <vector>
 
+#include "core/params_toml.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "io/gsd_file.hpp"
@@ -102,7 +103,7 @@ std::uint64_t fnv1a64(std::string_view bytes) {
 }
 
 std::string checkpoint_bytes(const Params& p, const State& s) {
-  const std::string toml = to_toml(p);
+  const std::string toml = params_toml(p);
   std::string payload;
   payload.reserve(toml.size() + 32 + 8 * 4 * (s.x.size() + s.nx.size()));
   put_u64(payload, toml.size());

@@ -1,5 +1,4 @@
 #include "io/config.hpp"
-#include "io/toml_text.hpp"
 
 #include <algorithm>
 #include <array>
@@ -21,11 +20,16 @@
 
 #include <toml++/toml.h>
 
+#include "io/config_value.hpp"
+#include "io/suggest.hpp"
+#include "io/text_file.hpp"
+#include "io/toml_text.hpp"
+
 namespace boidloop::io {
 
 namespace {
 
-constexpr std::array<std::string_view, 3> kTables{"model", "run", "analysis"};
+constexpr auto& kTables = kParamTables;
 
 // The table named `name`, as a view into kTables, or an empty view.
 std::string_view table_named(std::string_view name) {
@@ -45,50 +49,8 @@ std::string_view trim(std::string_view s) {
   return s.substr(first, last - first + 1);
 }
 
-char lower(char c) {
-  return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-}
-
-// Optimal string alignment distance: insertions, deletions, substitutions and swaps of two
-// neighbouring characters each cost one; letters are compared without case.
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  const std::size_t n = a.size(), m = b.size();
-  std::vector<std::size_t> d((n + 1) * (m + 1));
-  auto at = [m, &d](std::size_t i, std::size_t j) -> std::size_t& { return d[i * (m + 1) + j]; };
-  for (std::size_t i = 0; i <= n; ++i) at(i, 0) = i;
-  for (std::size_t j = 0; j <= m; ++j) at(0, j) = j;
-  for (std::size_t i = 1; i <= n; ++i) {
-    for (std::size_t j = 1; j <= m; ++j) {
-      const std::size_t cost = lower(a[i - 1]) == lower(b[j - 1]) ? 0 : 1;
-      std::size_t best = std::min({at(i - 1, j) + 1, at(i, j - 1) + 1, at(i - 1, j - 1) + cost});
-      if (i > 1 && j > 1 && lower(a[i - 1]) == lower(b[j - 2]) &&
-          lower(a[i - 2]) == lower(b[j - 1]))
-        best = std::min(best, at(i - 2, j - 2) + 1);
-      at(i, j) = best;
-    }
-  }
-  return at(n, m);
-}
-
-constexpr std::size_t kMaxSuggestionDistance = 3;
-
-template <class Range, class Name>
-std::string closest(std::string_view name, const Range& candidates, Name name_of) {
-  std::string best;
-  std::size_t best_distance = kMaxSuggestionDistance + 1;
-  for (const auto& c : candidates) {
-    const std::string_view candidate = name_of(c);
-    const std::size_t dist = edit_distance(name, candidate);
-    if (dist < best_distance) {
-      best_distance = dist;
-      best = str(candidate);
-    }
-  }
-  return best;
-}
-
 std::string suggest_table(std::string_view name) {
-  return closest(name, kTables, [](std::string_view t) { return t; });
+  return closest_name(name, kTables);
 }
 
 // "; did you mean 'x'?" or "", noting the table of the suggestion when it is not `table`.
@@ -115,43 +77,6 @@ std::string expected(const KeySpec& spec) {
   return describe_range(spec);
 }
 
-// Sets the key of `spec` from a TOML value; on failure returns what is wrong with the value.
-std::optional<std::string> assign(Params& p, const KeySpec& spec, const toml::node& node) {
-  const std::string wrong_type = "wrong type, expected " + expected(spec);
-  const std::string out_of_range = "must be " + describe_range(spec);
-  switch (spec.type) {
-    case KeyType::integer: {
-      const auto* v = node.as_integer();
-      if (v == nullptr) return wrong_type;
-      // Integers up to 2^53 in magnitude are exact doubles; larger ones are outside every range.
-      constexpr std::int64_t kExact = std::int64_t{1} << 53;
-      const std::int64_t x = v->get();
-      if (x > kExact || x < -kExact) return out_of_range;
-      if (set_number(p, spec.name, static_cast<double>(x))) return out_of_range;
-      return std::nullopt;
-    }
-    case KeyType::real: {
-      double x = 0;
-      if (const auto* f = node.as_floating_point())
-        x = f->get();
-      else if (const auto* i = node.as_integer())
-        x = static_cast<double>(i->get());
-      else
-        return wrong_type;
-      if (!std::isfinite(x)) return "must be finite and " + describe_range(spec);
-      if (set_number(p, spec.name, x)) return out_of_range;
-      return std::nullopt;
-    }
-    case KeyType::choice: {
-      const auto* s = node.as_string();
-      if (s == nullptr) return wrong_type;
-      if (set_choice(p, spec.name, s->get())) return out_of_range;
-      return std::nullopt;
-    }
-  }
-  return wrong_type;
-}
-
 std::string where(const std::string& source, std::uint32_t line) {
   if (line == 0) return source;
   return source + ":" + std::to_string(line);
@@ -169,26 +94,6 @@ bool is_bare_word(std::string_view s) {
   return std::all_of(s.begin(), s.end(), [](char c) {
     return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-';
   });
-}
-
-std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw ConfigError("cannot read '" + path + "': it is a directory, not a config file");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw ConfigError("cannot read '" + path +
-                      "': " + (err != 0 ? std::strerror(err) : "cannot open the file"));
-  }
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) {
-    const int err = errno;
-    throw ConfigError("cannot read '" + path +
-                      "': " + (err != 0 ? std::strerror(err) : "read failed"));
-  }
-  return text;
 }
 
 // One key = value of the file, with the table it was found in ("" at top level).
@@ -224,8 +129,44 @@ bool before(const Entry& a, const Entry& b) {
 
 }  // namespace
 
+std::optional<std::string> assign_value(Params& p, const KeySpec& spec, const toml::node& node) {
+  const std::string shown = show_value(node);
+  const std::string wrong_type =
+      str(spec.name) + " = " + shown + ": wrong type, expected " + expected(spec);
+  switch (spec.type) {
+    case KeyType::integer: {
+      const auto* v = node.as_integer();
+      if (v == nullptr) return wrong_type;
+      // Integers up to 2^53 in magnitude are exact doubles; larger ones are outside every range.
+      constexpr std::int64_t kExact = std::int64_t{1} << 53;
+      const std::int64_t x = v->get();
+      if (x > kExact || x < -kExact) return range_error(spec, shown);
+      if (set_number(p, spec.name, static_cast<double>(x))) return range_error(spec, shown);
+      return std::nullopt;
+    }
+    case KeyType::real: {
+      double x = 0;
+      if (const auto* f = node.as_floating_point())
+        x = f->get();
+      else if (const auto* i = node.as_integer())
+        x = static_cast<double>(i->get());
+      else
+        return wrong_type;
+      if (set_number(p, spec.name, x)) return range_error(spec, shown);
+      return std::nullopt;
+    }
+    case KeyType::choice: {
+      const auto* s = node.as_string();
+      if (s == nullptr) return wrong_type;
+      if (set_choice(p, spec.name, s->get())) return range_error(spec, shown);
+      return std::nullopt;
+    }
+  }
+  return wrong_type;
+}
+
 std::string suggest_key(std::string_view name) {
-  return closest(name, key_specs(), [](const KeySpec& s) { return s.name; });
+  return closest_name(name, key_specs(), [](const KeySpec& s) { return s.name; });
 }
 
 Params parse_config(std::string_view text, const std::string& source) {
@@ -264,10 +205,9 @@ Params parse_config(std::string_view text, const std::string& source) {
     if (spec->table != e.table)
       throw ConfigError(at + ": key '" + key + "' belongs in [" + str(spec->table) + "], not [" +
                         str(e.table) + "]");
-    if (auto err = assign(p, *spec, *e.node)) {
+    if (auto err = assign_value(p, *spec, *e.node)) {
       const std::uint32_t value_line = e.node->source().begin.line;
-      throw ConfigError(where(source, value_line != 0 ? value_line : line) + ": " + key + " = " +
-                        show_value(*e.node) + ": " + *err);
+      throw ConfigError(where(source, value_line != 0 ? value_line : line) + ": " + *err);
     }
     line_of[key] = line;
   }
@@ -282,7 +222,7 @@ Params parse_config(std::string_view text, const std::string& source) {
 }
 
 Params load_config(const std::string& path) {
-  return parse_config(read_text(path), path);
+  return parse_config(read_text<ConfigError>(path, "config file"), path);
 }
 
 void apply_override(Params& p, std::string_view assignment) {
@@ -314,7 +254,7 @@ void apply_override(Params& p, std::string_view assignment) {
 
   std::optional<std::string> err;
   if (spec->type == KeyType::choice && is_bare_word(text)) {
-    err = assign(p, *spec, toml::value<std::string>(str(text)));
+    err = assign_value(p, *spec, toml::value<std::string>(str(text)));
   } else {
     toml::table doc;
     try {
@@ -326,51 +266,10 @@ void apply_override(Params& p, std::string_view assignment) {
     const toml::node* value = doc.get("v");
     if (doc.size() != 1 || value == nullptr)
       throw ConfigError(head + "expected a single value after '='");
-    err = assign(p, *spec, *value);
+    err = assign_value(p, *spec, *value);
   }
-  if (err) throw ConfigError(head + *err);
-}
-
-std::string to_toml(const Params& p) {
-  struct Line {
-    std::string_view table;
-    std::string assignment;
-    std::string comment;
-  };
-  std::vector<Line> lines;
-  std::size_t width = 0;
-  for (const KeySpec& spec : key_specs()) {
-    std::string value;
-    switch (spec.type) {
-      case KeyType::integer:
-        value = get_text(p, spec.name);
-        break;
-      case KeyType::real:
-        value = show_real(get_number(p, spec.name));
-        break;
-      case KeyType::choice:
-        value = toml_quoted(get_text(p, spec.name));
-        break;
-    }
-    std::string assignment = str(spec.name) + " = " + value;
-    std::string comment =
-        spec.symbol == "-" ? str(spec.meaning) : str(spec.symbol) + ": " + str(spec.meaning);
-    width = std::max(width, assignment.size());
-    lines.push_back({spec.table, std::move(assignment), std::move(comment)});
-  }
-
-  std::string out =
-      "# boidloop parameters in the paper's dimensionless units (R = v0 = M_boids = 1, t_R = 1)\n";
-  for (const std::string_view table : kTables) {
-    out += "\n[" + str(table) + "]\n";
-    for (const Line& l : lines) {
-      if (l.table != table) continue;
-      out += l.assignment;
-      out.append(width + 2 - l.assignment.size(), ' ');
-      out += "# " + l.comment + "\n";
-    }
-  }
-  return out;
+  // The message names the key and the value itself.
+  if (err) throw ConfigError("--set: " + *err);
 }
 
 }  // namespace boidloop::io

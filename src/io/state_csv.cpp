@@ -12,6 +12,8 @@
 #include <limits>
 #include <system_error>
 
+#include "io/text_file.hpp"
+
 namespace boidloop::io {
 
 namespace {
@@ -70,26 +72,6 @@ double parse_number(std::string_view field, const std::string& source, std::size
   if (!std::isfinite(v))
     fail(source, line, "column " + std::string(column) + ": " + shown + " is not finite");
   return v;
-}
-
-std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw FormatError("cannot read '" + path + "': it is a directory, not a state file");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw FormatError("cannot read '" + path +
-                      "': " + (err != 0 ? std::strerror(err) : "cannot open the file"));
-  }
-  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) {
-    const int err = errno;
-    throw FormatError("cannot read '" + path +
-                      "': " + (err != 0 ? std::strerror(err) : "read failed"));
-  }
-  return text;
 }
 
 }  // namespace
@@ -193,7 +175,7 @@ State parse_state_csv(std::string_view text, const std::string& source) {
 }
 
 State read_state_csv(const std::string& path) {
-  return parse_state_csv(read_text(path), path);
+  return parse_state_csv(read_text<FormatError>(path, "state file"), path);
 }
 
 }  // namespace boidloop::io

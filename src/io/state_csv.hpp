@@ -7,14 +7,15 @@
 #include <string>
 #include <string_view>
 
+#include "core/errors.hpp"
 #include "core/state.hpp"
 
 namespace boidloop::io {
 
 /// A state file that cannot be read; what() names the source and line and what is wrong.
-class FormatError : public std::runtime_error {
+class FormatError : public InputError {
  public:
-  using std::runtime_error::runtime_error;
+  using InputError::InputError;
 };
 
 /// Header "kind,x,y,vx,vy", one row per particle, boids first then nodes in loop order, kind

@@ -5,23 +5,9 @@
 
 #include "analysis/linear_theory.hpp"
 #include "core/simulation.hpp"
+#include "io/params_json.hpp"
 
 namespace boidloop::io {
-
-nlohmann::json params_json(const Params& p) {
-  nlohmann::json j = nlohmann::json::object();
-  for (const auto& spec : key_specs()) {
-    if (spec.type == KeyType::choice)
-      j[std::string(spec.name)] = get_text(p, spec.name);
-    else if (spec.name == "seed")
-      j["seed"] = p.seed;
-    else if (spec.type == KeyType::integer)
-      j[std::string(spec.name)] = static_cast<long long>(get_number(p, spec.name));
-    else
-      j[std::string(spec.name)] = get_number(p, spec.name);
-  }
-  return j;
-}
 
 namespace {
 // JSON has no NaN or infinity; an undefined number is null.

@@ -9,6 +9,7 @@
 #include "analysis/run_analysis.hpp"
 #include "core/model.hpp"
 #include "core/profile.hpp"
+#include "io/params_json.hpp"
 
 namespace boidloop::io {
 
@@ -21,9 +22,6 @@ struct RunInfo {
   int threads = 1;
   std::string init;  // the --init file, or "" for Appendix A1
 };
-
-/// Every parameter under its config key.
-nlohmann::json params_json(const Params& p);
 
 /// Derived quantities of Model and Appendix A2/A7, and the linear-theory numbers of Eqs. (25)-(27).
 nlohmann::json derived_json(const Params& p);

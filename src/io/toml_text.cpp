@@ -1,5 +1,7 @@
 #include "io/toml_text.hpp"
 
+#include "core/params_toml.hpp"
+
 #include <algorithm>
 #include <array>
 #include <charconv>
@@ -9,11 +11,7 @@
 namespace boidloop::io {
 
 std::string show_real(double v) {
-  std::array<char, 64> buf{};
-  const auto r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
-  std::string s(buf.data(), r.ptr);
-  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
-  return s;
+  return toml_real(v);
 }
 
 std::string toml_quoted(std::string_view s) {

@@ -46,11 +46,8 @@ std::uint32_t line_of(const SweepSpec& spec, std::string_view key) {
 }
 
 void set_varied(Params& p, const std::string& key, double value) {
-  const KeySpec* spec = find_key(key);
-  if (spec->type == KeyType::choice)
-    set_choice(p, key, choice_text(*spec, value));
-  else
-    set_number(p, key, value);  // each value was checked against the range when read
+  // Each value was checked against the key's range (a choice: its spellings) when read.
+  find_key(key)->set(p, value);
 }
 
 void apply_derived(const SweepSpec& spec, RunPoint& r) {

@@ -6,6 +6,7 @@
 #include "analysis/run_analysis.hpp"
 #include "analysis/timeseries.hpp"
 #include "core/checks.hpp"
+#include "core/params_toml.hpp"
 #include "core/simulation.hpp"
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
@@ -76,7 +77,7 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const Ru
 
 nlohmann::json write_outputs(const fs::path& dir, const Params& p, const Simulated& r,
                              const TimeSeries& ts, const Profile& profile) {
-  io::write_file_atomic(dir / "config.toml", io::to_toml(p));
+  io::write_file_atomic(dir / "config.toml", params_toml(p));
   io::write_file_atomic(dir / "timeseries.csv", io::timeseries_to_csv(ts));
   io::write_file_atomic(dir / "final_state.csv", io::state_to_csv(r.last_good));
   io::write_checkpoint((dir / "checkpoint.bin").string(), p, r.last_good);

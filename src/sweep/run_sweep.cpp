@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/params_toml.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "sweep/comm.hpp"
@@ -58,7 +59,7 @@ std::string plan_text(const SweepSpec& spec, const std::vector<RunPoint>& runs) 
   for (const auto& r : runs) {
     char hash[17];
     std::snprintf(hash, sizeof hash, "%016llx",
-                  static_cast<unsigned long long>(fingerprint(io::to_toml(r.params))));
+                  static_cast<unsigned long long>(fingerprint(params_toml(r.params))));
     plan["runs"].push_back({{"point", r.index},
                             {"replica", r.replica},
                             {"dir", r.dir_name},

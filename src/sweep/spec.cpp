@@ -12,6 +12,9 @@
 #include <toml++/toml.h>
 
 #include "io/config.hpp"
+#include "io/config_value.hpp"
+#include "io/suggest.hpp"
+#include "io/text_file.hpp"
 #include "io/toml_text.hpp"
 
 namespace boidloop::sweep {
@@ -24,7 +27,7 @@ using io::ConfigError;
 constexpr std::array<std::string_view, 4> kTables{"sweep", "base", "vary", "derived"};
 constexpr std::array<std::string_view, 6> kSweepKeys{"name",         "replicas", "seed",
                                                      "trajectories", "combine",  "base"};
-constexpr std::array<std::string_view, 3> kBaseTables{"model", "run", "analysis"};
+constexpr auto& kBaseTables = kParamTables;
 constexpr std::array<std::string_view, 4> kVaryForms{"values", "first", "log", "linear"};
 // More values than this in one key, or runs in one sweep, is a typo, not a sweep.
 constexpr double kMaxCount = 1e6;
@@ -34,32 +37,10 @@ std::string str(std::string_view s) {
   return std::string(s);
 }
 
-// The candidate within three edits of `name` (as io::suggest_key measures), as "; did you mean
-// 'x'?", or "".
+// "; did you mean 'x'?" for the candidate nearest `name`, or "".
 template <class Range>
 std::string did_you_mean(std::string_view name, const Range& candidates) {
-  std::string best;
-  std::size_t best_distance = 4;
-  for (const std::string_view c : candidates) {
-    // Levenshtein distance without case, small enough to write out here.
-    std::vector<std::size_t> row(c.size() + 1);
-    for (std::size_t j = 0; j <= c.size(); ++j) row[j] = j;
-    for (std::size_t i = 1; i <= name.size(); ++i) {
-      std::size_t diag = row[0];
-      row[0] = i;
-      for (std::size_t j = 1; j <= c.size(); ++j) {
-        const std::size_t up = row[j];
-        const bool same = std::tolower(static_cast<unsigned char>(name[i - 1])) ==
-                          std::tolower(static_cast<unsigned char>(c[j - 1]));
-        row[j] = std::min({row[j] + 1, row[j - 1] + 1, diag + (same ? 0 : 1)});
-        diag = up;
-      }
-    }
-    if (row[c.size()] < best_distance) {
-      best_distance = row[c.size()];
-      best = str(c);
-    }
-  }
+  const std::string best = io::closest_name(name, candidates);
   return best.empty() ? "" : "; did you mean '" + best + "'?";
 }
 
@@ -163,25 +144,9 @@ class SpecReader {
     }
   }
 
-  // Sets `spec`'s key from a TOML value, as a config file would.
-  void assign(Params& p, const KeySpec& spec, const toml::node& n, const std::string& what) const {
-    std::optional<std::string> err;
-    if (spec.type == KeyType::choice) {
-      const auto* c = n.as_string();
-      if (c == nullptr)
-        fail(line_of(n), what + " = " + io::show_value(n) + ": wrong type, expected a string, " +
-                             describe_range(spec));
-      err = set_choice(p, spec.name, c->get());
-    } else if (spec.type == KeyType::integer) {
-      const auto* i = n.as_integer();
-      if (i == nullptr)
-        fail(line_of(n),
-             what + " = " + io::show_value(n) + ": wrong type, expected " + describe_range(spec));
-      err = set_number(p, spec.name, static_cast<double>(i->get()));
-    } else {
-      err = set_number(p, spec.name, real(what, n));
-    }
-    if (err) fail(line_of(n), what + " = " + io::show_value(n) + ": " + *err);
+  // Sets `spec`'s key from a TOML value, as a config file would, with the config file's message.
+  void assign(Params& p, const KeySpec& spec, const toml::node& n, const std::string& where) const {
+    if (auto err = io::assign_value(p, spec, n)) fail(line_of(n), where + *err);
   }
 
   void read_base(const toml::key& bk, const toml::node& bv, SweepSpec& s) const {
@@ -205,7 +170,7 @@ class SpecReader {
         if (key == "seed")
           fail(line_of(*k), what + ": a sweep sets each run's seed from [sweep] seed (see " +
                                 "docs/sweeps.md); write seed = N in [sweep]");
-        assign(s.base, *spec, *v, what);
+        assign(s.base, *spec, *v, "[base." + tname + "] ");
         s.base_lines[key] = line_of(*k);
       }
     }
@@ -288,7 +253,7 @@ class SpecReader {
     std::vector<double> out;
     for (const toml::node& v : *a) {
       Params scratch;
-      assign(scratch, spec, v, what + " value");
+      assign(scratch, spec, v, what + " value: ");
       out.push_back(get_number(scratch, spec.name));
     }
     return out;
@@ -426,28 +391,7 @@ class SpecReader {
   std::string source_;
 };
 
-std::string read_text(const std::string& path) {
-  std::error_code ec;
-  if (fs::is_directory(path, ec))
-    throw ConfigError("cannot read '" + path + "': it is a directory, not a sweep file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError("cannot read '" + path + "': no such file or no permission");
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
-
 }  // namespace
-
-std::string choice_text(const KeySpec& spec, double index) {
-  std::string_view rest = spec.choices;
-  for (int i = 0; !rest.empty(); ++i) {
-    const auto bar = rest.find('|');
-    const std::string_view word = rest.substr(0, bar);
-    if (i == static_cast<int>(index)) return str(word);
-    if (bar == std::string_view::npos) break;
-    rest = rest.substr(bar + 1);
-  }
-  return "";
-}
 
 SweepSpec parse_sweep_spec(std::string_view text, const std::string& source) {
   toml::table root;
@@ -494,7 +438,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& source) {
 }
 
 SweepSpec read_sweep_spec(const std::string& path) {
-  return parse_sweep_spec(read_text(path), path);
+  return parse_sweep_spec(io::read_text<ConfigError>(path, "sweep file"), path);
 }
 
 }  // namespace boidloop::sweep

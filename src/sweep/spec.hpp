@@ -53,7 +53,4 @@ SweepSpec read_sweep_spec(const std::string& path);
 /// directory.
 SweepSpec parse_sweep_spec(std::string_view text, const std::string& source);
 
-/// The choice spelled by index `index` of a choice key ("still" for start = 1).
-std::string choice_text(const KeySpec& spec, double index);
-
 }  // namespace boidloop::sweep

@@ -120,7 +120,7 @@ TEST_F(ConfigOptionsTest, MissingFileIsAConfigError) {
 
 TEST_F(ConfigOptionsTest, BadSetIsAConfigErrorNamingIt) {
   const std::string err = error_of("", {"d_align=0.3", "d_repel=0"});
-  EXPECT_TRUE(contains(err, "--set d_repel=0")) << err;
+  EXPECT_TRUE(contains(err, "--set: d_repel = 0")) << err;
   EXPECT_TRUE(contains(err, "d_repel")) << err;
 }
 

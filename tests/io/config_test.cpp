@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "core/params_toml.hpp"
 #include "io_test_support.hpp"
 
 #include <bit>
@@ -294,14 +295,14 @@ TEST(Override, BadForms) {
   EXPECT_EQ(override_error("model.=1"), "--set model.=1: expected key=value");
   EXPECT_EQ(override_error("d_align=abc"),
             "--set d_align=abc: 'abc' is not a TOML value; expected a number > 0");
-  EXPECT_EQ(override_error("d_align=-1"), "--set d_align=-1: must be > 0");
-  EXPECT_EQ(override_error("n_nodes=4"), "--set n_nodes=4: must be an integer in [5, 10000000]");
+  EXPECT_EQ(override_error("d_align=-1"), "--set: d_align = -1: must be > 0");
+  EXPECT_EQ(override_error("n_nodes=4"), "--set: n_nodes = 4: must be an integer in [5, 10000000]");
   EXPECT_EQ(override_error("n_boids=400.5"),
-            "--set n_boids=400.5: wrong type, expected an integer in [1, 10000000]");
+            "--set: n_boids = 400.5: wrong type, expected an integer in [1, 10000000]");
   EXPECT_EQ(override_error("start=spinning"),
-            "--set start=spinning: must be one of rotating|still");
+            "--set: start = \"spinning\": must be one of rotating|still");
   EXPECT_EQ(override_error("start=1"),
-            "--set start=1: wrong type, expected a string, one of rotating|still");
+            "--set: start = 1: wrong type, expected a string, one of rotating|still");
   EXPECT_EQ(override_error("d_align=1\nn_boids=3"),
             "--set d_align=1\nn_boids=3: expected a single value after '='");
 }
@@ -331,7 +332,7 @@ void expect_identical(const Params& a, const Params& b) {
 
 TEST(ToToml, RoundTripsTheDefaults) {
   const Params p;
-  expect_identical(parse_config(to_toml(p), "written.toml"), p);
+  expect_identical(parse_config(params_toml(p), "written.toml"), p);
 }
 
 TEST(ToToml, RoundTripsOddValues) {
@@ -353,7 +354,7 @@ TEST(ToToml, RoundTripsOddValues) {
   p.n_nodes = 5;
   p.sample_every = 1;
   ASSERT_FALSE(validate(p).has_value()) << *validate(p);
-  expect_identical(parse_config(to_toml(p), "written.toml"), p);
+  expect_identical(parse_config(params_toml(p), "written.toml"), p);
 }
 
 TEST(ToToml, RoundTripsRandomReals) {
@@ -372,7 +373,7 @@ TEST(ToToml, RoundTripsRandomReals) {
     p.inner_radius = p.init_radius * std::ldexp(mantissa(rng), -2);
     p.seed = rng() >> 11;
     ASSERT_FALSE(validate(p).has_value()) << *validate(p);
-    const std::string text = to_toml(p);
+    const std::string text = params_toml(p);
     expect_identical(parse_config(text, "written.toml"), p);
     if (::testing::Test::HasFailure()) {
       ADD_FAILURE() << text;
@@ -382,7 +383,7 @@ TEST(ToToml, RoundTripsRandomReals) {
 }
 
 TEST(ToToml, Layout) {
-  const std::string text = to_toml(Params{});
+  const std::string text = params_toml(Params{});
   const auto model = text.find("[model]\n");
   const auto run = text.find("[run]\n");
   const auto analysis = text.find("[analysis]\n");
@@ -401,7 +402,7 @@ TEST(ToToml, Layout) {
     const std::string line = text.substr(at + 1, text.find('\n', at + 1) - at - 1);
     EXPECT_TRUE(Contains(line, "  # ")) << s.name;
     EXPECT_TRUE(Contains(line, s.meaning)) << s.name;
-    if (s.symbol != "-") {
+    if (!s.symbol.empty()) {
       EXPECT_TRUE(Contains(line, s.symbol)) << s.name;
     }
   }
@@ -411,7 +412,7 @@ TEST(ToToml, Layout) {
   EXPECT_TRUE(Contains(text, "\nk_spring = 20000.0 "));
   EXPECT_TRUE(Contains(text, "\nstart = \"rotating\" "));
   EXPECT_TRUE(Contains(text, "\nintegrator = \"semi_implicit\" "));
-  EXPECT_TRUE(Contains(text, "# d_align/R: alignment distance, Eq. (7)\n"));
+  EXPECT_TRUE(Contains(text, "# d_align [R]: alignment distance, Eq. (7)\n"));
 }
 
 TEST(SuggestKey, FindsTheClosestKey) {

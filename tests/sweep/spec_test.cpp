@@ -97,7 +97,7 @@ TEST(SweepSpec, IntegerKeysAreRoundedAndChoicesAreIndices) {
       "[vary.start]\nvalues = [\"rotating\", \"still\"]\n");
   EXPECT_EQ(s.vary[0].values, (std::vector<double>{100, 316, 1000}));
   ASSERT_EQ(s.vary[1].values.size(), 2u);
-  EXPECT_EQ(choice_text(*find_key("start"), s.vary[1].values[0]), "rotating");
+  EXPECT_EQ(choice_text(*find_key("start"), static_cast<int>(s.vary[1].values[0])), "rotating");
   EXPECT_EQ(choice_text(*find_key("start"), s.vary[1].values[1]), "still");
 }
 
@@ -163,7 +163,7 @@ TEST(SweepSpec, WrongTypesAndRanges) {
   EXPECT_TRUE(Mentions(error_of("[base.run]\nn_boids = 10\n"),
                        {"s.toml:2", "'n_boids' belongs in [base.model]"}));
   EXPECT_TRUE(Mentions(error_of("[vary.d_align]\nvalues = [0.1, -0.2]\n"),
-                       {"s.toml:2", "[vary.d_align] value = -0.2", "must be > 0"}));
+                       {"s.toml:2", "[vary.d_align] value: d_align = -0.2", "must be > 0"}));
   EXPECT_TRUE(Mentions(error_of("[vary.d_align]\nvalues = []\n"),
                        {"s.toml:2", "[vary.d_align] values = []", "empty"}));
   EXPECT_TRUE(Mentions(error_of("[vary.d_align]\nlog = { min = 0, max = 1, count = 3 }\n"),

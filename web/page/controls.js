@@ -1,41 +1,35 @@
 // The parameter controls: a slider (logarithmic where the range spans decades) and a field for
-// every key, labelled with its paper symbol and units. Ranges cover the Table II series. Every
-// value goes to the engine, which checks it with core's validate and answers with the same message
-// as the command line.
+// every key, labelled with its paper symbol and units, all from the engine's key table (core's
+// params.cpp), whose slider ranges cover the Table II series. Every value goes to the engine,
+// which checks it with core's validate and answers with the same message as the command line.
 (function (root) {
   'use strict';
 
-  // key: [paper symbol (HTML), units (HTML), slider low, slider high, logarithmic]
-  const SLIDERS = {
-    n_boids: ['N<sub>boids</sub>', '', 10, 10000, true],
-    n_nodes: ['N<sub>nodes</sub>', '', 20, 1000, true],
-    mass_ratio: ['M<sub>nodes</sub>/M<sub>boids</sub>', '', 0.3, 100, true],
-    alpha_align: ['α<sub>align</sub>', '1/t<sub>R</sub>', 0.1, 30, true],
-    d_align: ['d<sub>align</sub>', 'R', 0.003, 5, true],
-    u_repel: ['U<sub>repel</sub>', 'v<sub>0</sub><sup>2</sup>', 0.003, 5, true],
-    d_repel: ['d<sub>repel</sub>', 'R', 0.01, 1, true],
-    alpha_bend: ['α<sub>bend</sub>', 'M<sub>boids</sub> v<sub>0</sub><sup>2</sup> R', 1e-5, 1, true],
-    gamma_damp: ['γ<sub>damp</sub>', '1/t<sub>R</sub>', 1e-3, 10, true],
-    k_spring: ['k<sub>s</sub>/m<sub>node</sub>', '1/t<sub>R</sub><sup>2</sup>', 100, 1e6, true],
-    f_interact: ['F<sub>interact</sub>', 'M<sub>boids</sub> v<sub>0</sub><sup>2</sup>/R', 0.01, 100, true],
-    d_interact: ['d<sub>interact</sub>', 'R', 0.002, 0.2, true],
-    dt: ['Δt', 't<sub>R</sub>', 1e-4, 0.02, true],
-    init_radius: ['r<sub>init</sub>', 'R', 0.05, 1, false],
-    inner_radius: ['r<sub>inner</sub>', 'R', 0, 0.95, false],
-  };
+  // The symbols and units of the key table are plain text ("alpha_align", "M_boids v0^2 R"):
+  // Greek names become letters, "_x" and the 0 of v0 subscripts, "^2" a superscript, dt Δt.
+  const GREEK = { alpha: 'α', beta: 'β', gamma: 'γ', delta: 'δ', lambda: 'λ', mu: 'μ' };
+  function mathHtml(text) {
+    return text
+      .replace(/^dt$/, 'Δt')
+      .replace(/\bv0\b/g, 'v_0')
+      .replace(/\b(alpha|beta|gamma|delta|lambda|mu)(?=_|\b)/g, (m) => GREEK[m])
+      .replace(/_([A-Za-z0-9]+)/g, '<sub>$1</sub>')
+      .replace(/\^(-?[0-9]+)/g, '<sup>$1</sup>');
+  }
+
   const SLIDER_STEPS = 1000;
 
   // Keys without a slider: shown as fields under "Run and classifier keys".
   const HIDDEN = new Set(['seed', 'start']);  // set in the Run panel
 
   function toSlider(spec, v) {
-    const [, , lo, hi, log] = spec;
+    const { lo, hi, log } = spec;
     const f = log ? Math.log(v / lo) / Math.log(hi / lo) : (v - lo) / (hi - lo);
     return Math.round(Math.min(1, Math.max(0, f)) * SLIDER_STEPS);
   }
 
   function fromSlider(spec, s, integer) {
-    const [, , lo, hi, log] = spec;
+    const { lo, hi, log } = spec;
     const f = s / SLIDER_STEPS;
     let v = log ? lo * Math.pow(hi / lo, f) : lo + f * (hi - lo);
     if (integer) return Math.round(v);
@@ -58,11 +52,11 @@
     const controls = [];
     for (const key of keys) {
       if (HIDDEN.has(key.name)) continue;
-      const slider = SLIDERS[key.name];
+      const slider = key.slider;
       const box = el('div', { class: 'param', id: `param-${key.name}` });
-      const symbol = slider ? slider[0] : key.name;
-      const units = slider ? slider[1] : (key.symbol === '-' ? '' : key.symbol);
-      const reset = mod.appliesOnReset(key.name) ? ' <span title="applies on reset">⟳</span>' : '';
+      const symbol = key.symbol ? mathHtml(key.symbol) : key.name;
+      const units = mathHtml(key.unit);
+      const reset = key.needs_reset ? ' <span title="applies on reset">⟳</span>' : '';
       box.appendChild(el('div', { class: 'label', title: `${key.name}: ${key.meaning}` },
         `<span><span class="symbol">${symbol}</span>${reset} <span class="units">${units ? '[' + units + ']' : ''}</span></span>` +
         `<span class="units">${key.name}</span>`));
@@ -85,8 +79,9 @@
       box.appendChild(inputs);
       const message = el('div', { class: 'message' });
       box.appendChild(message);
-      const span = slider ? `; slider ${slider[2]}–${slider[3]}${slider[4] ? ', logarithmic' : ''}` : '';
-      box.appendChild(el('div', { class: 'meaning units' }, `${key.meaning}; ${key.range}${span}`));
+      const span = slider ? `; slider ${slider.lo}–${slider.hi}${slider.log ? ', logarithmic' : ''}` : '';
+      const equation = key.equation ? `, ${key.equation}` : '';
+      box.appendChild(el('div', { class: 'meaning units' }, `${key.meaning}${equation}; ${key.range}${span}`));
       (slider ? main : more).appendChild(box);
 
       const show = () => {
@@ -146,5 +141,5 @@
     return out;
   }
 
-  root.boidloopControls = { build, SERIES, presetValues, SLIDERS };
+  root.boidloopControls = { build, SERIES, presetValues, mathHtml };
 })(this);

@@ -19,30 +19,23 @@
 #include "analysis/classify.hpp"
 #include "analysis/observables.hpp"
 #include "core/checks.hpp"
-#include "core/number_text.hpp"
 #include "core/params.hpp"
+#include "core/params_toml.hpp"
 #include "core/simulation.hpp"
 
 namespace boidloop::web {
 
 using emscripten::val;
 
-/// Keys a running simulation cannot take: they fix the sizes or the initial conditions.
-bool applies_on_reset(const std::string& name) {
-  return name == "n_boids" || name == "n_nodes" || name == "start" || name == "init_radius" ||
-         name == "inner_radius" || name == "seed";
-}
-
 namespace {
 
-// A real as a TOML float: the shortest text, with ".0" when it would read as an integer.
-std::string toml_real(double v) {
-  std::string s = shortest_text(v);
-  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
-  return s;
-}
-
 constexpr int kModeMax = 40;
+
+/// Whether the key waits for a reset: a running simulation cannot take it (the table says which).
+bool applies_on_reset(const std::string& name) {
+  const KeySpec* spec = find_key(name);
+  return spec != nullptr && spec->needs_reset;
+}
 
 }  // namespace
 
@@ -81,7 +74,7 @@ class Engine {
     return adopt(p);
   }
 
-  /// Sets a choice key ("start", "integrator") from its spelling.
+  /// Sets a choice key from its spelling.
   std::string set_choice(const std::string& name, const std::string& value) {
     Params p = params_;
     if (auto err = boidloop::set_choice(p, name, value)) return *err;
@@ -207,28 +200,8 @@ class Engine {
     return r;
   }
 
-  /// The chosen parameters as a config file `boidloop run` reads ([model], [run], [analysis]).
-  std::string config_toml() const {
-    std::string out =
-        "# boidloop parameters in the paper's dimensionless units (R = v0 = M_boids = 1, t_R = "
-        "1)\n";
-    for (const char* table : {"model", "run", "analysis"}) {
-      out += std::string("\n[") + table + "]\n";
-      for (const KeySpec& spec : key_specs()) {
-        if (spec.table != table) continue;
-        std::string value;
-        if (spec.type == KeyType::integer)
-          value = boidloop::get_text(params_, spec.name);
-        else if (spec.type == KeyType::real)
-          value = toml_real(get_number(params_, spec.name));
-        else
-          value = "\"" + boidloop::get_text(params_, spec.name) + "\"";
-        out += std::string(spec.name) + " = " + value + "  # " + std::string(spec.symbol) + ": " +
-               std::string(spec.meaning) + "\n";
-      }
-    }
-    return out;
-  }
+  /// The chosen parameters as a config file `boidloop run` reads: the text it writes itself.
+  std::string config_toml() const { return params_toml(params_); }
 
  private:
   static val view(const std::vector<double>& v) {
@@ -242,10 +215,8 @@ class Engine {
     {
       Params live = p;
       const Params& now = sim_->params();
-      for (const char* key : {"n_boids", "n_nodes", "init_radius", "inner_radius"})
-        set_number(live, key, get_number(now, key));
-      live.start = now.start;
-      live.seed = now.seed;
+      for (const KeySpec& spec : key_specs())
+        if (spec.needs_reset) spec.set(live, spec.get(now));
       if (auto err = validate(live)) return *err;
       // The time is counted from the last change of dt, so that it does not drift by sums.
       t_base_ = t_;
@@ -283,17 +254,28 @@ val keys() {
     k.set("name", std::string(s.name));
     k.set("table", std::string(s.table));
     k.set("symbol", std::string(s.symbol));
+    k.set("unit", std::string(s.unit));
     k.set("meaning", std::string(s.meaning));
+    k.set("equation", std::string(s.equation));
     k.set("type", s.type == KeyType::integer ? "integer"
                   : s.type == KeyType::real  ? "real"
                                              : "choice");
     k.set("min", s.min);
     k.set("max", s.max);
     k.set("min_inclusive", s.min_inclusive);
+    k.set("max_inclusive", s.max_inclusive);
     k.set("choices", std::string(s.choices));
     k.set("range", describe_range(s));
     k.set("default", get_number(Params{}, s.name));
     k.set("default_text", boidloop::get_text(Params{}, s.name));
+    k.set("needs_reset", s.needs_reset);
+    if (s.slider.lo != s.slider.hi) {
+      val slider = val::object();
+      slider.set("lo", s.slider.lo);
+      slider.set("hi", s.slider.hi);
+      slider.set("log", s.slider.log);
+      k.set("slider", slider);
+    }
     out.set(i++, k);
   }
   return out;

@@ -1,0 +1,67 @@
+#include "core/params_toml.hpp"
+
+#include <algorithm>
+#include <vector>
+
+#include "core/number_text.hpp"
+
+namespace boidloop {
+
+std::string toml_real(double v) {
+  std::string s = shortest_text(v);
+  if (s.find_first_of(".eEni") == std::string::npos) s += ".0";
+  return s;
+}
+
+namespace {
+
+// The value of one key as TOML spells it. Choice spellings are plain words, so quoting them needs
+// no escapes.
+std::string toml_value(const Params& p, const KeySpec& spec) {
+  switch (spec.type) {
+    case KeyType::integer:
+      return get_text(p, spec);
+    case KeyType::real:
+      return toml_real(spec.get(p));
+    case KeyType::choice: {
+      // Appended piece by piece: GCC 12 sees a false overlap in "\"" + std::string.
+      std::string quoted(1, '"');
+      quoted += get_text(p, spec);
+      quoted += '"';
+      return quoted;
+    }
+  }
+  return {};
+}
+
+std::string comment(const KeySpec& spec) {
+  const std::string symbol = symbol_with_unit(spec);
+  const std::string meaning = meaning_with_equation(spec);
+  return symbol.empty() ? meaning : symbol + ": " + meaning;
+}
+
+}  // namespace
+
+std::string params_toml(const Params& p) {
+  std::vector<std::string> assignments;
+  std::size_t width = 0;
+  for (const KeySpec& spec : key_specs()) {
+    assignments.push_back(std::string(spec.name) + " = " + toml_value(p, spec));
+    width = std::max(width, assignments.back().size());
+  }
+  std::string out =
+      "# boidloop parameters in the paper's dimensionless units (R = v0 = M_boids = 1, t_R = 1)\n";
+  for (const std::string_view table : kParamTables) {
+    out += "\n[" + std::string(table) + "]\n";
+    for (std::size_t i = 0; i < key_specs().size(); ++i) {
+      const KeySpec& spec = key_specs()[i];
+      if (spec.table != table) continue;
+      out += assignments[i];
+      out.append(width + 2 - assignments[i].size(), ' ');
+      out += "# " + comment(spec) + "\n";
+    }
+  }
+  return out;
+}
+
+}  // namespace boidloop
