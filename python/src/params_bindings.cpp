@@ -90,6 +90,17 @@ py::dict key_table() {
     row["type"] = s.type == KeyType::integer ? "int" : s.type == KeyType::real ? "float" : "str";
     row["range"] = describe_range(s);
     row["default"] = get_key(Params{}, s);
+    if (s.type == KeyType::choice) {
+      py::list choices;
+      for (int i = 0; i <= static_cast<int>(s.max); ++i)
+        choices.append(std::string(choice_text(s, i)));
+      row["choices"] = choices;
+    } else {
+      row["min"] = s.min;
+      row["max"] = s.max;
+      row["min_inclusive"] = s.min_inclusive;
+      row["max_inclusive"] = s.max_inclusive;
+    }
     row["needs_reset"] = s.needs_reset;
     d[py::str(std::string(s.name))] = row;
   }

@@ -124,3 +124,47 @@ def test_constraints_are_those_of_boidloop_info():
     assert springs["severity"] == "hard" and springs["upper"] and springs["value"] == 0.005
     assert springs["limit"] == pytest.approx(0.00707107, rel=1e-5)  # sqrt(m_node / k_s)
     assert not {c["id"]: c for c in boidloop.Params(dt=0.01).constraints()}["stab-springs"]["ok"]
+
+
+def _shortest(v):
+    """A number as the C++ messages spell it: integers as integers, reals by their shortest
+    round-trip text (repr), which for the values below is also C++'s."""
+    return str(int(v)) if float(v).is_integer() else repr(float(v))
+
+
+def _inside_and_outside(key):
+    """A value inside the key's range (not its default) and values just outside it, as the
+    command line's test of every surface (tests/cli/param_surfaces_test.cpp) takes them."""
+    if key["type"] == "str":
+        return key["choices"][1], [("no_such_choice", '"no_such_choice"')]
+    lo, hi = key["min"], key["max"]
+    integer = key["type"] == "int"
+    if integer:
+        good = int(lo) + 1
+        good = good + 1 if good == key["default"] else good
+    else:
+        good = 0.5 * (lo + hi) if hi != float("inf") else lo + 1
+    step = 1 if integer else 0.5
+    bad = [lo - step if key["min_inclusive"] else lo]
+    if hi != float("inf"):
+        bad.append(hi + step if key["max_inclusive"] else hi)
+    cast = int if integer else float
+    return cast(good), [(cast(b), _shortest(b)) for b in bad]
+
+
+@pytest.mark.parametrize("name", list(boidloop.Params.keys()))
+def test_every_key_of_the_table_takes_its_range_and_refuses_the_rest_with_one_message(name):
+    key = boidloop.Params.keys()[name]
+    good, bad = _inside_and_outside(key)
+    p = boidloop.Params(**{name: good})
+    assert getattr(p, name) == good != key["default"]
+    assert boidloop.Params.from_toml(p.to_toml()) == p
+    for value, shown in bad:
+        message = f"{name} = {shown}: must be {key['range']}"
+        with pytest.raises(ValueError) as e:
+            boidloop.Params(**{name: value})
+        assert str(e.value) == message
+        toml_value = f'"{value}"' if key["type"] == "str" else shown
+        with pytest.raises(boidloop.ConfigError) as e:
+            boidloop.Params.from_toml(f"[{key['table']}]\n{name} = {toml_value}\n", "c.toml")
+        assert str(e.value) == "c.toml:2: " + message

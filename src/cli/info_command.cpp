@@ -76,6 +76,18 @@ std::string info_text(const Params& p) {
   return os.str();
 }
 
+namespace {
+// A table cell: a | inside it would end the cell.
+std::string cell(std::string_view text) {
+  std::string out;
+  for (const char c : text) {
+    if (c == '|') out += '\\';
+    out += c;
+  }
+  return out;
+}
+}  // namespace
+
 std::string keys_markdown() {
   std::string out =
       "| table | key | symbol [unit] | meaning | default | allowed |\n"
@@ -85,9 +97,9 @@ std::string keys_markdown() {
     const std::string symbol = symbol_with_unit(s);
     const std::string value = get_text(defaults, s);
     out += "| " + std::string(s.table) + " | `" + std::string(s.name) + "` | " +
-           (symbol.empty() ? "–" : symbol) + " | " + meaning_with_equation(s) + " | " +
-           (s.type == KeyType::choice ? "`" + value + "`" : value) + " | " + describe_range(s) +
-           (s.needs_reset ? "; fixes the start" : "") + " |\n";
+           (symbol.empty() ? "–" : symbol) + " | " + cell(meaning_with_equation(s)) + " | " +
+           (s.type == KeyType::choice ? "`" + value + "`" : value) + " | " +
+           cell(describe_range(s)) + (s.needs_reset ? "; fixes the start" : "") + " |\n";
   }
   return out;
 }

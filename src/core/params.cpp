@@ -191,12 +191,14 @@ constexpr std::array kSpecs{
     key<&Params::pair_precision>(
         choice({.name = "pair_precision",
                 .table = "run",
-                .meaning = "boid-boid pair forces in double, or mixed (single per pair, double "
-                           "sums; faster)"},
+                .meaning = "arithmetic of the boid-boid repel law: double (the reference bits) "
+                           "or mixed (single per pair, double sums; faster, bits of its own)"},
                "double|mixed")),
     key<&Params::start>(choice({.name = "start",
                                 .table = "run",
-                                .meaning = "initial boid velocities",
+                                .meaning = "initial boid velocities: rotating (0.8 v0 "
+                                           "counter-clockwise + 0.1 v0 random) or still (0.1 v0 "
+                                           "random)",
                                 .equation = "Appendix A1",
                                 .needs_reset = true},
                                "rotating|still")),
@@ -213,7 +215,8 @@ constexpr std::array kSpecs{
                                      .table = "run",
                                      .symbol = "r_inner",
                                      .unit = "R",
-                                     .meaning = "inner radius of the starting annulus",
+                                     .meaning = "inner radius of the starting annulus (0.5: the "
+                                                "authors' JS code)",
                                      .needs_reset = true,
                                      .slider = {0, 0.95, false}},
                                     0, kClosed, 1)),

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -163,6 +164,29 @@ TEST(InfoOptionsParsing, ParsesJsonAndConfigOptions) {
   EXPECT_TRUE(o.json);
   EXPECT_EQ(o.config.config, "c.toml");
   EXPECT_EQ(o.config.sets, std::vector<std::string>{"dt=0.001"});
+}
+
+}  // namespace
+}  // namespace boidloop::cli
+
+namespace boidloop::cli {
+namespace {
+
+// README's table of keys is `info --markdown`, so that it follows the key table.
+TEST(InfoMarkdown, IsTheReadmesTableOfKeys) {
+  std::ifstream in(std::string(BOIDLOOP_SOURCE_DIR) + "/README.md");
+  ASSERT_TRUE(in);
+  const std::string readme{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string begin = "<!-- keys: the output of `boidloop info --markdown`";
+  const auto a = readme.find(begin);
+  ASSERT_NE(a, std::string::npos);
+  const auto first_row = readme.find('\n', a) + 1;
+  const auto b = readme.find("<!-- end of keys -->", first_row);
+  ASSERT_NE(b, std::string::npos);
+  EXPECT_EQ(readme.substr(first_row, b - first_row), keys_markdown())
+      << "regenerate README's table with `boidloop info --markdown`";
+  for (const KeySpec& spec : key_specs())
+    EXPECT_TRUE(contains(keys_markdown(), "| `" + std::string(spec.name) + "` |")) << spec.name;
 }
 
 }  // namespace

@@ -2,7 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <set>
+#include <string>
 
 namespace boidloop {
 namespace {
@@ -109,6 +116,70 @@ TEST(Params, FixedDensityScalingIsTheIdentityAtTheReferenceSize) {
   EXPECT_DOUBLE_EQ(q.mass_ratio, 5);
   // The spring rest length in the reference units stays 2 pi / 150.
   EXPECT_DOUBLE_EQ(2.0 / q.n_nodes, 1.0 / p.n_nodes);
+}
+
+// A new key is one member of Params and one entry of the table: every surface that reads keys
+// iterates key_specs() and names none of them. Each of these files may spell only the keys listed
+// with it, for the reason given; a key named anywhere else in them is a list kept by hand.
+TEST(Params, TheSurfacesOfTheTableNameNoKey) {
+  const std::map<std::string, std::set<std::string>> surfaces{
+      {"src/core/params_toml.cpp", {}},
+      {"src/io/config.cpp", {}},
+      {"src/io/config_value.hpp", {}},
+      {"src/io/params_json.cpp", {}},
+      {"src/cli/info_command.cpp", {}},
+      {"src/sweep/spec.cpp", {"seed"}},  // a sweep sets each run's seed from [sweep] seed
+      {"python/src/params_bindings.cpp", {}},
+      {"web/src/bindings.cpp", {"seed"}},           // reset(seed): the Run panel's seed
+      {"web/page/controls.js", {"seed", "start"}},  // the Run panel sets these two
+      {"web/page/toml.js", {}},
+  };
+  for (const auto& [file, allowed] : surfaces) {
+    std::ifstream in(std::filesystem::path(BOIDLOOP_SOURCE_DIR) / file);
+    ASSERT_TRUE(in) << file;
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    for (const KeySpec& spec : key_specs()) {
+      const std::string name(spec.name);
+      if (allowed.contains(name)) continue;
+      for (const char quote : {'"', '\''}) {
+        const std::string literal = quote + name + quote;
+        EXPECT_EQ(text.find(literal), std::string::npos) << file << " names " << literal;
+      }
+    }
+  }
+}
+
+TEST(Params, ChoicesAreSpelledInTheOrderOfTheirEnums) {
+  EXPECT_EQ(to_string(Start::rotating), "rotating");
+  EXPECT_EQ(to_string(Start::still), "still");
+  EXPECT_EQ(to_string(Integrator::semi_implicit), "semi_implicit");
+  EXPECT_EQ(to_string(Integrator::explicit_euler), "explicit_euler");
+  EXPECT_EQ(to_string(PairPrecision::double_precision), "double");
+  EXPECT_EQ(to_string(PairPrecision::mixed), "mixed");
+  const KeySpec& start = *find_key("start");
+  EXPECT_EQ(start.max, 1);  // two spellings
+  EXPECT_EQ(choice_text(start, 2), "");
+}
+
+TEST(Params, TheTableDescribesEachKeyOnce) {
+  std::set<std::string_view> names;
+  for (const KeySpec& spec : key_specs()) {
+    EXPECT_TRUE(names.insert(spec.name).second) << spec.name;
+    EXPECT_NE(std::find(kParamTables.begin(), kParamTables.end(), spec.table), kParamTables.end())
+        << spec.name;
+    EXPECT_FALSE(spec.meaning.empty()) << spec.name;
+    ASSERT_NE(spec.get, nullptr) << spec.name;
+    ASSERT_NE(spec.set, nullptr) << spec.name;
+    // The accessor reaches its own member: setting the default through it changes nothing, and
+    // a value in range reads back.
+    Params p;
+    spec.set(p, spec.get(p));
+    EXPECT_EQ(p, Params{}) << spec.name;
+    if (spec.slider.lo != spec.slider.hi) {
+      EXPECT_LT(spec.slider.lo, spec.slider.hi) << spec.name;
+      EXPECT_FALSE(set_number(p, spec.name, spec.slider.hi)) << spec.name;
+    }
+  }
 }
 
 }  // namespace

@@ -9,6 +9,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -440,6 +442,16 @@ namespace {
 // The shipped default config is the defaults, key for key: it cannot drift from Params.
 TEST(DefaultConfig, IsTheDefaults) {
   EXPECT_EQ(load_config(BOIDLOOP_SOURCE_DIR "/configs/default.toml"), Params{});
+}
+
+TEST(DefaultConfig, IsTheWritersTextOfTheDefaults) {
+  std::ifstream in(BOIDLOOP_SOURCE_DIR "/configs/default.toml");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  // Its own two comment lines, then what params_toml writes after its first line.
+  const std::string written = params_toml(Params{});
+  const auto body = text.find('\n', text.find('\n') + 1) + 1;
+  EXPECT_EQ(text.substr(body), written.substr(written.find('\n') + 1))
+      << "regenerate configs/default.toml from a run's config.toml";
 }
 
 }  // namespace

@@ -183,21 +183,21 @@
   function applyPreset() {
     const series = $('preset-series').value;
     const i = Number($('preset-index').value) || 1;
-    const err = app.engine.setParams(boidloopControls.presetValues(app.module.keys(), series, i));
+    const err = app.engine.setParams(boidloopPresets.presetValues(app.module.keys(), series, i));
     if (err) { showError(err); return; }
     $('start').value = app.engine.getText('start');
     reset();
   }
 
   function fillPresets() {
-    for (const [name, s] of Object.entries(boidloopControls.SERIES)) {
+    for (const [name, s] of Object.entries(boidloopPresets.SERIES)) {
       const o = document.createElement('option');
       o.value = name;
       o.textContent = `${name}: ${s.varied}`;
       $('preset-series').appendChild(o);
     }
     const showIndex = () => {
-      const s = boidloopControls.SERIES[$('preset-series').value];
+      const s = boidloopPresets.SERIES[$('preset-series').value];
       $('preset-index').innerHTML = '';
       $('preset-index').hidden = !s;
       if (!s) return;
