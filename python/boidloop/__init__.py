@@ -26,14 +26,17 @@ from ._boidloop import (  # noqa: F401  (the public API)
     Sample,
     Simulation,
     State,
+    Trajectory,
     __version__,
     linear_theory,
+    read_state_csv,
 )
 from . import _boidloop
+from .run import Run, load_run
 
 # help(), repr() and pickle name the classes where users import them from.
 for _cls in (ConfigError, FormatError, NonFiniteError, Params, ParamsTypeError, Sample,
-             Simulation, State):
+             Simulation, State, Trajectory):
     _cls.__module__ = "boidloop"
 del _cls
 
@@ -48,9 +51,9 @@ Params.__reduce__ = lambda self: (_params_from_toml, (self.to_toml(),))
 
 __all__ = [
     "ConfigError", "FormatError", "NonFiniteError", "Params", "ParamsTypeError", "Sample",
-    "Simulation", "State",
+    "Run", "Simulation", "State", "Trajectory",
     "analyze", "classify", "fourier_modes", "linear_theory", "observables", "sample",
-    "samples_from_timeseries", "timeseries",
+    "load_run", "read_state_csv", "samples_from_timeseries", "timeseries",
 ]
 
 

@@ -32,6 +32,9 @@ void bind_samples(py::module_& m);
 /// Observables, Fourier modes, classification and the linear theory of Sec. III C.
 void bind_analysis(py::module_& m);
 
+/// The files of a run directory: their names, the final state, the trajectory frame by frame.
+void bind_runs(py::module_& m);
+
 /// A __reduce__ that refuses to pickle, with `advice`: without one, pickle protocols 0 and 1 would
 /// make an instance without a C++ object and abort the interpreter.
 void refuse_pickle(py::handle cls, const std::string& advice);

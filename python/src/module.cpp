@@ -19,4 +19,5 @@ PYBIND11_MODULE(_boidloop, m) {
   bp::bind_samples(m);
   bp::bind_analysis(m);
   bp::bind_simulation(m);
+  bp::bind_runs(m);
 }

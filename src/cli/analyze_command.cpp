@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "io/run_files.hpp"
 #include "analysis/run_analysis.hpp"
 #include "analysis/timeseries.hpp"
 #include "io/atomic_file.hpp"
@@ -34,7 +35,8 @@ CLI::App* add_analyze_command(CLI::App& app, AnalyzeOptions& o) {
 
 int analyze_command(const AnalyzeOptions& o) {
   const fs::path dir = o.run_dir;
-  Params p = io::load_config((dir / "config.toml").string());
+  const io::RunFiles files(dir);
+  Params p = files.read_config();
   for (const auto& s : o.sets) {
     const std::string key = s.substr(0, s.find('='));
     const KeySpec* spec =
@@ -47,13 +49,13 @@ int analyze_command(const AnalyzeOptions& o) {
   }
   if (auto err = validate(p)) throw io::ConfigError(*err);
 
-  const io::GsdReader reader((dir / "trajectory.gsd").string());
+  const io::GsdReader reader(files.trajectory().string());
   TimeSeries ts(ObserveOptions{p.border_band});
   for (std::int64_t k = 0; k < reader.n_frames(); ++k) ts.record(reader.read_state(k), p.dt);
   const RunAnalysis a = analyze_run(p, ts.samples());
   nlohmann::json j = io::analysis_json(a);
   j["frames"] = reader.n_frames();
-  j["source"] = (dir / "trajectory.gsd").string();
+  j["source"] = files.trajectory().string();
   const std::string text = j.dump(2) + "\n";
   std::fputs(text.c_str(), stdout);
   if (o.write) io::write_file_atomic(dir / "analysis.json", text);

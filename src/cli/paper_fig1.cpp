@@ -2,6 +2,7 @@
 
 #include <filesystem>
 
+#include "io/run_files.hpp"
 #include "io/state_csv.hpp"
 #include "render/montage.hpp"
 
@@ -49,7 +50,7 @@ render::MontageRow montage_row(const std::string& series, const std::vector<Pres
   render::MontageRow row;
   row.title = fig1_row_title(series);
   for (const PresetRun& run : runs)
-    row.panels.push_back({io::read_state_csv((run.record.dir / "final_state.csv").string()),
+    row.panels.push_back({io::RunFiles(run.record.dir).read_final_state(),
                           render::format_value(run.varied.front().second)});
   return row;
 }

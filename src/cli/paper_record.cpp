@@ -5,6 +5,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "io/run_files.hpp"
 #include "cli/paper_table.hpp"
 #include "io/state_csv.hpp"
 
@@ -60,17 +61,18 @@ GrowthRecord growth_of(const nlohmann::json& g) {
 double RunRecord::param(const std::string& key) const {
   const auto it = params.find(key);
   if (it == params.end() || !it->is_number())
-    throw std::runtime_error((dir / "summary.json").string() + ": no number params." + key);
+    throw std::runtime_error(io::RunFiles(dir).summary().string() + ": no number params." + key);
   return it->get<double>();
 }
 
 RunRecord read_run_record(const fs::path& dir) {
-  const fs::path file = dir / "summary.json";
+  const io::RunFiles files(dir);
+  const fs::path file = files.summary();
   const nlohmann::json j = read_json(file);
   RunRecord r;
   r.dir = dir;
   r.status = at(j, {"status"}, file).get<std::string>();
-  if (r.status != "completed")
+  if (r.status != io::to_string(io::RunStatus::completed))
     throw std::runtime_error(file.string() + ": the run " + r.status + ": " +
                              j.value("message", std::string("(no message)")));
   r.params = at(j, {"params"}, file);
@@ -87,12 +89,12 @@ RunRecord read_run_record(const fs::path& dir) {
   r.band_10_20 = number_or_nan(a, "band_10_20");
   r.growth_3_7 = growth_of(at(j, {"analysis", "growth_3_7"}, file));
   r.growth_10_20 = growth_of(at(j, {"analysis", "growth_10_20"}, file));
-  r.curvature = dominant_curvature_mode(io::read_state_csv((dir / "final_state.csv").string()));
+  r.curvature = dominant_curvature_mode(files.read_final_state());
   return r;
 }
 
 BandSeries read_band_series(const fs::path& dir) {
-  const auto cols = read_csv_columns(dir / "timeseries.csv", {"t", "band_3_7", "band_10_20"});
+  const auto cols = read_csv_columns(io::RunFiles(dir).timeseries(), {"t", "band_3_7", "band_10_20"});
   return {cols[0], cols[1], cols[2]};
 }
 

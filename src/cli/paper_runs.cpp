@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <optional>
 
+#include "io/run_files.hpp"
 #include "cli/progress.hpp"
 #include "sweep/sweep.hpp"
 
@@ -16,7 +17,7 @@ namespace {
 std::string failure_message(const fs::path& dir) {
   return "run " + dir.string() +
          " did not complete (see its summary.json, or the status and message columns of " +
-         (dir.parent_path() / "results.csv").string() + ")";
+         io::SweepFiles(dir.parent_path()).results_csv().string() + ")";
 }
 
 }  // namespace

@@ -149,7 +149,7 @@ int run_command(const RunOptions& o) {
   const sweep::RunDirResult r = sweep::run_in_dir(dir, p, std::move(start), ro);
   bar.finish(r.last_step - r.first_step);
 
-  if (r.info.status == "failed") {
+  if (r.info.status == io::RunStatus::failed) {
     std::fprintf(stderr,
                  "boidloop: error: the simulation became non-finite: %s\n"
                  "  the last finite sample (step %lld) is in %s/final_state.csv\n",

@@ -141,7 +141,7 @@ nlohmann::json summary_json(const Params& p, const RunInfo& run, const Observabl
     phases[std::string(kPhaseNames[k])] = profile.seconds(static_cast<Phase>(k));
   return {
       {"version", BOIDLOOP_VERSION},
-      {"status", run.status},
+      {"status", to_string(run.status)},
       {"message", run.message},
       {"seed", p.seed},
       {"threads", run.threads},

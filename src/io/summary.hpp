@@ -10,11 +10,12 @@
 #include "core/model.hpp"
 #include "core/profile.hpp"
 #include "io/params_json.hpp"
+#include "io/run_files.hpp"
 
 namespace boidloop::io {
 
 struct RunInfo {
-  std::string status = "completed";  // "completed" or "failed"
+  RunStatus status = RunStatus::completed;
   std::string message;               // why it failed
   std::int64_t steps = 0;            // steps taken
   double t = 0;                      // time reached, t_R

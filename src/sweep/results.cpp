@@ -114,7 +114,7 @@ ResultRow result_row(const SweepSpec& spec, const RunPoint& r, const nlohmann::j
 ResultRow failed_row(const SweepSpec& spec, const RunPoint& r, const std::string& message) {
   ResultRow row = head(spec, r, io::params_json(r.params));
   for (const auto& c : kColumns) row[c.name] = nullptr;
-  row["status"] = "failed";
+  row["status"] = io::to_string(io::RunStatus::failed);
   row["message"] = message;
   return row;
 }

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cstdio>
 
+#include "io/run_files.hpp"
 #include "analysis/run_analysis.hpp"
 #include "analysis/timeseries.hpp"
 #include "core/checks.hpp"
@@ -65,7 +66,7 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const Ru
       record(sim.step_count() == end);
     }
   } catch (const NonFiniteError& e) {
-    r.info.status = "failed";
+    r.info.status = io::RunStatus::failed;
     r.info.message = e.what();
   }
   r.info.wall_seconds =
@@ -77,20 +78,21 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const Ru
 
 nlohmann::json write_outputs(const fs::path& dir, const Params& p, const Simulated& r,
                              const TimeSeries& ts, const Profile& profile) {
-  io::write_file_atomic(dir / "config.toml", params_toml(p));
-  io::write_file_atomic(dir / "timeseries.csv", io::timeseries_to_csv(ts));
-  io::write_file_atomic(dir / "final_state.csv", io::state_to_csv(r.last_good));
-  io::write_checkpoint((dir / "checkpoint.bin").string(), p, r.last_good);
+  const io::RunFiles files(dir);
+  io::write_file_atomic(files.config(), params_toml(p));
+  io::write_file_atomic(files.timeseries(), io::timeseries_to_csv(ts));
+  io::write_file_atomic(files.final_state(), io::state_to_csv(r.last_good));
+  io::write_checkpoint(files.checkpoint().string(), p, r.last_good);
   render::SnapshotStyle style;
   char label[64];
   std::snprintf(label, sizeof label, "t = %.1f t_R", r.info.t);
   style.label = label;
-  render::write_png(r.last_good, style, (dir / "final.png").string());
+  render::write_png(r.last_good, style, files.final_png().string());
   // The summary goes last: its presence marks a finished run directory.
   const ObserveOptions opt{p.border_band};
   auto summary =
       io::summary_json(p, r.info, observe(r.last_good, opt), profile, analyze_run(p, ts.samples()));
-  io::write_file_atomic(dir / "summary.json", summary.dump(2) + "\n");
+  io::write_file_atomic(files.summary(), summary.dump(2) + "\n");
   return summary;
 }
 
@@ -103,7 +105,7 @@ RunDirResult run_in_dir(const fs::path& dir, const Params& p, std::optional<Stat
   const std::int64_t first = sim.state().step;
   TimeSeries ts(ObserveOptions{p.border_band});
   std::optional<io::GsdWriter> gsd;
-  if (p.gsd_every > 0) gsd.emplace((dir / "trajectory.gsd").string());
+  if (p.gsd_every > 0) gsd.emplace(io::RunFiles(dir).trajectory().string());
   Simulated r = simulate(sim, ts, gsd ? &*gsd : nullptr, o);
   if (gsd) gsd->close();
   r.info.init = o.init;
@@ -116,8 +118,7 @@ RunDirResult run_in_dir(const fs::path& dir, const Params& p, std::optional<Stat
 }
 
 bool run_dir_complete(const fs::path& dir) {
-  std::error_code ec;
-  return fs::is_regular_file(dir / "summary.json", ec);
+  return io::RunFiles(dir).complete();
 }
 
 }  // namespace boidloop::sweep

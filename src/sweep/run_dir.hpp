@@ -22,7 +22,7 @@ struct RunDirOptions {
 };
 
 struct RunDirResult {
-  io::RunInfo info;         // status "failed" when the state became non-finite
+  io::RunInfo info;         // failed when the state became non-finite
   std::int64_t first_step;  // the step the run started from
   std::int64_t last_step;   // the step of the last finite sample (final_state.csv)
   nlohmann::json summary;   // what summary.json holds

@@ -17,6 +17,7 @@
 #include "core/params_toml.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
+#include "io/run_files.hpp"
 #include "sweep/comm.hpp"
 #include "sweep/points.hpp"
 #include "sweep/results.hpp"
@@ -98,18 +99,19 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
   auto lock = std::make_unique<SweepLock>(out);
 
   const std::string plan = plan_text(spec, runs);
-  const fs::path plan_path = out / "sweep.json";
+  const fs::path plan_path = io::SweepFiles(out).plan();
   if (fs::exists(plan_path, ec) && read_all(plan_path) != plan)
     throw io::ConfigError("--out " + o.out +
                           ": it holds a different sweep (its sweep.json "
                           "differs from the runs of " +
                           spec.source + "); --resume continues only the same sweep");
   io::write_file_atomic(plan_path, plan);
-  fs::remove(io::temporary_name(out / "results.csv"), ec);
-  fs::remove(io::temporary_name(out / "results.jsonl"), ec);
-  csv =
-      std::make_unique<ResultsFile>(out / "results.csv", ResultsFile::Kind::csv, csv_header(spec));
-  jsonl = std::make_unique<ResultsFile>(out / "results.jsonl", ResultsFile::Kind::jsonl, "");
+  fs::remove(io::temporary_name(io::SweepFiles(out).results_csv()), ec);
+  fs::remove(io::temporary_name(io::SweepFiles(out).results_jsonl()), ec);
+  csv = std::make_unique<ResultsFile>(io::SweepFiles(out).results_csv(), ResultsFile::Kind::csv,
+                                      csv_header(spec));
+  jsonl = std::make_unique<ResultsFile>(io::SweepFiles(out).results_jsonl(),
+                                        ResultsFile::Kind::jsonl, "");
 
   Prepared p;
   p.lock = std::move(lock);
@@ -117,7 +119,8 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
     const RunPoint& r = runs[i];
     const fs::path dir = out / r.dir_name;
     if (run_dir_complete(dir)) {
-      const auto summary = nlohmann::json::parse(read_all(dir / "summary.json"), nullptr, false);
+      const auto summary =
+          nlohmann::json::parse(read_all(io::RunFiles(dir).summary()), nullptr, false);
       if (!summary.is_discarded()) {
         const RunKey key{r.index, r.replica};
         const ResultRow row = result_row(spec, r, summary);
@@ -290,7 +293,7 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
     csv->append(row);
     jsonl->append(row);
     ++ran;
-    if (!o.quiet && row["status"] != "completed")
+    if (!o.quiet && row["status"] != io::to_string(io::RunStatus::completed))
       std::fprintf(stderr, "\nboidloop: run %s failed: %s\n", row["dir"].get<std::string>().c_str(),
                    row["message"].get<std::string>().c_str());
     if (o.progress) o.progress(ran, todo);
@@ -321,7 +324,9 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
     jsonl->finish(order);
     int failed = 0;
     for (const auto& line : jsonl->lines())
-      if (nlohmann::json::parse(line).value("status", "") != "completed") ++failed;
+      if (nlohmann::json::parse(line).value("status", "") !=
+          io::to_string(io::RunStatus::completed))
+        ++failed;
     counts = std::to_string(failed) + " " + std::to_string(prep.done_before);
   }
   comm.broadcast(counts);

@@ -48,7 +48,7 @@ TEST_F(RunDirTest, WritesTheFilesOfRun) {
     EXPECT_TRUE(fs::is_regular_file(dir_ / f)) << f;
   EXPECT_FALSE(fs::exists(dir_ / "trajectory.gsd"));  // gsd_every = 0
   EXPECT_TRUE(run_dir_complete(dir_));
-  EXPECT_EQ(r.info.status, "completed");
+  EXPECT_EQ(r.info.status, io::RunStatus::completed);
   EXPECT_EQ(r.info.steps, 20);
   EXPECT_EQ(r.first_step, 0);
   EXPECT_EQ(r.last_step, 20);
@@ -84,7 +84,7 @@ TEST_F(RunDirTest, NonFiniteRunIsFailedWithItsLastGoodState) {
   p.dt = 0.5;  // far beyond the stability limit: the springs blow up
   p.t_max = 200;
   const RunDirResult r = run_in_dir(dir_, p, std::nullopt, {});
-  EXPECT_EQ(r.info.status, "failed");
+  EXPECT_EQ(r.info.status, io::RunStatus::failed);
   EXPECT_NE(r.info.message.find("nan"), std::string::npos) << r.info.message;
   EXPECT_LT(r.last_step, 400);
   EXPECT_TRUE(run_dir_complete(dir_));  // a failed run is finished too: its summary says why

@@ -1,0 +1,58 @@
+#include "io/run_files.hpp"
+
+#include "core/errors.hpp"
+#include "io/config.hpp"
+#include "io/state_csv.hpp"
+#include "io/text_file.hpp"
+
+namespace boidloop::io {
+
+namespace fs = std::filesystem;
+
+std::string_view to_string(RunStatus s) {
+  return s == RunStatus::completed ? "completed" : "failed";
+}
+
+std::optional<RunStatus> parse_run_status(std::string_view text) {
+  for (const RunStatus s : {RunStatus::completed, RunStatus::failed})
+    if (to_string(s) == text) return s;
+  return std::nullopt;
+}
+
+namespace {
+bool is_file(const fs::path& p) {
+  std::error_code ec;
+  return fs::is_regular_file(p, ec);
+}
+}  // namespace
+
+bool RunFiles::complete() const {
+  return is_file(summary());
+}
+
+bool RunFiles::has_trajectory() const {
+  return is_file(trajectory());
+}
+
+bool RunFiles::has_final_state() const {
+  return is_file(final_state());
+}
+
+nlohmann::json RunFiles::read_summary() const {
+  const std::string path = summary().string();
+  const std::string text = read_text(path, "summary file");
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object())
+    throw InputError(path + ": not a JSON object (a summary.json of boidloop run)");
+  return j;
+}
+
+Params RunFiles::read_config() const {
+  return load_config(config().string());
+}
+
+State RunFiles::read_final_state() const {
+  return read_state_csv(final_state().string());
+}
+
+}  // namespace boidloop::io

@@ -1,0 +1,86 @@
+#pragma once
+// The files of a run directory and of a sweep directory: their names, and reading what a finished
+// run left. Every command and the Python module find a run's files through here, so that a name
+// is spelled once.
+
+#include <array>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "core/params.hpp"
+#include "core/state.hpp"
+
+namespace boidloop::io {
+
+/// How a run ended, as summary.json's "status" says.
+enum class RunStatus { completed, failed };
+
+std::string_view to_string(RunStatus s);
+
+/// The status spelled `text`, or nothing.
+std::optional<RunStatus> parse_run_status(std::string_view text);
+
+/// A run directory: what `boidloop run` writes and `sweep` writes for each of its runs.
+class RunFiles {
+ public:
+  static constexpr std::string_view kConfig = "config.toml";
+  static constexpr std::string_view kSummary = "summary.json";
+  static constexpr std::string_view kTimeseries = "timeseries.csv";
+  static constexpr std::string_view kTrajectory = "trajectory.gsd";
+  static constexpr std::string_view kFinalState = "final_state.csv";
+  static constexpr std::string_view kCheckpoint = "checkpoint.bin";
+  static constexpr std::string_view kFinalPng = "final.png";
+  /// Every file, in the order a run writes them (summary.json last: it marks a finished run).
+  static constexpr std::array<std::string_view, 7> kAll{
+      kConfig, kTimeseries, kTrajectory, kFinalState, kCheckpoint, kFinalPng, kSummary};
+
+  explicit RunFiles(std::filesystem::path dir) : dir_(std::move(dir)) {}
+
+  const std::filesystem::path& dir() const { return dir_; }
+  std::filesystem::path config() const { return dir_ / kConfig; }
+  std::filesystem::path summary() const { return dir_ / kSummary; }
+  std::filesystem::path timeseries() const { return dir_ / kTimeseries; }
+  std::filesystem::path trajectory() const { return dir_ / kTrajectory; }
+  std::filesystem::path final_state() const { return dir_ / kFinalState; }
+  std::filesystem::path checkpoint() const { return dir_ / kCheckpoint; }
+  std::filesystem::path final_png() const { return dir_ / kFinalPng; }
+
+  /// True when the directory holds a summary.json: it is written last, so the run there ended.
+  bool complete() const;
+  bool has_trajectory() const;
+  bool has_final_state() const;
+
+  /// summary.json, parsed; InputError naming the file when it is missing or not JSON.
+  nlohmann::json read_summary() const;
+  /// config.toml (ConfigError naming the file and line).
+  Params read_config() const;
+  /// final_state.csv (FormatError naming the file and line).
+  State read_final_state() const;
+
+ private:
+  std::filesystem::path dir_;
+};
+
+/// A sweep directory: its plan, its tables, and one run directory per run.
+class SweepFiles {
+ public:
+  static constexpr std::string_view kPlan = "sweep.json";
+  static constexpr std::string_view kResultsCsv = "results.csv";
+  static constexpr std::string_view kResultsJsonl = "results.jsonl";
+
+  explicit SweepFiles(std::filesystem::path dir) : dir_(std::move(dir)) {}
+
+  const std::filesystem::path& dir() const { return dir_; }
+  std::filesystem::path plan() const { return dir_ / kPlan; }
+  std::filesystem::path results_csv() const { return dir_ / kResultsCsv; }
+  std::filesystem::path results_jsonl() const { return dir_ / kResultsJsonl; }
+  RunFiles run(std::string_view name) const { return RunFiles(dir_ / name); }
+
+ private:
+  std::filesystem::path dir_;
+};
+
+}  // namespace boidloop::io

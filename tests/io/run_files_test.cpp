@@ -1,0 +1,95 @@
+#include "io/run_files.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <random>
+#include <string>
+
+#include "core/errors.hpp"
+
+namespace boidloop::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(RunStatus, SpellsAndParsesBothStatuses) {
+  EXPECT_EQ(to_string(RunStatus::completed), "completed");
+  EXPECT_EQ(to_string(RunStatus::failed), "failed");
+  EXPECT_EQ(parse_run_status("failed"), RunStatus::failed);
+  EXPECT_EQ(parse_run_status("completed"), RunStatus::completed);
+  EXPECT_FALSE(parse_run_status("done"));
+}
+
+TEST(RunFiles, NamesEachFileInItsDirectory) {
+  const RunFiles f("some/run");
+  EXPECT_EQ(f.summary(), fs::path("some/run/summary.json"));
+  EXPECT_EQ(f.config(), fs::path("some/run/config.toml"));
+  EXPECT_EQ(f.trajectory(), fs::path("some/run/trajectory.gsd"));
+  EXPECT_EQ(RunFiles::kAll.back(), RunFiles::kSummary);  // written last
+  const SweepFiles s("sweep");
+  EXPECT_EQ(s.plan(), fs::path("sweep/sweep.json"));
+  EXPECT_EQ(s.run("p0001-r0").summary(), fs::path("sweep/p0001-r0/summary.json"));
+}
+
+class RunFilesDir : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("boidloop_run_files_test_" + std::to_string(std::random_device{}()));
+    fs::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    fs::remove_all(dir_, ec);
+  }
+  fs::path dir_;
+};
+
+TEST_F(RunFilesDir, IsCompleteOnlyWithASummaryAndReadsIt) {
+  const RunFiles f(dir_);
+  EXPECT_FALSE(f.complete());
+  EXPECT_THROW(f.read_summary(), InputError);
+  std::ofstream(f.summary()) << "[1, 2]";
+  EXPECT_TRUE(f.complete());
+  try {
+    f.read_summary();
+    ADD_FAILURE() << "a JSON array read as a summary";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find(f.summary().string()), std::string::npos) << e.what();
+  }
+  std::ofstream(f.summary()) << R"({"status": "completed"})";
+  EXPECT_EQ(f.read_summary()["status"], "completed");
+  EXPECT_FALSE(f.has_trajectory());
+}
+
+// Every command finds a run's files through RunFiles: no other source spells one of their names
+// as a string literal.
+TEST(RunFiles, NoOtherSourceSpellsAFileName) {
+  const fs::path root = BOIDLOOP_SOURCE_DIR;
+  for (const char* top : {"src", "python/src", "python/boidloop", "web/src"}) {
+    for (const auto& entry : fs::recursive_directory_iterator(root / top)) {
+      if (!entry.is_regular_file()) continue;
+      const std::string rel = entry.path().lexically_relative(root).string();
+      if (rel.starts_with("src/io/run_files.")) continue;
+      std::ifstream in(entry.path());
+      const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+      for (const std::string_view name : RunFiles::kAll) {
+        for (const char quote : {'"', '\''}) {
+          const std::string literal = quote + std::string(name) + quote;
+          EXPECT_EQ(text.find(literal), std::string::npos) << rel << " spells " << literal;
+        }
+      }
+      for (const std::string_view name :
+           {SweepFiles::kPlan, SweepFiles::kResultsCsv, SweepFiles::kResultsJsonl}) {
+        const std::string literal = "\"" + std::string(name) + "\"";
+        EXPECT_EQ(text.find(literal), std::string::npos) << rel << " spells " << literal;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace boidloop::io
