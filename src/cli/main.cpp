@@ -6,6 +6,7 @@
 #include <exception>
 
 #include "cli/analyze_command.hpp"
+#include "cli/exit_status.hpp"
 #include "cli/info_command.hpp"
 #include "cli/paper_command.hpp"
 #include "cli/render_command.hpp"
@@ -26,7 +27,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", BOIDLOOP_VERSION);
   app.require_subcommand(1);
   app.footer(
-      "Exit status: 0 success, 1 the simulation failed, 2 bad input.\n"
+      "Exit status: 0 success, 1 the simulation failed (non-finite), 2 bad input (a config, an\n"
+      "argument, a file's content), 3 the environment failed (I/O, a missing tool, memory).\n"
       "Run `boidloop COMMAND --help` for a command's options.");
 
   RunOptions run;
@@ -47,8 +49,7 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? code(ExitStatus::success) : code(ExitStatus::bad_input);
   }
   try {
     if (run_cmd->parsed()) return run_command(run);
@@ -62,7 +63,7 @@ int main(int argc, char** argv) {
     // Under mpirun every rank reads the same input: one message is enough.
     if (boidloop::sweep::world_rank_from_environment() == 0)
       std::fprintf(stderr, "boidloop: error: %s\n", e.what());
-    return 2;
+    return code(exit_status_of(e));
   }
-  return 0;
+  return code(ExitStatus::success);
 }

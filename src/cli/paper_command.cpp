@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <thread>
 
+#include "cli/exit_status.hpp"
 #include "cli/paper_fig1.hpp"
 #include "cli/paper_fig2.hpp"
 #include "cli/paper_fig3.hpp"
@@ -93,11 +94,11 @@ int paper_command(const PaperOptions& o) {
     check_paper_tools(ctx.tools);
   } catch (const PaperError& e) {
     std::fprintf(stderr, "boidloop: paper: %s\n", e.what());
-    return 1;
+    return code(ExitStatus::environment);
   }
   std::error_code ec;
   fs::create_directories(ctx.out, ec);
-  if (ec) throw std::invalid_argument("--out " + o.out + ": cannot create it: " + ec.message());
+  if (ec) throw EnvironmentError("--out " + o.out + ": cannot create it: " + ec.message());
   const auto start = std::chrono::steady_clock::now();
   for (std::size_t i = 0; i < figures.size(); ++i) {
     const auto fig_start = std::chrono::steady_clock::now();
@@ -108,7 +109,7 @@ int paper_command(const PaperOptions& o) {
       make_figure(figures[i], ctx);
     } catch (const PaperError& e) {
       std::fprintf(stderr, "boidloop: paper: %s: %s\n", figures[i].c_str(), e.what());
-      return 1;
+      return code(ExitStatus::environment);
     }
     if (!o.quiet)
       std::fprintf(stderr, "boidloop: paper: wrote %s in %s\n",

@@ -5,8 +5,9 @@
 #include <iterator>
 #include <stdexcept>
 
-#include "io/run_files.hpp"
 #include "cli/paper_table.hpp"
+#include "core/errors.hpp"
+#include "io/run_files.hpp"
 #include "io/state_csv.hpp"
 
 namespace boidloop::cli {
@@ -17,11 +18,10 @@ namespace {
 
 nlohmann::json read_json(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open (is the run finished?)");
+  if (!in) throw InputError(path.string() + ": cannot open (is the run finished?)");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
-  if (j.is_discarded() || !j.is_object())
-    throw std::runtime_error(path.string() + ": not a JSON object");
+  if (j.is_discarded() || !j.is_object()) throw InputError(path.string() + ": not a JSON object");
   return j;
 }
 
@@ -32,8 +32,7 @@ const nlohmann::json& at(const nlohmann::json& j, std::initializer_list<const ch
   std::string where;
   for (const char* k : keys) {
     where += where.empty() ? k : std::string(".") + k;
-    if (!cur->is_object() || !cur->contains(k))
-      throw std::runtime_error(file.string() + ": no " + where);
+    if (!cur->is_object() || !cur->contains(k)) throw InputError(file.string() + ": no " + where);
     cur = &(*cur)[k];
   }
   return *cur;
@@ -61,7 +60,7 @@ GrowthRecord growth_of(const nlohmann::json& g) {
 double RunRecord::param(const std::string& key) const {
   const auto it = params.find(key);
   if (it == params.end() || !it->is_number())
-    throw std::runtime_error(io::RunFiles(dir).summary().string() + ": no number params." + key);
+    throw InputError(io::RunFiles(dir).summary().string() + ": no number params." + key);
   return it->get<double>();
 }
 
@@ -73,8 +72,8 @@ RunRecord read_run_record(const fs::path& dir) {
   r.dir = dir;
   r.status = at(j, {"status"}, file).get<std::string>();
   if (r.status != io::to_string(io::RunStatus::completed))
-    throw std::runtime_error(file.string() + ": the run " + r.status + ": " +
-                             j.value("message", std::string("(no message)")));
+    throw InputError(file.string() + ": the run " + r.status + ": " +
+                     j.value("message", std::string("(no message)")));
   r.params = at(j, {"params"}, file);
   const nlohmann::json& c = at(j, {"analysis", "classification"}, file);
   r.flock = at(j, {"analysis", "classification", "flock"}, file).get<std::string>();
@@ -94,7 +93,8 @@ RunRecord read_run_record(const fs::path& dir) {
 }
 
 BandSeries read_band_series(const fs::path& dir) {
-  const auto cols = read_csv_columns(io::RunFiles(dir).timeseries(), {"t", "band_3_7", "band_10_20"});
+  const auto cols =
+      read_csv_columns(io::RunFiles(dir).timeseries(), {"t", "band_3_7", "band_10_20"});
   return {cols[0], cols[1], cols[2]};
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <stdexcept>
 
+#include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 
 namespace boidloop::cli {
@@ -70,14 +71,14 @@ std::vector<std::string> split_commas(const std::string& line) {
 std::vector<std::vector<double>> read_csv_columns(const std::filesystem::path& path,
                                                   const std::vector<std::string>& names) {
   std::ifstream in(path);
-  if (!in) throw std::runtime_error(path.string() + ": cannot open");
+  if (!in) throw InputError(path.string() + ": cannot open");
   std::string line;
-  if (!std::getline(in, line)) throw std::runtime_error(path.string() + ": empty, no header");
+  if (!std::getline(in, line)) throw InputError(path.string() + ": empty, no header");
   const std::vector<std::string> header = split_commas(line);
   std::vector<std::size_t> index;
   for (const auto& n : names) {
     const auto it = std::find(header.begin(), header.end(), n);
-    if (it == header.end()) throw std::runtime_error(path.string() + ": no column '" + n + "'");
+    if (it == header.end()) throw InputError(path.string() + ": no column '" + n + "'");
     index.push_back(static_cast<std::size_t>(it - header.begin()));
   }
   std::vector<std::vector<double>> cols(names.size());
@@ -87,11 +88,11 @@ std::vector<std::vector<double>> read_csv_columns(const std::filesystem::path& p
     for (std::size_t c = 0; c < index.size(); ++c) {
       const std::string where =
           path.string() + ":" + std::to_string(line_no) + ": column '" + names[c] + "'";
-      if (index[c] >= cells.size()) throw std::runtime_error(where + " is missing");
+      if (index[c] >= cells.size()) throw InputError(where + " is missing");
       char* end = nullptr;
       const double v = std::strtod(cells[index[c]].c_str(), &end);
       if (end == cells[index[c]].c_str() || *end != '\0')
-        throw std::runtime_error(where + " = '" + cells[index[c]] + "' is not a number");
+        throw InputError(where + " = '" + cells[index[c]] + "' is not a number");
       cols[c].push_back(v);
     }
   }

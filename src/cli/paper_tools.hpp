@@ -7,12 +7,14 @@
 #include <string>
 #include <vector>
 
+#include "core/errors.hpp"
+
 namespace boidloop::cli {
 
 /// A figure that cannot be made (missing tool, failed plot); what() is the whole message.
-class PaperError : public std::runtime_error {
+class PaperError : public EnvironmentError {
  public:
-  using std::runtime_error::runtime_error;
+  using EnvironmentError::EnvironmentError;
 };
 
 struct PaperTools {

@@ -6,12 +6,15 @@
 #include <filesystem>
 #include <sstream>
 
+#include "cli/exit_status.hpp"
 #include "cli/progress.hpp"
 #include "core/checks.hpp"
+#include "core/errors.hpp"
 #include "core/simulation.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/gsd.hpp"
+#include "io/run_files.hpp"
 #include "io/state_csv.hpp"
 #include "sweep/run_dir.hpp"
 
@@ -128,16 +131,14 @@ std::pair<Params, std::optional<State>> resolve_start(const RunOptions& o) {
 
 int run_command(const RunOptions& o) {
   auto [p, start] = resolve_start(o);
-  if (!check_constraints(p, o)) return 2;
+  if (!check_constraints(p, o)) return code(ExitStatus::bad_input);
 
   const fs::path dir = o.out.empty() ? default_out_dir() : o.out;
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir)) {
-    std::fprintf(stderr, "boidloop: error: cannot create output directory '%s': %s\n",
-                 dir.string().c_str(), ec ? ec.message().c_str() : "not a directory");
-    return 2;
-  }
+  if (ec || !fs::is_directory(dir))
+    throw EnvironmentError("cannot create output directory '" + dir.string() +
+                           "': " + (ec ? ec.message() : "not a directory"));
 
   sweep::RunDirOptions ro;
   ro.threads = o.threads > 0 ? o.threads : max_threads();
@@ -152,9 +153,10 @@ int run_command(const RunOptions& o) {
   if (r.info.status == io::RunStatus::failed) {
     std::fprintf(stderr,
                  "boidloop: error: the simulation became non-finite: %s\n"
-                 "  the last finite sample (step %lld) is in %s/final_state.csv\n",
-                 r.info.message.c_str(), static_cast<long long>(r.last_step), dir.string().c_str());
-    return 1;
+                 "  the last finite sample (step %lld) is in %s\n",
+                 r.info.message.c_str(), static_cast<long long>(r.last_step),
+                 io::RunFiles(dir).final_state().string().c_str());
+    return code(ExitStatus::simulation_failed);
   }
   if (!o.quiet)
     std::fprintf(stderr, "boidloop: %lld steps in %s (%.0f steps/s, %d threads) -> %s\n",

@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <string>
 
+#include "cli/exit_status.hpp"
 #include "cli/progress.hpp"
 #include "io/config.hpp"
+#include "io/run_files.hpp"
 #include "sweep/comm.hpp"
 #include "sweep/points.hpp"
 #include "sweep/run_sweep.hpp"
@@ -123,7 +125,8 @@ int sweep_command(const SweepCommandOptions& o) {
   SweepProgress progress(!o.quiet);
   so.progress = [&progress](int done, int todo) { progress.update(done, todo); };
   const sweep::SweepReport r = sweep::run_sweep(spec, so);
-  if (sweep::Comm::world().rank() != 0) return r.failed > 0 ? 1 : 0;
+  const ExitStatus status = r.failed > 0 ? ExitStatus::simulation_failed : ExitStatus::success;
+  if (sweep::Comm::world().rank() != 0) return code(status);
   if (!o.quiet)
     std::fprintf(
         stderr, "boidloop: sweep %s: %d runs (%d done before, %d now) in %s%s -> %s\n",
@@ -132,11 +135,10 @@ int sweep_command(const SweepCommandOptions& o) {
   if (r.failed > 0) {
     std::fprintf(stderr,
                  "boidloop: error: %d of %d runs failed; see the status and message "
-                 "columns of %s/results.csv\n",
-                 r.failed, r.total, o.out.c_str());
-    return 1;
+                 "columns of %s\n",
+                 r.failed, r.total, io::SweepFiles(o.out).results_csv().string().c_str());
   }
-  return 0;
+  return code(status);
 }
 
 }  // namespace boidloop::cli

@@ -7,6 +7,8 @@
 #include <string>
 #include <system_error>
 
+#include "core/errors.hpp"
+
 namespace boidloop::io {
 
 std::filesystem::path temporary_name(const std::filesystem::path& path) {
@@ -21,7 +23,7 @@ void commit_file(const std::filesystem::path& tmp, const std::filesystem::path& 
   if (ec) {
     const std::string reason = ec.message();
     std::filesystem::remove(tmp, ec);
-    throw std::runtime_error("cannot write " + path.string() + ": " + reason);
+    throw EnvironmentError("cannot write " + path.string() + ": " + reason);
   }
 }
 
@@ -29,15 +31,14 @@ void write_file_atomic(const std::filesystem::path& path, std::string_view conte
   const auto tmp = temporary_name(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out)
-      throw std::runtime_error("cannot write " + path.string() + ": " + std::strerror(errno));
+    if (!out) throw EnvironmentError("cannot write " + path.string() + ": " + std::strerror(errno));
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.flush();
     if (!out) {
       out.close();
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      throw std::runtime_error("cannot write " + path.string() + ": write failed");
+      throw EnvironmentError("cannot write " + path.string() + ": write failed");
     }
   }
   commit_file(tmp, path);

@@ -1,5 +1,7 @@
 #include "io/gsd_file.hpp"
 
+#include "core/errors.hpp"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -339,7 +341,7 @@ GsdFileWriter::~GsdFileWriter() {
 void GsdFileWriter::create(std::string_view application, std::string_view schema,
                            std::uint32_t schema_version) {
   fd_ = open_file(path_, O_RDWR | O_CREAT | O_TRUNC);
-  if (fd_ < 0) throw std::runtime_error("cannot write " + path_ + ": " + system_reason());
+  if (fd_ < 0) throw EnvironmentError("cannot write " + path_ + ": " + system_reason());
   application_ = std::string(application.substr(0, kHeaderStringSize - 1));
   schema_ = std::string(schema.substr(0, kHeaderStringSize - 1));
   schema_version_ = schema_version;
@@ -360,7 +362,7 @@ void GsdFileWriter::create(std::string_view application, std::string_view schema
 
 void GsdFileWriter::open_for_append(std::string_view schema) {
   fd_ = open_file(path_, O_RDWR);
-  if (fd_ < 0) throw std::runtime_error("cannot append to " + path_ + ": " + system_reason());
+  if (fd_ < 0) throw EnvironmentError("cannot append to " + path_ + ": " + system_reason());
   try {
     Layout L = load(fd_, path_);
     if (L.schema != schema)
@@ -412,7 +414,7 @@ void GsdFileWriter::write_at(std::uint64_t offset, std::string_view bytes) {
     const ssize_t w = ::pwrite(fd_, p, left, static_cast<off_t>(offset));
     if (w < 0) {
       if (errno == EINTR) continue;
-      throw std::runtime_error("cannot write " + path_ + ": " + system_reason());
+      throw EnvironmentError("cannot write " + path_ + ": " + system_reason());
     }
     p += w;
     left -= static_cast<std::size_t>(w);
@@ -423,8 +425,8 @@ void GsdFileWriter::write_at(std::uint64_t offset, std::string_view bytes) {
 std::string GsdFileWriter::read_at(std::uint64_t offset, std::size_t size) const {
   std::string out(size, '\0');
   if (!read_fully(fd_, out.data(), size, offset))
-    throw std::runtime_error("cannot read back " + path_ + ": " +
-                             (errno ? system_reason() : std::string("file changed")));
+    throw EnvironmentError("cannot read back " + path_ + ": " +
+                           (errno ? system_reason() : std::string("file changed")));
   return out;
 }
 
@@ -544,7 +546,7 @@ void GsdFileWriter::end_frame() {
 void GsdFileWriter::flush() {
   if (fd_ < 0) return;
   if (::fdatasync(fd_) != 0 && errno != EINVAL && errno != EROFS)
-    throw std::runtime_error("cannot write " + path_ + ": " + system_reason());
+    throw EnvironmentError("cannot write " + path_ + ": " + system_reason());
 }
 
 void GsdFileWriter::close() {
@@ -552,7 +554,7 @@ void GsdFileWriter::close() {
   if (fd_ < 0) return;
   const int fd = std::exchange(fd_, -1);
   if (::close(fd) != 0 && errno != EINTR)
-    throw std::runtime_error("cannot write " + path_ + ": " + system_reason());
+    throw EnvironmentError("cannot write " + path_ + ": " + system_reason());
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -1,4 +1,5 @@
 #include "render/montage.hpp"
+#include "core/errors.hpp"
 #include "render/cairo_handles.hpp"
 
 #include <cairo-svg.h>
@@ -104,7 +105,7 @@ void draw_panel(cairo_t* cr, const MontagePanel& p, const PixelRect& box,
 }
 
 [[noreturn]] void fail(const std::string& path, const std::string& why) {
-  throw std::runtime_error("cannot write " + path + ": " + why);
+  throw EnvironmentError("cannot write " + path + ": " + why);
 }
 
 cairo_status_t draw_on(cairo_surface_t* surface, const std::vector<MontageRow>& rows,

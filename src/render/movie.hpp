@@ -11,15 +11,16 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/errors.hpp"
 #include "core/state.hpp"
 #include "render/snapshot.hpp"
 
 namespace boidloop::render {
 
 /// ffmpeg is missing, cannot be started, or failed; what() says which and quotes its messages.
-class MovieError : public std::runtime_error {
+class MovieError : public EnvironmentError {
  public:
-  using std::runtime_error::runtime_error;
+  using EnvironmentError::EnvironmentError;
 };
 
 struct MovieOptions {

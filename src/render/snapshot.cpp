@@ -1,4 +1,5 @@
 #include "render/snapshot.hpp"
+#include "core/errors.hpp"
 #include "render/cairo_handles.hpp"
 
 #include <cairo-svg.h>
@@ -96,7 +97,7 @@ void add_label(cairo_t* cr, const std::string& label, double height_px) {
 }
 
 [[noreturn]] void fail(const std::string& path, cairo_status_t status) {
-  throw std::runtime_error("cannot write " + path + ": " + cairo_status_to_string(status));
+  throw EnvironmentError("cannot write " + path + ": " + cairo_status_to_string(status));
 }
 
 // Draws onto `surface`; returns the first error met, from the context or the surface.

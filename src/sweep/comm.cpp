@@ -8,6 +8,8 @@
 
 #ifdef BOIDLOOP_HAVE_MPI
 #include <mpi.h>
+
+#include "core/errors.hpp"
 #endif
 
 namespace boidloop::sweep {
@@ -49,7 +51,7 @@ Comm::Comm() {
 #ifndef BOIDLOOP_HAVE_MPI
   // Each rank would run the whole sweep into the same directory.
   if (launched_by_mpi() && env_int({"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"}, 1) > 1)
-    throw std::runtime_error(
+    throw EnvironmentError(
         "this boidloop was built without MPI (no MPI found when it was configured), so under "
         "mpirun every rank would run the whole sweep; run it without mpirun, or install MPI "
         "(Debian: libopenmpi-dev) and build again");

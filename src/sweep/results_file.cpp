@@ -11,6 +11,7 @@
 #include <map>
 #include <stdexcept>
 
+#include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
 
@@ -26,8 +27,8 @@ std::string read_all(const fs::path& path) {
 }
 
 [[noreturn]] void system_error(const fs::path& path, const char* what) {
-  throw std::runtime_error("cannot " + std::string(what) + " " + path.string() + ": " +
-                           std::strerror(errno));
+  throw EnvironmentError("cannot " + std::string(what) + " " + path.string() + ": " +
+                         std::strerror(errno));
 }
 
 void sync_dir(const fs::path& dir) {

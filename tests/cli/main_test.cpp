@@ -23,7 +23,9 @@ TEST_F(MainCommand, HelpExitsZeroAndListsTheCommands) {
   EXPECT_EQ(r.exit_code, 0) << r;
   EXPECT_TRUE(contains(r.out, "run")) << r;
   EXPECT_TRUE(contains(r.out, "info")) << r;
-  EXPECT_TRUE(contains(r.out, "Exit status: 0 success, 1 the simulation failed, 2 bad input")) << r;
+  EXPECT_TRUE(contains(r.out, "Exit status: 0 success, 1 the simulation failed")) << r;
+  EXPECT_TRUE(contains(r.out, "2 bad input")) << r;
+  EXPECT_TRUE(contains(r.out, "3 the environment failed")) << r;
 }
 
 TEST_F(MainCommand, ShortHelpFlagWorks) {

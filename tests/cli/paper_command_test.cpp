@@ -45,14 +45,14 @@ TEST_F(PaperCli, UnknownFigureAndBadJobsAreBadInput) {
   EXPECT_TRUE(contains(r.err, "--out")) << r;
   write("a_file", "x");
   r = run({"paper", "fig3", "--out", "a_file"});
-  EXPECT_EQ(r.exit_code, 2) << r;
+  EXPECT_EQ(r.exit_code, 3) << r;  // the environment: --out cannot be made
   EXPECT_TRUE(contains(r.err, "--out a_file: cannot create it")) << r;
   EXPECT_EQ(read("a_file"), "x");
 }
 
 TEST_F(PaperCli, SourceTreeWithoutPresetsIsNamed) {
   const auto r = run({"paper", "fig3", "--out", "p", "--source-dir", dir().string()});
-  EXPECT_EQ(r.exit_code, 1) << r;
+  EXPECT_EQ(r.exit_code, 3) << r;  // the installation lacks its presets
   EXPECT_TRUE(contains(r.err, "no preset directory")) << r;
 }
 
