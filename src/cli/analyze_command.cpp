@@ -58,7 +58,7 @@ int analyze_command(const AnalyzeOptions& o) {
   j["source"] = files.trajectory().string();
   const std::string text = j.dump(2) + "\n";
   std::fputs(text.c_str(), stdout);
-  if (o.write) io::write_file_atomic(dir / "analysis.json", text);
+  if (o.write) io::write_file_atomic(files.analysis(), text);
   return 0;
 }
 

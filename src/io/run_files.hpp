@@ -33,9 +33,12 @@ class RunFiles {
   static constexpr std::string_view kFinalState = "final_state.csv";
   static constexpr std::string_view kCheckpoint = "checkpoint.bin";
   static constexpr std::string_view kFinalPng = "final.png";
+  static constexpr std::string_view kAnalysis = "analysis.json";  // `analyze --write`, not a run
   /// Every file, in the order a run writes them (summary.json last: it marks a finished run).
   static constexpr std::array<std::string_view, 7> kAll{
       kConfig, kTimeseries, kTrajectory, kFinalState, kCheckpoint, kFinalPng, kSummary};
+  /// The files written into a run directory later, by other commands.
+  static constexpr std::array<std::string_view, 1> kLater{kAnalysis};
 
   explicit RunFiles(std::filesystem::path dir) : dir_(std::move(dir)) {}
 
@@ -47,6 +50,7 @@ class RunFiles {
   std::filesystem::path final_state() const { return dir_ / kFinalState; }
   std::filesystem::path checkpoint() const { return dir_ / kCheckpoint; }
   std::filesystem::path final_png() const { return dir_ / kFinalPng; }
+  std::filesystem::path analysis() const { return dir_ / kAnalysis; }
 
   /// True when the directory holds a summary.json: it is written last, so the run there ended.
   bool complete() const;
@@ -70,6 +74,7 @@ class SweepFiles {
   static constexpr std::string_view kPlan = "sweep.json";
   static constexpr std::string_view kResultsCsv = "results.csv";
   static constexpr std::string_view kResultsJsonl = "results.jsonl";
+  static constexpr std::string_view kLock = "sweep.lock";  // held by the sweep that writes here
 
   explicit SweepFiles(std::filesystem::path dir) : dir_(std::move(dir)) {}
 
@@ -77,6 +82,7 @@ class SweepFiles {
   std::filesystem::path plan() const { return dir_ / kPlan; }
   std::filesystem::path results_csv() const { return dir_ / kResultsCsv; }
   std::filesystem::path results_jsonl() const { return dir_ / kResultsJsonl; }
+  std::filesystem::path lock() const { return dir_ / kLock; }
   RunFiles run(std::string_view name) const { return RunFiles(dir_ / name); }
 
  private:

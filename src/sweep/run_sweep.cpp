@@ -14,6 +14,7 @@
 #include <mutex>
 #include <thread>
 
+#include "core/errors.hpp"
 #include "core/params_toml.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
@@ -95,7 +96,7 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
   if (fs::exists(out, ec) && !fs::is_directory(out, ec))
     throw io::ConfigError("--out " + o.out + ": exists and is not a directory");
   fs::create_directories(out, ec);
-  if (ec) throw io::ConfigError("--out " + o.out + ": cannot create: " + ec.message());
+  if (ec) throw EnvironmentError("--out " + o.out + ": cannot create: " + ec.message());
   auto lock = std::make_unique<SweepLock>(out);
 
   const std::string plan = plan_text(spec, runs);
@@ -256,17 +257,22 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
 
   std::unique_ptr<ResultsFile> csv, jsonl;
   Prepared prep;
+  // What went wrong on rank 0, for every rank to report as the same kind of error: its first
+  // character says which ('e' the environment, 'i' the input), the rest is the message.
   std::string error, todo_text;
   if (comm.rank() == 0) {
     try {
       prep = prepare(spec, runs, o, csv, jsonl);
+    } catch (const EnvironmentError& e) {
+      error = std::string("e") + e.what();
     } catch (const std::exception& e) {
-      error = e.what();
+      error = std::string("i") + e.what();
     }
     todo_text = std::to_string(prep.pending.size());
   }
   comm.broadcast(error);
-  if (!error.empty()) throw io::ConfigError(error);
+  if (!error.empty() && error[0] == 'e') throw EnvironmentError(error.substr(1));
+  if (!error.empty()) throw io::ConfigError(error.substr(1));
   comm.broadcast(todo_text);
   const int todo = std::stoi(todo_text);
 

@@ -8,16 +8,18 @@
 #include <cstring>
 #include <string>
 
+#include "core/errors.hpp"
 #include "io/config.hpp"
+#include "io/run_files.hpp"
 
 namespace boidloop::sweep {
 
 SweepLock::SweepLock(const std::filesystem::path& dir) {
-  const std::filesystem::path path = dir / "sweep.lock";
+  const std::filesystem::path path = io::SweepFiles(dir).lock();
   fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0)
-    throw io::ConfigError("--out " + dir.string() + ": cannot create " + path.string() + ": " +
-                          std::strerror(errno));
+    throw EnvironmentError("--out " + dir.string() + ": cannot create " + path.string() + ": " +
+                           std::strerror(errno));
   if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
     char holder[32] = {};
     const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);

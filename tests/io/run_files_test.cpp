@@ -7,6 +7,7 @@
 #include <iterator>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "core/errors.hpp"
 
@@ -76,14 +77,16 @@ TEST(RunFiles, NoOtherSourceSpellsAFileName) {
       if (rel.starts_with("src/io/run_files.")) continue;
       std::ifstream in(entry.path());
       const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-      for (const std::string_view name : RunFiles::kAll) {
+      std::vector<std::string_view> names(RunFiles::kAll.begin(), RunFiles::kAll.end());
+      names.insert(names.end(), RunFiles::kLater.begin(), RunFiles::kLater.end());
+      for (const std::string_view name : names) {
         for (const char quote : {'"', '\''}) {
           const std::string literal = quote + std::string(name) + quote;
           EXPECT_EQ(text.find(literal), std::string::npos) << rel << " spells " << literal;
         }
       }
-      for (const std::string_view name :
-           {SweepFiles::kPlan, SweepFiles::kResultsCsv, SweepFiles::kResultsJsonl}) {
+      for (const std::string_view name : {SweepFiles::kPlan, SweepFiles::kResultsCsv,
+                                          SweepFiles::kResultsJsonl, SweepFiles::kLock}) {
         const std::string literal = "\"" + std::string(name) + "\"";
         EXPECT_EQ(text.find(literal), std::string::npos) << rel << " spells " << literal;
       }
