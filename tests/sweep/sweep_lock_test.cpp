@@ -12,6 +12,7 @@
 #include <random>
 #include <string>
 
+#include "core/errors.hpp"
 #include "io/config.hpp"
 
 namespace boidloop::sweep {
@@ -75,7 +76,7 @@ TEST_F(SweepLockTest, MissingDirectoryIsNamed) {
   try {
     const SweepLock lock(dir_ / "absent");
     FAIL() << "no error";
-  } catch (const io::ConfigError& e) {
+  } catch (const EnvironmentError& e) {
     EXPECT_NE(std::string(e.what()).find("absent/sweep.lock"), std::string::npos) << e.what();
   }
 }
