@@ -19,7 +19,7 @@ inline void spring(const Model& m, double dx, double dy, double& fx, double& fy)
 
 void add_boundary_forces(const Model& m, const State& s, Forces& f, int threads) {
   const int n = s.n_nodes();
-  // Eq. (15) with the fixed rest Delta s (MODEL.md), not the current segment length.
+  // Eq. (15) with the fixed rest Delta s (docs/model.md), not the current segment length.
   const double bend = -m.alpha_bend / (m.delta_s * m.delta_s * m.delta_s);
   const double damp = -m.m_node * m.gamma_damp;  // Eq. (19)
   const double* x = s.nx.data();

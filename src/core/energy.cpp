@@ -6,12 +6,20 @@
 
 namespace boidloop {
 
+namespace {
+// The square root of the sum of squares: IEEE-exact operations only, as everywhere in core/ (the
+// platform's std::hypot may differ in its last bit from one library to another).
+double distance(double dx, double dy) {
+  return std::sqrt(dx * dx + dy * dy);
+}
+}  // namespace
+
 double repel_energy(const Model& m, const State& s) {
   const double cut = m.cut_repel();
   double e = 0;
   for (int i = 0; i < s.n_boids(); ++i)
     for (int j = i + 1; j < s.n_boids(); ++j) {
-      const double r = std::hypot(s.x[i] - s.x[j], s.y[i] - s.y[j]);
+      const double r = distance(s.x[i] - s.x[j], s.y[i] - s.y[j]);
       if (r > 0 && r < cut) e += m.m_boid * m.u_repel * pmath::exp(-r / m.d_repel);
     }
   return e;
@@ -22,7 +30,7 @@ double spring_energy(const Model& m, const State& s) {
   double e = 0;
   for (int i = 0; i < n; ++i) {
     const int j = (i + n - 1) % n;
-    const double r = std::hypot(s.nx[i] - s.nx[j], s.ny[i] - s.ny[j]);
+    const double r = distance(s.nx[i] - s.nx[j], s.ny[i] - s.ny[j]);
     e += 0.5 * m.k_s * (r - m.delta_s) * (r - m.delta_s);
   }
   return e;
@@ -46,7 +54,7 @@ double interact_energy(const Model& m, const State& s) {
   double e = 0;
   for (int i = 0; i < s.n_boids(); ++i)
     for (int j = 0; j < s.n_nodes(); ++j) {
-      const double r = std::hypot(s.x[i] - s.nx[j], s.y[i] - s.ny[j]);
+      const double r = distance(s.x[i] - s.nx[j], s.y[i] - s.ny[j]);
       if (r > 0 && r < cut) e += m.f_interact * m.d_interact * pmath::exp(-r / m.d_interact);
     }
   return e;

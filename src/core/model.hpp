@@ -1,5 +1,5 @@
 #pragma once
-// Model: the constants a step needs, derived once from Params (MODEL.md, "Units").
+// Model: the constants a step needs, derived once from Params (docs/model.md, "Units and parameters").
 
 #include <string>
 #include <vector>

@@ -13,7 +13,7 @@ namespace {
 TEST(LinearTheory, CriticalWavelengthAtTheDefaults) {
   const Params p;                              // alpha_bend = 1e-3, mass ratio 10
   EXPECT_NEAR(theory::k_crit(p), 37.8, 0.05);  // Eq. (25)
-  EXPECT_NEAR(2 * std::numbers::pi / theory::k_crit(p), 0.166, 0.001);       // MODEL.md
+  EXPECT_NEAR(2 * std::numbers::pi / theory::k_crit(p), 0.166, 0.001);       // docs/model.md
   EXPECT_NEAR(theory::lambda_crit_eq27(p), 0.16, 1e-12);                     // Eq. (27)
   EXPECT_NEAR(2 * std::numbers::pi / theory::k_crit_approx(p), 0.16, 0.01);  // Eq. (26)
 }

@@ -62,7 +62,7 @@ TEST(PaperFig3, WavelengthsSpanTheRangeEvenlyInLog) {
   EXPECT_NEAR(std::stod(rows[2][3]), 1, 1e-12);
 }
 
-// MODEL.md: k_crit R = 37.8 (lambda_crit = 0.166 R) at Table I with beta_swim = 0; and at the
+// docs/model.md: k_crit R = 37.8 (lambda_crit = 0.166 R) at Table I with beta_swim = 0; and at the
 // crossings the phase velocity is v0 and 0.75 v0.
 TEST(PaperFig3, CrossingsAreWherePhaseVelocityIsV0AndThreeQuarters) {
   const auto rows = cells(fig3_crossing_table());

@@ -22,7 +22,7 @@ fs::path preset(const std::string& name, bool quick = false) {
 }
 
 // Table II: value_i = first * factor^(i-1), 11 runs, with the start and fixed differences of
-// MODEL.md's table.
+// docs/model.md's table.
 struct Series {
   const char* name;
   const char* key;

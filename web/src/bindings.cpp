@@ -171,7 +171,7 @@ class Engine {
     return r;
   }
 
-  /// A_m / R for m = 0..kModeMax of the current loop (MODEL.md, "Boundary shape measures").
+  /// A_m / R for m = 0..kModeMax of the current loop (docs/model.md, "Boundary shape measures").
   val modes() const {
     const BoundaryModes m = boundary_modes(sim_->state(), kModeMax);
     return val::array(m.amplitude.begin(), m.amplitude.end());
