@@ -13,6 +13,7 @@
 #include "cli/progress.hpp"
 #include "core/params.hpp"
 #include "io/config.hpp"
+#include "io/file_name.hpp"
 #include "io/gsd.hpp"
 #include "io/state_csv.hpp"
 #include "render/montage.hpp"
@@ -22,6 +23,7 @@
 namespace boidloop::cli {
 
 namespace fs = std::filesystem;
+using io::lower_extension;
 
 namespace {
 constexpr int kSnapshotSize = 800;
@@ -132,13 +134,6 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
 }
 
 namespace {
-
-std::string lower_extension(const fs::path& p) {
-  std::string ext = p.extension().string();
-  for (char& ch : ext)
-    if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
-  return ext;
-}
 
 // Where a picture comes from: a trajectory (with an optional frame from "FILE.gsd:K") or a state
 // CSV, and the run directory whose summary.json and config.toml describe it.

@@ -15,6 +15,7 @@
 #include <utility>
 
 #include "io/checkpoint.hpp"
+#include "io/fd.hpp"
 
 namespace boidloop::io {
 
@@ -290,11 +291,6 @@ int open_file(const std::string& path, int flags) {
     fd = ::open(path.c_str(), flags | O_CLOEXEC, 0644);
   } while (fd < 0 && errno == EINTR);
   return fd;
-}
-
-void close_fd(int& fd) {
-  if (fd >= 0) ::close(fd);
-  fd = -1;
 }
 
 }  // namespace

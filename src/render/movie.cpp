@@ -19,21 +19,18 @@
 #include <vector>
 
 #include "io/atomic_file.hpp"
+#include "io/fd.hpp"
+#include "io/file_name.hpp"
 
 extern char** environ;
 
 namespace boidloop::render {
 
 namespace fs = std::filesystem;
+using io::close_fd;
+using io::lower_extension;
 
 namespace {
-
-std::string lower_extension(const std::string& path) {
-  std::string ext = fs::path(path).extension().string();
-  for (char& ch : ext)
-    if (ch >= 'A' && ch <= 'Z') ch = static_cast<char>(ch - 'A' + 'a');
-  return ext;
-}
 
 // cairo's 32-bit pixels are native-endian words 0xAARRGGBB: bytes B, G, R, A in memory on a
 // little-endian machine.
@@ -68,11 +65,6 @@ int write_all(int fd, const unsigned char* data, std::size_t n) {
   }
   pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   return err;
-}
-
-void close_fd(int& fd) {
-  if (fd >= 0) ::close(fd);
-  fd = -1;
 }
 
 }  // namespace
