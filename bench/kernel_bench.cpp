@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/boid_forces.hpp"
+#include "core/force_laws.hpp"
 #include "core/interact_forces.hpp"
 #include "core/simulation.hpp"
 

@@ -8,7 +8,7 @@
 
 #include "analysis/loop_band.hpp"
 #include "core/containment.hpp"
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
 #include "core/interact_forces.hpp"
 
 namespace boidloop {

@@ -1,4 +1,5 @@
 #include "core/boid_forces.hpp"
+#include "core/force_laws.hpp"
 #include "core/parallel.hpp"
 #include "core/row_blocks.hpp"
 

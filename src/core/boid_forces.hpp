@@ -2,7 +2,8 @@
 // Boid-boid forces: repel, Eq. (4), and align with self-propulsion, Eqs. (5)-(7).
 
 #include "core/cell_grid.hpp"
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
+#include "core/model.hpp"
 #include "core/row_blocks.hpp"
 
 namespace boidloop {

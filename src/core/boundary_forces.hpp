@@ -1,7 +1,9 @@
 #pragma once
 // Forces within the boundary loop: bending, Eq. (15); springs, Eq. (18); damping, Eq. (19).
 
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
+#include "core/model.hpp"
+#include "core/state.hpp"
 
 namespace boidloop {
 

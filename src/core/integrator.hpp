@@ -1,7 +1,9 @@
 #pragma once
 // The only code that writes the State.
 
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
+#include "core/model.hpp"
+#include "core/state.hpp"
 
 namespace boidloop {
 

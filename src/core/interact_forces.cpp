@@ -1,4 +1,5 @@
 #include "core/interact_forces.hpp"
+#include "core/force_laws.hpp"
 #include "core/parallel.hpp"
 
 namespace boidloop {

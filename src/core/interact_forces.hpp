@@ -3,7 +3,9 @@
 // equal and opposite.
 
 #include "core/cell_grid.hpp"
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
+#include "core/model.hpp"
+#include "core/state.hpp"
 
 namespace boidloop {
 

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "core/cell_grid.hpp"
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
 #include "core/model.hpp"
 #include "core/params.hpp"
 #include "core/profile.hpp"

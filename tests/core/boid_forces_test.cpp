@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include "core/energy.hpp"
+#include "core/force_laws.hpp"
 #include "force_test_support.hpp"
 #include "test_states.hpp"
 

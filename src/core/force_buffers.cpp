@@ -1,4 +1,4 @@
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
 #include "core/parallel.hpp"
 
 namespace boidloop {

@@ -1,0 +1,37 @@
+#pragma once
+// The buffers the force functions add into, and the scratch they keep between steps. Every force
+// function is pure: it reads the State (through the NeighbourGrid's copies) and adds into a Forces
+// buffer; only the integrator writes the State. Each particle sums its own neighbours in a fixed
+// order, so the result does not depend on the number of threads.
+
+#include <vector>
+
+#include "core/pair_list.hpp"
+#include "core/simd.hpp"
+
+namespace boidloop {
+
+struct Forces {
+  std::vector<double> bx, by;                             // on boids
+  std::vector<double> nx, ny;                             // on nodes
+  void reset(int n_boids, int n_nodes, int threads = 1);  // resize and zero
+};
+
+/// What each boid (in cell order) gathers from its pairs: the repel force (fx, fy) and the
+/// velocity sum w of Eq. (7) (wx, wy), as one vector, so that a pair updates its partner with one
+/// load, one add and one store.
+struct BoidSums {
+  v4d fw;  // fx, fy, wx, wy
+};
+
+/// Scratch of the pair forces, kept between steps to avoid allocation.
+struct ForceScratch {
+  // Per block of rows (row_blocks): its own pairs, and those joining it to the rows below (each
+  // list keeps its size from step to step: one list for both would regrow, and zero, every step).
+  std::vector<PairList> boid_pairs, pairs_from_below;
+  PairList node_pairs;
+  std::vector<BoidSums> sums;
+  std::vector<unsigned char> aligns;  // 1 where a boid has a neighbour within d_align (Eq. 7)
+};
+
+}  // namespace boidloop
