@@ -12,9 +12,10 @@
 namespace boidloop {
 
 struct PairList {
-  // Pair p joins a[p] (first set) and b[p] (second set), both sorted positions in the grid;
-  // r2[p] = |x_a - x_b|^2 > 0. The arrays are kept at capacity; only the first n are pairs.
-  std::vector<int> a, b;
+  // Pair p joins a (first set; the pairs are grouped by a, see `first`) and b[p] (second set),
+  // both sorted positions in the grid; r2[p] = |x_a - x_b|^2 > 0. The arrays are kept at
+  // capacity; only the first n are pairs.
+  std::vector<int> b;
   std::vector<double> r2;
   std::vector<double> k;   // force / r of the pair, filled by the force kernel
   std::vector<int> first;  // pairs of a = a0 + i are first[i] .. first[i+1]: grouped by a

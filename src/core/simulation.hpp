@@ -45,7 +45,6 @@ class Simulation {
   const Params& params() const { return params_; }
   const Model& model() const { return model_; }
   const Profile& profile() const { return profile_; }
-  const Forces& forces() const { return forces_; }  // of the last step
   double time() const { return static_cast<double>(state_.step) * model_.dt; }
 
  private:
