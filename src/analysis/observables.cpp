@@ -13,13 +13,6 @@
 
 namespace boidloop {
 
-void node_centroid(const State& s, double& cx, double& cy) {
-  cx = cy = 0;
-  for (int i = 0; i < s.n_nodes(); ++i) cx += s.nx[i], cy += s.ny[i];
-  cx /= s.n_nodes();
-  cy /= s.n_nodes();
-}
-
 namespace {
 // Mean of v . theta_hat about (cx, cy); a particle exactly at the centre has no direction.
 double mean_tangential(const std::vector<double>& x, const std::vector<double>& y,

@@ -32,9 +32,6 @@ struct ObserveOptions {
   double band = 0.1;  // width / R of the band along the loop that border_fraction counts
 };
 
-/// The node centroid (x, y).
-void node_centroid(const State& s, double& cx, double& cy);
-
 /// The distance from (x, y) to the closed polygon of the nodes in loop order (inside or outside),
 /// over all segments: O(N_nodes).
 double distance_to_loop(const State& s, double x, double y);

@@ -30,4 +30,11 @@ std::uint64_t hash(const State& s) {
   return h;
 }
 
+void centroid(const std::vector<double>& x, const std::vector<double>& y, double& cx, double& cy) {
+  cx = cy = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) cx += x[i], cy += y[i];
+  cx /= static_cast<double>(x.size());
+  cy /= static_cast<double>(x.size());
+}
+
 }  // namespace boidloop

@@ -24,4 +24,12 @@ struct State {
 /// A 64-bit FNV-1a hash of every bit of the state (step included): the golden-hash contract.
 std::uint64_t hash(const State& s);
 
+/// The mean (cx, cy) of the points (x[i], y[i]), summed in index order; NaN for no points.
+void centroid(const std::vector<double>& x, const std::vector<double>& y, double& cx, double& cy);
+
+/// The node centroid: centroid(s.nx, s.ny).
+inline void node_centroid(const State& s, double& cx, double& cy) {
+  centroid(s.nx, s.ny, cx, cy);
+}
+
 }  // namespace boidloop

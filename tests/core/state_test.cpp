@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 namespace boidloop {
 namespace {
 
@@ -27,6 +29,25 @@ TEST(State, HashSeesEveryBitAndTheStep) {
   State t = s;
   t.step = 1;
   EXPECT_NE(hash(t), h0);
+}
+
+TEST(State, CentroidIsTheMeanInIndexOrder) {
+  double cx = 0, cy = 0;
+  centroid({1, 2, 6}, {-1, 0.5, 0.5}, cx, cy);
+  EXPECT_EQ(cx, 3.0);
+  EXPECT_EQ(cy, 0.0);
+  // (0.1 + 0.2) + 0.3 rounds differently from 0.1 + (0.2 + 0.3): the sum runs from the first.
+  centroid({0.1, 0.2, 0.3}, {0, 0, 0}, cx, cy);
+  EXPECT_EQ(cx, ((0.1 + 0.2) + 0.3) / 3);
+  centroid({}, {}, cx, cy);
+  EXPECT_TRUE(std::isnan(cx) && std::isnan(cy));
+
+  State s;
+  s.resize(1, 2);
+  s.x = {9}, s.nx = {1, 2}, s.ny = {4, 5};
+  node_centroid(s, cx, cy);
+  EXPECT_EQ(cx, 1.5);
+  EXPECT_EQ(cy, 4.5);
 }
 
 }  // namespace
