@@ -1,6 +1,7 @@
 #include "io/gsd.hpp"
 
 #include <algorithm>
+#include <array>
 #include <bit>
 #include <charconv>
 #include <climits>
@@ -15,36 +16,18 @@ namespace {
 
 constexpr std::string_view kLogPrefix = "log/";
 constexpr std::string_view kOwnLogPrefix = "log/boidloop/";
-constexpr std::string_view kTime = "log/boidloop/time";
-constexpr std::string_view kOrigin = "log/boidloop/origin";
 constexpr std::string_view kPositionDouble = "log/boidloop/position_double";
 constexpr std::string_view kVelocityDouble = "log/boidloop/velocity_double";
 
-template <class T>
-void put_uint(std::string& out, T value) {
-  for (std::size_t i = 0; i < sizeof(T); ++i)
-    out.push_back(static_cast<char>(static_cast<unsigned char>(value >> (8 * i))));
-}
+constexpr std::array<std::string_view, 2> kParticleTypes{"boid", "node"};
+constexpr std::array<std::string_view, 1> kBondTypes{"spring"};
 
-void put_f32(std::string& out, float v) {
-  put_uint(out, std::bit_cast<std::uint32_t>(v));
-}
-void put_f64(std::string& out, double v) {
-  put_uint(out, std::bit_cast<std::uint64_t>(v));
-}
-
-// Names as an NT x M int8 array, each 0-terminated and 0-padded.
-std::string type_names(const std::vector<std::string_view>& names, std::uint32_t& m) {
+// The width of a table of names as an int8 chunk: the longest, plus its 0 terminator.
+template <std::size_t N>
+constexpr std::uint32_t names_width(const std::array<std::string_view, N>& names) {
   std::size_t longest = 0;
   for (const auto n : names) longest = std::max(longest, n.size());
-  m = static_cast<std::uint32_t>(longest + 1);
-  std::string out;
-  for (const auto n : names) {
-    std::string row(m, '\0');
-    std::copy(n.begin(), n.end(), row.begin());
-    out += row;
-  }
-  return out;
+  return static_cast<std::uint32_t>(longest + 1);
 }
 
 // The smallest of 1.25, 1.5, 1.75, 2 times a power of two that is >= `needed` (1 when needed is
@@ -80,6 +63,329 @@ std::vector<std::string> frame0_log_names(const std::string& path) {
   return names;
 }
 
+// ---------------------------------------------------------------------------------------------
+// One frame on its way to the file: the State, with the centre and the box worked out once.
+
+struct FrameOut {
+  const State& s;
+  const GsdWriterOptions& options;
+  double t = 0;
+  std::size_t nb = 0, nn = 0;
+  double cx = 0, cy = 0;  // the node centroid, else the boid centroid
+  double box = 0;
+
+  FrameOut(const State& state, double time, const GsdWriterOptions& opt)
+      : s(state), options(opt), t(time), nb(state.x.size()), nn(state.nx.size()) {
+    const std::vector<double>& ox = nn > 0 ? s.nx : s.x;
+    const std::vector<double>& oy = nn > 0 ? s.ny : s.y;
+    if (!ox.empty()) centroid(ox, oy, cx, cy);
+    double reach = 0;
+    const auto extend = [&](double v) {
+      if (std::isfinite(v)) reach = std::max(reach, std::abs(v));
+    };
+    for (std::size_t i = 0; i < nb; ++i) {
+      extend(s.x[i] - cx);
+      extend(s.y[i] - cy);
+    }
+    for (std::size_t i = 0; i < nn; ++i) {
+      extend(s.nx[i] - cx);
+      extend(s.ny[i] - cy);
+    }
+    box = std::max(options.min_box, stepped_box(2.2 * reach));
+  }
+
+  std::size_t particles() const { return nb + nn; }
+  std::size_t bonds() const { return nn >= 2 ? nn : 0; }
+  bool boid(std::size_t i) const { return i < nb; }
+  // Particle i: boid i, else node i - nb.
+  double x(std::size_t i) const { return i < nb ? s.x[i] : s.nx[i - nb]; }
+  double y(std::size_t i) const { return i < nb ? s.y[i] : s.ny[i - nb]; }
+  double vx(std::size_t i) const { return i < nb ? s.vx[i] : s.ux[i - nb]; }
+  double vy(std::size_t i) const { return i < nb ? s.vy[i] : s.uy[i - nb]; }
+};
+
+// The little-endian bytes of one chunk, each value stored as the chunk's type.
+class ChunkBytes {
+ public:
+  explicit ChunkBytes(GsdType type) : type_(type) {}
+
+  void number(double v) {
+    if (type_ == GsdType::float32)
+      put(std::bit_cast<std::uint32_t>(static_cast<float>(v)), 4);
+    else if (type_ == GsdType::float64)
+      put(std::bit_cast<std::uint64_t>(v), 8);
+    else
+      throw std::logic_error("GSD chunk: a floating-point value in an integer chunk");
+  }
+  void integer(std::uint64_t v) {
+    if (type_ != GsdType::uint8 && type_ != GsdType::uint32 && type_ != GsdType::uint64)
+      throw std::logic_error("GSD chunk: an integer in a chunk of another type");
+    put(v, gsd_type_size(static_cast<std::uint8_t>(type_)));
+  }
+  // A row of an int8 table of names: the name, 0-padded to `width`.
+  void name(std::string_view n, std::uint32_t width) {
+    if (type_ != GsdType::int8 || n.size() >= width)
+      throw std::logic_error("GSD chunk: a name that does not fit its table");
+    bytes_ += n;
+    bytes_.append(width - n.size(), '\0');
+  }
+
+  const std::string& bytes() const { return bytes_; }
+  void clear() { bytes_.clear(); }
+  void retype(GsdType type) { type_ = type; }
+
+ private:
+  void put(std::uint64_t v, std::size_t size) {
+    for (std::size_t i = 0; i < size; ++i)
+      bytes_.push_back(static_cast<char>(static_cast<unsigned char>(v >> (8 * i))));
+  }
+
+  GsdType type_;
+  std::string bytes_;
+};
+
+// ---------------------------------------------------------------------------------------------
+// One frame on its way back from the file: the values of its chunks, put together at the end.
+
+// Per-particle (x, y) pairs: `stride` values a particle, x and y first.
+struct ParticleColumns {
+  std::vector<double> values;
+  std::size_t stride = 0;  // 0: the frame has none
+  bool exact = false;      // from a float64 chunk of boidloop's own
+};
+
+struct FrameIn {
+  FrameIn(const GsdFileReader& f, std::int64_t index) : file(f), frame(index) {
+    out.time = std::numeric_limits<double>::quiet_NaN();  // a frame without log/boidloop/time
+  }
+
+  const GsdFileReader& file;
+  std::int64_t frame;
+  GsdFrame out;
+  std::uint64_t n = 0;  // particles/N
+  std::vector<std::string> types;
+  std::vector<std::int64_t> typeids;
+  double ox = 0, oy = 0;  // log/boidloop/origin
+  ParticleColumns position, velocity;
+
+  std::string where() const { return file.path() + ": frame " + std::to_string(frame) + ": "; }
+  double one_double(const GsdChunkInfo& c) const { return file.read_doubles(c).front(); }
+  std::int64_t one_integer(const GsdChunkInfo& c) const { return file.read_integers(c).front(); }
+  ParticleColumns columns(const GsdChunkInfo& c, bool exact) const {
+    return {file.read_doubles(c), c.m, exact};
+  }
+};
+
+// ---------------------------------------------------------------------------------------------
+// The chunks of a frame, in the order they are written (which fixes the file's bytes).
+
+enum class Rows : std::uint8_t {
+  fixed,      // `rows` rows
+  names,      // a table of `rows` names, `cols` bytes each; a reader takes any size
+  particles,  // one row a particle; none at all without particles
+  bonds,      // one row a bond; none at all without bonds
+};
+
+struct ChunkSpec {
+  std::string_view name;
+  GsdType type;
+  Rows per = Rows::fixed;
+  std::uint64_t rows = 1;  // for Rows::fixed and Rows::names
+  std::uint32_t cols = 1;
+  // Writes row i of the chunk.
+  void (*write_row)(const FrameOut&, std::size_t i, ChunkBytes&);
+  // Reads the chunk, already checked against its size; nullptr: not read back.
+  void (*read)(FrameIn&, const GsdChunkInfo&) = nullptr;
+  // Read only when the frame has particles (as every per-particle chunk is).
+  bool needs_particles = false;
+  // When non-empty, a frame without the chunk is refused with this reason.
+  std::string_view missing = {};
+  // When non-empty, read only when the frame lacks this chunk (the exact copy of the same values).
+  std::string_view unless = {};
+
+  std::uint64_t rows_in(const FrameOut& f) const {
+    switch (per) {
+      case Rows::particles:
+        return f.particles();
+      case Rows::bonds:
+        return f.bonds();
+      default:
+        return rows;
+    }
+  }
+};
+
+constexpr std::uint32_t kParticleTypesWidth = names_width(kParticleTypes);
+constexpr std::uint32_t kBondTypesWidth = names_width(kBondTypes);
+
+constexpr std::array<ChunkSpec, 18> kChunks{{
+    // configuration/
+    {.name = "configuration/step",
+     .type = GsdType::uint64,
+     .write_row = [](const FrameOut& f, std::size_t,
+                     ChunkBytes& b) { b.integer(static_cast<std::uint64_t>(f.s.step)); },
+     .read =
+         [](FrameIn& f, const GsdChunkInfo& c) {
+           f.out.state.step = f.one_integer(c);
+           if (f.out.state.step < 0) f.file.fail_chunk(c, "negative step");
+         }},
+    {.name = "configuration/dimensions",
+     .type = GsdType::uint8,
+     .write_row = [](const FrameOut&, std::size_t, ChunkBytes& b) { b.integer(2); },
+     .read =
+         [](FrameIn& f, const GsdChunkInfo& c) {
+           const auto dims = f.one_integer(c);
+           if (dims != 2)
+             f.file.fail_chunk(c, "the frame is " + std::to_string(dims) + "-dimensional, not 2");
+         },
+     .missing = "no configuration/dimensions: a 3-dimensional frame by default"},
+    {.name = "configuration/box",
+     .type = GsdType::float32,
+     .rows = 6,
+     .write_row =
+         [](const FrameOut& f, std::size_t i, ChunkBytes& b) {
+           const double box[6] = {f.box, f.box, 1, 0, 0, 0};  // square, no tilt
+           b.number(box[i]);
+         },
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.out.box = f.one_double(c); }},
+
+    // particles/: the boids, then the nodes
+    {.name = "particles/N",
+     .type = GsdType::uint32,
+     .write_row = [](const FrameOut& f, std::size_t, ChunkBytes& b) { b.integer(f.particles()); },
+     .read =
+         [](FrameIn& f, const GsdChunkInfo& c) {
+           const auto v = f.one_integer(c);
+           if (v < 0 || v > INT_MAX) f.file.fail_chunk(c, "implausible particle count");
+           f.n = static_cast<std::uint64_t>(v);
+         }},
+    {.name = "particles/types",
+     .type = GsdType::int8,
+     .per = Rows::names,
+     .rows = kParticleTypes.size(),
+     .cols = kParticleTypesWidth,
+     .write_row = [](const FrameOut&, std::size_t i,
+                     ChunkBytes& b) { b.name(kParticleTypes[i], kParticleTypesWidth); },
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.types = f.file.read_strings(c); },
+     .needs_particles = true,
+     .missing = "no particles/types: cannot tell boids from nodes"},
+    {.name = "particles/typeid",
+     .type = GsdType::uint32,
+     .per = Rows::particles,
+     .write_row = [](const FrameOut& f, std::size_t i,
+                     ChunkBytes& b) { b.integer(f.boid(i) ? 0 : 1); },
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.typeids = f.file.read_integers(c); }},
+    {.name = "particles/diameter",
+     .type = GsdType::float32,
+     .per = Rows::particles,
+     .write_row =
+         [](const FrameOut& f, std::size_t i, ChunkBytes& b) {
+           b.number(f.boid(i) ? f.options.boid_diameter : f.options.node_diameter);
+         }},
+    {.name = "particles/position",
+     .type = GsdType::float32,
+     .per = Rows::particles,
+     .cols = 3,
+     .write_row =
+         [](const FrameOut& f, std::size_t i, ChunkBytes& b) {
+           b.number(f.x(i) - f.cx);
+           b.number(f.y(i) - f.cy);
+           b.number(0.0);
+         },
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.position = f.columns(c, false); },
+     .unless = kPositionDouble},
+    {.name = "particles/orientation",
+     .type = GsdType::float32,
+     .per = Rows::particles,
+     .cols = 4,
+     .write_row =
+         [](const FrameOut& f, std::size_t i, ChunkBytes& b) {
+           // A boid turned to its heading a = atan2(vy, vx): (cos a/2, 0, 0, sin a/2).
+           const double half = f.boid(i) ? 0.5 * std::atan2(f.vy(i), f.vx(i)) : 0.0;
+           b.number(std::cos(half));
+           b.number(0.0);
+           b.number(0.0);
+           b.number(std::sin(half));
+         }},
+    {.name = "particles/velocity",
+     .type = GsdType::float32,
+     .per = Rows::particles,
+     .cols = 3,
+     .write_row =
+         [](const FrameOut& f, std::size_t i, ChunkBytes& b) {
+           b.number(f.vx(i));
+           b.number(f.vy(i));
+           b.number(0.0);
+         },
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.velocity = f.columns(c, false); },
+     .unless = kVelocityDouble},
+
+    // bonds/: node i with node i + 1, cyclically (written, not read back)
+    {.name = "bonds/N",
+     .type = GsdType::uint32,
+     .write_row = [](const FrameOut& f, std::size_t, ChunkBytes& b) { b.integer(f.bonds()); }},
+    {.name = "bonds/types",
+     .type = GsdType::int8,
+     .per = Rows::names,
+     .rows = kBondTypes.size(),
+     .cols = kBondTypesWidth,
+     .write_row = [](const FrameOut&, std::size_t i,
+                     ChunkBytes& b) { b.name(kBondTypes[i], kBondTypesWidth); }},
+    {.name = "bonds/typeid",
+     .type = GsdType::uint32,
+     .per = Rows::bonds,
+     .write_row = [](const FrameOut&, std::size_t, ChunkBytes& b) { b.integer(0); }},
+    {.name = "bonds/group",
+     .type = GsdType::uint32,
+     .per = Rows::bonds,
+     .cols = 2,
+     .write_row =
+         [](const FrameOut& f, std::size_t i, ChunkBytes& b) {
+           b.integer(f.nb + i);
+           b.integer(f.nb + (i + 1) % f.nn);
+         }},
+
+    // log/boidloop/: the time, the origin of the float positions, and the exact State
+    {.name = "log/boidloop/time",
+     .type = GsdType::float64,
+     .write_row = [](const FrameOut& f, std::size_t, ChunkBytes& b) { b.number(f.t); },
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.out.time = f.one_double(c); }},
+    {.name = "log/boidloop/origin",
+     .type = GsdType::float64,
+     .cols = 2,
+     .write_row =
+         [](const FrameOut& f, std::size_t, ChunkBytes& b) {
+           b.number(f.cx);
+           b.number(f.cy);
+         },
+     .read =
+         [](FrameIn& f, const GsdChunkInfo& c) {
+           const auto v = f.file.read_doubles(c);
+           f.ox = v[0];
+           f.oy = v[1];
+         }},
+    {.name = kPositionDouble,
+     .type = GsdType::float64,
+     .per = Rows::particles,
+     .cols = 2,
+     .write_row =
+         [](const FrameOut& f, std::size_t i, ChunkBytes& b) {
+           b.number(f.x(i));
+           b.number(f.y(i));
+         },
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.position = f.columns(c, true); }},
+    {.name = kVelocityDouble,
+     .type = GsdType::float64,
+     .per = Rows::particles,
+     .cols = 2,
+     .write_row =
+         [](const FrameOut& f, std::size_t i, ChunkBytes& b) {
+           b.number(f.vx(i));
+           b.number(f.vy(i));
+         },
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.velocity = f.columns(c, true); }},
+}};
+
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
@@ -107,132 +413,32 @@ void GsdWriter::write_frame(const State& s, double t, const GsdLog& log) {
   }
   const bool first = file_.n_frames() == 0;
 
-  const std::size_t nb = s.x.size(), nn = s.nx.size(), n = nb + nn;
-  const auto n32 = static_cast<std::uint32_t>(n);
+  const FrameOut frame(s, t, options_);
+  ChunkBytes b(GsdType::uint8);
+  for (const ChunkSpec& c : kChunks) {
+    const std::uint64_t rows = c.rows_in(frame);
+    if (rows == 0) continue;
+    b.retype(c.type);
+    for (std::uint64_t i = 0; i < rows; ++i) c.write_row(frame, i, b);
+    file_.write_chunk(c.name, c.type, rows, c.cols, b.bytes());
+    b.clear();
+  }
 
-  // Centre: the node centroid, else the boid centroid.
-  double cx = 0, cy = 0;
-  const std::vector<double>& ox = nn > 0 ? s.nx : s.x;
-  const std::vector<double>& oy = nn > 0 ? s.ny : s.y;
-  for (std::size_t i = 0; i < ox.size(); ++i) {
-    cx += ox[i];
-    cy += oy[i];
-  }
-  if (!ox.empty()) {
-    cx /= static_cast<double>(ox.size());
-    cy /= static_cast<double>(ox.size());
-  }
-  double reach = 0;
-  const auto extend = [&](double v) {
-    if (std::isfinite(v)) reach = std::max(reach, std::abs(v));
-  };
-  for (std::size_t i = 0; i < nb; ++i) {
-    extend(s.x[i] - cx);
-    extend(s.y[i] - cy);
-  }
-  for (std::size_t i = 0; i < nn; ++i) {
-    extend(s.nx[i] - cx);
-    extend(s.ny[i] - cy);
-  }
-  const double box = std::max(options_.min_box, stepped_box(2.2 * reach));
-
-  const auto px = [&](std::size_t i) { return i < nb ? s.x[i] : s.nx[i - nb]; };
-  const auto py = [&](std::size_t i) { return i < nb ? s.y[i] : s.ny[i - nb]; };
-  const auto vx = [&](std::size_t i) { return i < nb ? s.vx[i] : s.ux[i - nb]; };
-  const auto vy = [&](std::size_t i) { return i < nb ? s.vy[i] : s.uy[i - nb]; };
-
-  std::string b;
-  const auto chunk = [&](std::string_view name, GsdType type, std::uint64_t rows,
-                         std::uint32_t cols) {
-    file_.write_chunk(name, type, rows, cols, b);
+  // log/<name>: the caller's observables; after frame 0, that frame's names, NaN where not given.
+  b.retype(GsdType::float64);
+  const auto write_log = [&](const std::string& name, double value) {
+    b.number(value);
+    file_.write_chunk(std::string(kLogPrefix) + name, GsdType::float64, 1, 1, b.bytes());
     b.clear();
   };
-
-  put_uint<std::uint64_t>(b, static_cast<std::uint64_t>(s.step));
-  chunk("configuration/step", GsdType::uint64, 1, 1);
-  put_uint<std::uint8_t>(b, 2);
-  chunk("configuration/dimensions", GsdType::uint8, 1, 1);
-  for (const float v : {static_cast<float>(box), static_cast<float>(box), 1.0f, 0.0f, 0.0f, 0.0f})
-    put_f32(b, v);
-  chunk("configuration/box", GsdType::float32, 6, 1);
-
-  put_uint<std::uint32_t>(b, n32);
-  chunk("particles/N", GsdType::uint32, 1, 1);
-  std::uint32_t m = 0;
-  b = type_names({"boid", "node"}, m);
-  chunk("particles/types", GsdType::int8, 2, m);
-  if (n > 0) {
-    for (std::size_t i = 0; i < n; ++i) put_uint<std::uint32_t>(b, i < nb ? 0 : 1);
-    chunk("particles/typeid", GsdType::uint32, n, 1);
-    for (std::size_t i = 0; i < n; ++i)
-      put_f32(b, i < nb ? options_.boid_diameter : options_.node_diameter);
-    chunk("particles/diameter", GsdType::float32, n, 1);
-    for (std::size_t i = 0; i < n; ++i) {
-      put_f32(b, static_cast<float>(px(i) - cx));
-      put_f32(b, static_cast<float>(py(i) - cy));
-      put_f32(b, 0.0f);
-    }
-    chunk("particles/position", GsdType::float32, n, 3);
-    for (std::size_t i = 0; i < n; ++i) {
-      const double half = i < nb ? 0.5 * std::atan2(vy(i), vx(i)) : 0.0;
-      put_f32(b, static_cast<float>(std::cos(half)));
-      put_f32(b, 0.0f);
-      put_f32(b, 0.0f);
-      put_f32(b, static_cast<float>(std::sin(half)));
-    }
-    chunk("particles/orientation", GsdType::float32, n, 4);
-    for (std::size_t i = 0; i < n; ++i) {
-      put_f32(b, static_cast<float>(vx(i)));
-      put_f32(b, static_cast<float>(vy(i)));
-      put_f32(b, 0.0f);
-    }
-    chunk("particles/velocity", GsdType::float32, n, 3);
-  }
-
-  const std::uint32_t n_bonds = nn >= 2 ? static_cast<std::uint32_t>(nn) : 0;
-  put_uint<std::uint32_t>(b, n_bonds);
-  chunk("bonds/N", GsdType::uint32, 1, 1);
-  b = type_names({"spring"}, m);
-  chunk("bonds/types", GsdType::int8, 1, m);
-  if (n_bonds > 0) {
-    for (std::uint32_t i = 0; i < n_bonds; ++i) put_uint<std::uint32_t>(b, 0);
-    chunk("bonds/typeid", GsdType::uint32, n_bonds, 1);
-    for (std::size_t i = 0; i < nn; ++i) {
-      put_uint<std::uint32_t>(b, static_cast<std::uint32_t>(nb + i));
-      put_uint<std::uint32_t>(b, static_cast<std::uint32_t>(nb + (i + 1) % nn));
-    }
-    chunk("bonds/group", GsdType::uint32, n_bonds, 2);
-  }
-
-  put_f64(b, t);
-  chunk(kTime, GsdType::float64, 1, 1);
-  put_f64(b, cx);
-  put_f64(b, cy);
-  chunk(kOrigin, GsdType::float64, 1, 2);
-  if (n > 0) {
-    for (std::size_t i = 0; i < n; ++i) {
-      put_f64(b, px(i));
-      put_f64(b, py(i));
-    }
-    chunk(kPositionDouble, GsdType::float64, n, 2);
-    for (std::size_t i = 0; i < n; ++i) {
-      put_f64(b, vx(i));
-      put_f64(b, vy(i));
-    }
-    chunk(kVelocityDouble, GsdType::float64, n, 2);
-  }
   if (first) {
-    for (const auto& [name, value] : log) {
-      put_f64(b, value);
-      chunk(std::string(kLogPrefix) + name, GsdType::float64, 1, 1);
-    }
+    for (const auto& [name, value] : log) write_log(name, value);
   } else {
     for (const std::string& name : log_names_) {
       double value = std::numeric_limits<double>::quiet_NaN();
       for (const auto& [given, v] : log)
         if (given == name) value = v;
-      put_f64(b, value);
-      chunk(std::string(kLogPrefix) + name, GsdType::float64, 1, 1);
+      write_log(name, value);
     }
   }
   file_.end_frame();
@@ -276,135 +482,73 @@ const GsdChunkInfo* GsdReader::find(std::int64_t frame, std::string_view name) c
 }
 
 GsdFrame GsdReader::read_frame(std::int64_t frame_spec) const {
-  const std::int64_t frame = resolve_frame(frame_spec);
-  const auto shape = [&](const GsdChunkInfo& c, std::uint64_t n, std::uint32_t m) {
-    if (c.n != n || c.m != m)
-      file_.fail_chunk(c, "is " + std::to_string(c.n) + "x" + std::to_string(c.m) + ", not " +
-                              std::to_string(n) + "x" + std::to_string(m));
-  };
-  const auto count = [&](const GsdChunkInfo& c, std::uint64_t elements) {
-    if (c.n * c.m != elements)
-      file_.fail_chunk(
-          c, "has " + std::to_string(c.n * c.m) + " values, not " + std::to_string(elements));
-  };
-  const auto where = [&] { return path() + ": frame " + std::to_string(frame) + ": "; };
-
-  GsdFrame out;
-  if (const auto* c = find(frame, "configuration/dimensions")) {
-    count(*c, 1);
-    const auto dims = file_.read_integers(*c).front();
-    if (dims != 2)
-      file_.fail_chunk(*c, "the frame is " + std::to_string(dims) + "-dimensional, not 2");
-  } else {
-    throw FormatError(where() + "no configuration/dimensions: a 3-dimensional frame by default");
-  }
-  if (const auto* c = find(frame, "configuration/step")) {
-    count(*c, 1);
-    out.state.step = file_.read_integers(*c).front();
-    if (out.state.step < 0) file_.fail_chunk(*c, "negative step");
-  }
-  if (const auto* c = find(frame, "configuration/box")) {
-    count(*c, 6);
-    out.box = file_.read_doubles(*c).front();
+  FrameIn in(file_, resolve_frame(frame_spec));
+  for (const ChunkSpec& spec : kChunks) {
+    if (spec.read == nullptr) continue;
+    if ((spec.per == Rows::particles || spec.needs_particles) && in.n == 0) continue;
+    if (!spec.unless.empty() && find(in.frame, spec.unless) != nullptr) continue;
+    const GsdChunkInfo* c = find(in.frame, spec.name);
+    if (c == nullptr) {
+      if (!spec.missing.empty()) throw FormatError(in.where() + std::string(spec.missing));
+      continue;
+    }
+    if (spec.per == Rows::fixed && c->n * c->m != spec.rows * spec.cols)
+      file_.fail_chunk(*c, "has " + std::to_string(c->n * c->m) + " values, not " +
+                               std::to_string(spec.rows * spec.cols));
+    if (spec.per == Rows::particles && (c->n != in.n || c->m != spec.cols))
+      file_.fail_chunk(*c, "is " + std::to_string(c->n) + "x" + std::to_string(c->m) + ", not " +
+                               std::to_string(in.n) + "x" + std::to_string(spec.cols));
+    spec.read(in, *c);
   }
 
-  std::uint64_t n = 0;
-  if (const auto* c = find(frame, "particles/N")) {
-    count(*c, 1);
-    const auto v = file_.read_integers(*c).front();
-    if (v < 0 || v > INT_MAX) file_.fail_chunk(*c, "implausible particle count");
-    n = static_cast<std::uint64_t>(v);
-  }
-
+  // Boids first, then nodes: particle i is boid i or node i - nb.
   std::size_t nb = 0, nn = 0;
-  if (n > 0) {
-    const auto* types_chunk = find(frame, "particles/types");
-    if (types_chunk == nullptr)
-      throw FormatError(where() + "no particles/types: cannot tell boids from nodes");
-    const std::vector<std::string> types = file_.read_strings(*types_chunk);
-    std::vector<std::int64_t> typeid_values(n, 0);
-    if (const auto* c = find(frame, "particles/typeid")) {
-      shape(*c, n, 1);
-      typeid_values = file_.read_integers(*c);
-    }
-    for (std::uint64_t i = 0; i < n; ++i) {
-      const std::int64_t id = typeid_values[i];
-      if (id < 0 || static_cast<std::uint64_t>(id) >= types.size())
-        throw FormatError(where() + "particle " + std::to_string(i) + " has type id " +
-                          std::to_string(id) + ", but there are " + std::to_string(types.size()) +
-                          " types");
-      const std::string& type = types[static_cast<std::size_t>(id)];
-      if (type == "boid") {
-        if (nn > 0)
-          throw FormatError(where() + "particle " + std::to_string(i) +
-                            " is a boid after a node: boids must come first");
-        ++nb;
-      } else if (type == "node") {
-        ++nn;
-      } else {
-        throw FormatError(where() + "particle " + std::to_string(i) + " has type '" + type +
-                          "', neither 'boid' nor 'node'");
-      }
+  if (in.n > 0 && in.typeids.empty()) in.typeids.assign(in.n, 0);
+  for (std::uint64_t i = 0; i < in.n; ++i) {
+    const std::int64_t id = in.typeids[i];
+    if (id < 0 || static_cast<std::uint64_t>(id) >= in.types.size())
+      throw FormatError(in.where() + "particle " + std::to_string(i) + " has type id " +
+                        std::to_string(id) + ", but there are " + std::to_string(in.types.size()) +
+                        " types");
+    const std::string& type = in.types[static_cast<std::size_t>(id)];
+    if (type == kParticleTypes[0]) {
+      if (nn > 0)
+        throw FormatError(in.where() + "particle " + std::to_string(i) +
+                          " is a boid after a node: boids must come first");
+      ++nb;
+    } else if (type == kParticleTypes[1]) {
+      ++nn;
+    } else {
+      throw FormatError(in.where() + "particle " + std::to_string(i) + " has type '" + type +
+                        "', neither 'boid' nor 'node'");
     }
   }
-  out.state.resize(static_cast<int>(nb), static_cast<int>(nn));
-  State& s = out.state;
-  const auto assign = [&](std::size_t i, double x, double y, bool velocity) {
-    if (i < nb) {
-      (velocity ? s.vx : s.x)[i] = x;
-      (velocity ? s.vy : s.y)[i] = y;
-    } else {
-      (velocity ? s.ux : s.nx)[i - nb] = x;
-      (velocity ? s.uy : s.ny)[i - nb] = y;
+  State& s = in.out.state;
+  s.resize(static_cast<int>(nb), static_cast<int>(nn));
+  // The float positions are relative to the origin; the float64 copies are not.
+  const auto place = [&](const ParticleColumns& c, bool relative, std::vector<double>& bx,
+                         std::vector<double>& by, std::vector<double>& nx,
+                         std::vector<double>& ny) {
+    if (c.stride == 0) return;
+    const bool shift = relative && !c.exact;
+    for (std::size_t i = 0; i < in.n; ++i) {
+      const double* v = c.values.data() + c.stride * i;
+      const double x = shift ? v[0] + in.ox : v[0], y = shift ? v[1] + in.oy : v[1];
+      (i < nb ? bx[i] : nx[i - nb]) = x;
+      (i < nb ? by[i] : ny[i - nb]) = y;
     }
   };
+  place(in.position, true, s.x, s.y, s.nx, s.ny);
+  place(in.velocity, false, s.vx, s.vy, s.ux, s.uy);
+  in.out.exact = in.n == 0 || (in.position.exact && in.velocity.exact);
 
-  double ox = 0, oy = 0;
-  if (const auto* c = file_.find(frame, kOrigin)) {
-    count(*c, 2);
-    const auto v = file_.read_doubles(*c);
-    ox = v[0];
-    oy = v[1];
-  }
-  if (const auto* c = file_.find(frame, kTime)) {
-    count(*c, 1);
-    out.time = file_.read_doubles(*c).front();
-  } else {
-    out.time = std::numeric_limits<double>::quiet_NaN();
-  }
-
-  bool exact_position = false, exact_velocity = false;
-  if (n > 0) {
-    if (const auto* c = file_.find(frame, kPositionDouble)) {
-      shape(*c, n, 2);
-      const auto v = file_.read_doubles(*c);
-      for (std::size_t i = 0; i < n; ++i) assign(i, v[2 * i], v[2 * i + 1], false);
-      exact_position = true;
-    } else if (const auto* p = find(frame, "particles/position")) {
-      shape(*p, n, 3);
-      const auto v = file_.read_doubles(*p);
-      for (std::size_t i = 0; i < n; ++i) assign(i, v[3 * i] + ox, v[3 * i + 1] + oy, false);
-    }
-    if (const auto* c = file_.find(frame, kVelocityDouble)) {
-      shape(*c, n, 2);
-      const auto v = file_.read_doubles(*c);
-      for (std::size_t i = 0; i < n; ++i) assign(i, v[2 * i], v[2 * i + 1], true);
-      exact_velocity = true;
-    } else if (const auto* p = find(frame, "particles/velocity")) {
-      shape(*p, n, 3);
-      const auto v = file_.read_doubles(*p);
-      for (std::size_t i = 0; i < n; ++i) assign(i, v[3 * i], v[3 * i + 1], true);
-    }
-  }
-  out.exact = n == 0 || (exact_position && exact_velocity);
-
-  for (const GsdChunkInfo* c : file_.chunks(frame)) {
+  for (const GsdChunkInfo* c : file_.chunks(in.frame)) {
     const std::string& name = file_.name_of(*c);
     if (!name.starts_with(kLogPrefix) || name.starts_with(kOwnLogPrefix)) continue;
     if (c->n * c->m != 1 || c->type == GsdType::character) continue;
-    out.log.emplace_back(name.substr(kLogPrefix.size()), file_.read_doubles(*c).front());
+    in.out.log.emplace_back(name.substr(kLogPrefix.size()), file_.read_doubles(*c).front());
   }
-  return out;
+  return std::move(in.out);
 }
 
 std::pair<std::string, std::int64_t> split_frame_spec(std::string_view spec) {
