@@ -1,6 +1,8 @@
 #pragma once
 // `boidloop render`: a snapshot of one frame (PNG or SVG), a montage of several runs in the layout
-// of the paper's Fig. 1, or a movie of a trajectory (through ffmpeg).
+// of the paper's Fig. 1, or a movie of a trajectory (through ffmpeg). This is the options and the
+// choice among the three (render_snapshot, render_montage, render_movie); render_input reads what
+// they draw, render_output holds what they share on the way out.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
@@ -38,9 +40,5 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o);
 /// Runs it; returns the exit code (0 done, 1 ffmpeg missing or failed, 2 bad input). Bad input
 /// throws (main prints it and exits 2).
 int render_command(const RenderOptions& o);
-
-/// The time label of a snapshot, "t = 12.5 t_R": one decimal, or two or three where the time is
-/// not a multiple of 0.1 (0.05 gives "t = 0.05 t_R"); "" for a time that is not finite.
-std::string time_label(double t);
 
 }  // namespace boidloop::cli
