@@ -8,17 +8,10 @@
 
 #include "analysis/loop_band.hpp"
 #include "core/containment.hpp"
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
 #include "core/interact_forces.hpp"
 
 namespace boidloop {
-
-void node_centroid(const State& s, double& cx, double& cy) {
-  cx = cy = 0;
-  for (int i = 0; i < s.n_nodes(); ++i) cx += s.nx[i], cy += s.ny[i];
-  cx /= s.n_nodes();
-  cy /= s.n_nodes();
-}
 
 namespace {
 // Mean of v . theta_hat about (cx, cy); a particle exactly at the centre has no direction.

@@ -4,7 +4,7 @@
 #include <cstdint>
 
 #include "core/cell_grid.hpp"
-#include "core/forces.hpp"
+#include "core/force_buffers.hpp"
 #include "core/model.hpp"
 #include "core/params.hpp"
 #include "core/profile.hpp"
@@ -45,7 +45,6 @@ class Simulation {
   const Params& params() const { return params_; }
   const Model& model() const { return model_; }
   const Profile& profile() const { return profile_; }
-  const Forces& forces() const { return forces_; }  // of the last step
   double time() const { return static_cast<double>(state_.step) * model_.dt; }
 
  private:
