@@ -1,14 +1,14 @@
 #pragma once
-// Fourier modes of the loop's shape (docs/model.md, "Boundary shape measures"; Sec. III C). Node i has
-// radius r_i and angle theta_i about the node centroid, and
+// Fourier modes of the loop's shape (docs/model.md, "Boundary shape measures"; Sec. III C). Node i
+// has radius r_i and angle theta_i about the node centroid, and
 //   A_0 = <r>,  A_m = 2 |<r_i e^{i m theta_i}>|  (m >= 1, averages over nodes),
 // with phase phi_m = -arg <r_i e^{i m theta_i}>, so that R(theta) = sum_m A_m cos(m theta + phi_m).
 //
-// The plain node average is docs/model.md's definition. It is the Fourier series of R(theta) only when
-// the nodes sit at equal angles; nodes at equal arc length (a loop with stiff springs) are denser
-// where r is large, and for r = R(1 + eps cos m theta) the node average gives A_m ~ 2 eps R. The
-// angle-weighted average (each node weighted by half the angle between its neighbours) gives the
-// Fourier amplitudes of R(theta) itself, eps R, for any node spacing of a star-shaped loop.
+// The plain node average is docs/model.md's definition. It is the Fourier series of R(theta) only
+// when the nodes sit at equal angles; nodes at equal arc length (a loop with stiff springs) are
+// denser where r is large, and for r = R(1 + eps cos m theta) the node average gives A_m ~ 2 eps R.
+// The angle-weighted average (each node weighted by half the angle between its neighbours) gives
+// the Fourier amplitudes of R(theta) itself, eps R, for any node spacing of a star-shaped loop.
 
 #include <vector>
 

@@ -2,8 +2,9 @@
 // The state of a run over a time window (Sec. III): the flock is a gas, circulating or a bullet,
 // the boundary a circle, an oval, a sprocket or irregular, and rotating or not. The paper
 // classified by eye; the thresholds start from those of the authors' C classifier and are
-// calibrated in docs/classification.md, averaged over a window of samples, not read off one frame. Every label comes
-// with the numbers behind it, and a window that cannot be judged is "unclassified" with a reason.
+// calibrated in docs/classification.md, averaged over a window of samples, not read off one frame.
+// Every label comes with the numbers behind it, and a window that cannot be judged is
+// "unclassified" with a reason.
 //
 // Rules, on window means (<.>) of the samples:
 //   flock    bullet       <dispersion> < bullet_dispersion and <polarization> > bullet_polarization

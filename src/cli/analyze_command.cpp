@@ -3,12 +3,12 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "io/run_files.hpp"
 #include "analysis/run_analysis.hpp"
 #include "analysis/timeseries.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "io/gsd.hpp"
+#include "io/run_files.hpp"
 #include "io/summary.hpp"
 
 namespace boidloop::cli {

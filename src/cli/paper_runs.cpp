@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <optional>
 
-#include "io/run_files.hpp"
 #include "cli/progress.hpp"
+#include "io/run_files.hpp"
 #include "sweep/sweep.hpp"
 
 namespace boidloop::cli {

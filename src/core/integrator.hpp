@@ -8,9 +8,9 @@
 namespace boidloop {
 
 /// Advances `s` by one step dt under the forces `f` (computed from `s`).
-/// Semi-implicit Euler (default, docs/model.md): v <- v + dt F/m, then x <- x + dt v with the new v; the
-/// scheme of both of the authors' codes, stable for omega dt < 2.
-/// Explicit Euler (Eqs. 1-2, 8-9 as printed): x <- x + dt v with the old v; unstable at Table I.
+/// Semi-implicit Euler (default, docs/model.md): v <- v + dt F/m, then x <- x + dt v with the new
+/// v; the scheme of both of the authors' codes, stable for omega dt < 2. Explicit Euler (Eqs. 1-2,
+/// 8-9 as printed): x <- x + dt v with the old v; unstable at Table I.
 void integrate(const Model& m, const Forces& f, State& s, int threads);
 
 }  // namespace boidloop

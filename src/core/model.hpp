@@ -1,5 +1,6 @@
 #pragma once
-// Model: the constants a step needs, derived once from Params (docs/model.md, "Units and parameters").
+// Model: the constants a step needs, derived once from Params (docs/model.md, "Units and
+// parameters").
 
 #include <string>
 #include <vector>

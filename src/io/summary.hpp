@@ -16,9 +16,9 @@ namespace boidloop::io {
 
 struct RunInfo {
   RunStatus status = RunStatus::completed;
-  std::string message;               // why it failed
-  std::int64_t steps = 0;            // steps taken
-  double t = 0;                      // time reached, t_R
+  std::string message;     // why it failed
+  std::int64_t steps = 0;  // steps taken
+  double t = 0;            // time reached, t_R
   double wall_seconds = 0;
   int threads = 1;
   std::string init;  // the --init file, or "" for Appendix A1

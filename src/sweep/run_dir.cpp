@@ -3,7 +3,6 @@
 #include <chrono>
 #include <cstdio>
 
-#include "io/run_files.hpp"
 #include "analysis/run_analysis.hpp"
 #include "analysis/timeseries.hpp"
 #include "core/checks.hpp"
@@ -13,6 +12,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/gsd.hpp"
+#include "io/run_files.hpp"
 #include "io/state_csv.hpp"
 #include "io/timeseries_csv.hpp"
 #include "render/snapshot.hpp"
