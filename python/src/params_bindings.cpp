@@ -92,8 +92,7 @@ py::dict key_table() {
     row["default"] = get_key(Params{}, s);
     if (s.type == KeyType::choice) {
       py::list choices;
-      for (int i = 0; i <= static_cast<int>(s.max); ++i)
-        choices.append(std::string(choice_text(s, i)));
+      for (const std::string_view c : choice_list(s)) choices.append(std::string(c));
       row["choices"] = choices;
     } else {
       row["min"] = s.min;

@@ -365,6 +365,13 @@ std::string_view choice_text(const KeySpec& spec, int index) {
   return {};
 }
 
+std::vector<std::string_view> choice_list(const KeySpec& spec) {
+  std::vector<std::string_view> out;
+  if (spec.type != KeyType::choice) return out;
+  for (int i = 0; i <= static_cast<int>(spec.max); ++i) out.push_back(choice_text(spec, i));
+  return out;
+}
+
 std::string_view to_string(Start s) {
   return choice_text(*find_key("start"), static_cast<int>(s));
 }
@@ -417,13 +424,11 @@ std::optional<std::string> set_choice(Params& p, std::string_view name, std::str
   quoted += value;
   quoted += '"';
   if (s->type != KeyType::choice) return range_error(*s, quoted);
-  for (int i = 0; i <= static_cast<int>(s->max); ++i) {
-    if (choice_text(*s, i) == value) {
-      s->set(p, i);
-      return std::nullopt;
-    }
-  }
-  return range_error(*s, quoted);
+  const std::vector<std::string_view> choices = choice_list(*s);
+  const auto it = std::find(choices.begin(), choices.end(), value);
+  if (it == choices.end()) return range_error(*s, quoted);
+  s->set(p, static_cast<double>(it - choices.begin()));
+  return std::nullopt;
 }
 
 std::optional<std::string> validate(const Params& p) {

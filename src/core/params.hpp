@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace boidloop {
 
@@ -118,6 +119,9 @@ std::optional<std::string> set_choice(Params& p, std::string_view name, std::str
 
 /// The spelling of a choice key's value `index` ("" when out of range).
 std::string_view choice_text(const KeySpec& spec, int index);
+
+/// Every spelling of a choice key, in the order of its enum's values (none for other keys).
+std::vector<std::string_view> choice_list(const KeySpec& spec);
 
 /// The message for `shown` (the value as the user wrote it) out of the key's range:
 /// "key = shown: must be <range>". Every surface reports a bad value with it.

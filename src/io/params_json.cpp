@@ -22,8 +22,7 @@ std::string_view type_name(KeyType t) {
 
 nlohmann::json choices_json(const KeySpec& spec) {
   nlohmann::json out = nlohmann::json::array();
-  for (int i = 0; i <= static_cast<int>(spec.max); ++i)
-    out.push_back(std::string(choice_text(spec, i)));
+  for (const std::string_view c : choice_list(spec)) out.push_back(std::string(c));
   return out;
 }
 
