@@ -1,8 +1,8 @@
 #pragma once
 // The buffers the force functions add into, and the scratch they keep between steps. Every force
 // function is pure: it reads the State (through the NeighbourGrid's copies) and adds into a Forces
-// buffer; only the integrator writes the State. Each particle sums its own neighbours in a fixed
-// order, so the result does not depend on the number of threads.
+// buffer; only the integrator changes a position or a velocity. Each particle sums its own
+// neighbours in a fixed order, so the result does not depend on the number of threads.
 
 #include <vector>
 

@@ -1,5 +1,6 @@
 #pragma once
-// The only code that writes the State.
+// The only code that changes a position or a velocity. (The grid phase of Simulation::step
+// reorders the boids into cell order, which moves values without changing any.)
 
 #include "core/force_buffers.hpp"
 #include "core/model.hpp"

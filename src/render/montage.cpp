@@ -1,18 +1,12 @@
 #include "render/montage.hpp"
-#include "core/errors.hpp"
-#include "render/cairo_handles.hpp"
-
-#include <cairo-svg.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
-#include <memory>
 #include <stdexcept>
-#include <system_error>
 
-#include "io/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "render/image_file.hpp"
 #include "render/snapshot.hpp"
 
 namespace boidloop::render {
@@ -104,17 +98,16 @@ void draw_panel(cairo_t* cr, const MontagePanel& p, const PixelRect& box,
   }
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& why) {
-  throw EnvironmentError("cannot write " + path + ": " + why);
-}
-
-cairo_status_t draw_on(cairo_surface_t* surface, const std::vector<MontageRow>& rows,
-                       const MontageStyle& style) {
-  ContextPtr cr(cairo_create(surface));
-  draw_montage(cr.get(), rows, style);
-  const cairo_status_t status = cairo_status(cr.get());
-  if (status != CAIRO_STATUS_SUCCESS) return status;
-  return cairo_surface_status(surface);
+// The layout of a valid montage; an invalid one cannot be written to `path`.
+MontageLayout checked_layout(const std::vector<MontageRow>& rows, const MontageStyle& style,
+                             const std::string& path) {
+  try {
+    check_style(style);
+    check_rows(rows);
+  } catch (const std::invalid_argument& e) {
+    throw EnvironmentError("cannot write " + path + ": " + e.what());
+  }
+  return MontageLayout(rows, style);
 }
 
 }  // namespace
@@ -144,56 +137,16 @@ void draw_montage(cairo_t* cr, const std::vector<MontageRow>& rows, const Montag
 
 void write_montage_png(const std::vector<MontageRow>& rows, const MontageStyle& style,
                        const std::string& path) {
-  try {
-    check_style(style);
-    check_rows(rows);
-  } catch (const std::invalid_argument& e) {
-    fail(path, e.what());
-  }
-  const MontageLayout layout(rows, style);
-  SurfacePtr surface(
-      cairo_image_surface_create(CAIRO_FORMAT_RGB24, layout.width(), layout.height()));
-  cairo_status_t status = cairo_surface_status(surface.get());
-  if (status == CAIRO_STATUS_SUCCESS) status = draw_on(surface.get(), rows, style);
-  if (status != CAIRO_STATUS_SUCCESS) fail(path, cairo_status_to_string(status));
-  cairo_surface_flush(surface.get());
-  const auto tmp = io::temporary_name(path);
-  status = cairo_surface_write_to_png(surface.get(), tmp.c_str());
-  if (status != CAIRO_STATUS_SUCCESS) {
-    remove_quietly(tmp);
-    fail(path, cairo_status_to_string(status));
-  }
-  io::commit_file(tmp, path);
+  const MontageLayout layout = checked_layout(rows, style, path);
+  write_png_file(
+      layout.width(), layout.height(), [&](cairo_t* cr) { draw_montage(cr, rows, style); }, path);
 }
 
 void write_montage_svg(const std::vector<MontageRow>& rows, const MontageStyle& style,
                        const std::string& path) {
-  try {
-    check_style(style);
-    check_rows(rows);
-  } catch (const std::invalid_argument& e) {
-    fail(path, e.what());
-  }
-  const MontageLayout layout(rows, style);
-  const auto tmp = io::temporary_name(path);
-  cairo_status_t status;
-  {
-    SurfacePtr surface(cairo_svg_surface_create(tmp.c_str(), layout.width(), layout.height()));
-    status = cairo_surface_status(surface.get());
-    if (status == CAIRO_STATUS_SUCCESS) {
-#if CAIRO_VERSION >= CAIRO_VERSION_ENCODE(1, 16, 0)
-      cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
-#endif
-      status = draw_on(surface.get(), rows, style);
-      cairo_surface_finish(surface.get());
-      if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface.get());
-    }
-  }
-  if (status != CAIRO_STATUS_SUCCESS) {
-    remove_quietly(tmp);
-    fail(path, cairo_status_to_string(status));
-  }
-  io::commit_file(tmp, path);
+  const MontageLayout layout = checked_layout(rows, style, path);
+  write_svg_file(
+      layout.width(), layout.height(), [&](cairo_t* cr) { draw_montage(cr, rows, style); }, path);
 }
 
 std::string format_value(double v) {

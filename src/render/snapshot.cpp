@@ -1,19 +1,12 @@
 #include "render/snapshot.hpp"
-#include "core/errors.hpp"
-#include "render/cairo_handles.hpp"
-
-#include <cairo-svg.h>
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <memory>
 #include <numbers>
 #include <stdexcept>
-#include <system_error>
 
 #include "analysis/observables.hpp"
-#include "io/atomic_file.hpp"
+#include "render/image_file.hpp"
 
 namespace boidloop::render {
 
@@ -96,19 +89,6 @@ void add_label(cairo_t* cr, const std::string& label, double height_px) {
   cairo_show_text(cr, label.c_str());
 }
 
-[[noreturn]] void fail(const std::string& path, cairo_status_t status) {
-  throw EnvironmentError("cannot write " + path + ": " + cairo_status_to_string(status));
-}
-
-// Draws onto `surface`; returns the first error met, from the context or the surface.
-cairo_status_t draw_on(cairo_surface_t* surface, const State& s, const SnapshotStyle& style) {
-  ContextPtr cr(cairo_create(surface));
-  draw(cr.get(), s, style);
-  const cairo_status_t status = cairo_status(cr.get());
-  if (status != CAIRO_STATUS_SUCCESS) return status;
-  return cairo_surface_status(surface);
-}
-
 }  // namespace
 
 void draw(cairo_t* cr, const State& s, const SnapshotStyle& style) {
@@ -151,44 +131,13 @@ void draw(cairo_t* cr, const State& s, const SnapshotStyle& style) {
 }
 
 void write_png(const State& s, const SnapshotStyle& style, const std::string& path) {
-  if (style.width <= 0 || style.height <= 0) fail(path, CAIRO_STATUS_INVALID_SIZE);
-  SurfacePtr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, style.width, style.height));
-  cairo_status_t status = cairo_surface_status(surface.get());
-  if (status != CAIRO_STATUS_SUCCESS) fail(path, status);
-  status = draw_on(surface.get(), s, style);
-  if (status != CAIRO_STATUS_SUCCESS) fail(path, status);
-  cairo_surface_flush(surface.get());
-
-  const auto tmp = io::temporary_name(path);
-  status = cairo_surface_write_to_png(surface.get(), tmp.c_str());
-  if (status != CAIRO_STATUS_SUCCESS) {
-    remove_quietly(tmp);
-    fail(path, status);
-  }
-  io::commit_file(tmp, path);
+  write_png_file(
+      style.width, style.height, [&](cairo_t* cr) { draw(cr, s, style); }, path);
 }
 
 void write_svg(const State& s, const SnapshotStyle& style, const std::string& path) {
-  if (style.width <= 0 || style.height <= 0) fail(path, CAIRO_STATUS_INVALID_SIZE);
-  const auto tmp = io::temporary_name(path);
-  cairo_status_t status;
-  {
-    SurfacePtr surface(cairo_svg_surface_create(tmp.c_str(), style.width, style.height));
-    status = cairo_surface_status(surface.get());
-    if (status == CAIRO_STATUS_SUCCESS) {
-#if CAIRO_VERSION >= CAIRO_VERSION_ENCODE(1, 16, 0)
-      cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);
-#endif
-      status = draw_on(surface.get(), s, style);
-      cairo_surface_finish(surface.get());
-      if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface.get());
-    }
-  }
-  if (status != CAIRO_STATUS_SUCCESS) {
-    remove_quietly(tmp);
-    fail(path, status);
-  }
-  io::commit_file(tmp, path);
+  write_svg_file(
+      style.width, style.height, [&](cairo_t* cr) { draw(cr, s, style); }, path);
 }
 
 }  // namespace boidloop::render

@@ -48,29 +48,22 @@ class ExpressionParser {
     return static_cast<int>(e_.nodes_.size()) - 1;
   }
 
-  int sum() {
-    int left = product();
+  // A left-associative chain of operands joined by the two operators of one precedence level:
+  // a - b - c is (a - b) - c.
+  int chain(int (ExpressionParser::*operand)(), char op_a, Op a, char op_b, Op b) {
+    int left = (this->*operand)();
     for (;;) {
-      if (eat('+'))
-        left = add(Op::add, left, product());
-      else if (eat('-'))
-        left = add(Op::sub, left, product());
+      if (eat(op_a))
+        left = add(a, left, (this->*operand)());
+      else if (eat(op_b))
+        left = add(b, left, (this->*operand)());
       else
         return left;
     }
   }
 
-  int product() {
-    int left = unary();
-    for (;;) {
-      if (eat('*'))
-        left = add(Op::mul, left, unary());
-      else if (eat('/'))
-        left = add(Op::div, left, unary());
-      else
-        return left;
-    }
-  }
+  int sum() { return chain(&ExpressionParser::product, '+', Op::add, '-', Op::sub); }
+  int product() { return chain(&ExpressionParser::unary, '*', Op::mul, '/', Op::div); }
 
   int unary() {
     if (eat('-')) return add(Op::neg, unary());

@@ -14,6 +14,7 @@
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
+#include "io/fd.hpp"
 
 namespace boidloop::sweep {
 
@@ -32,11 +33,9 @@ std::string read_all(const fs::path& path) {
 }
 
 void sync_dir(const fs::path& dir) {
-  const int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
+  int fd = ::open(dir.empty() ? "." : dir.c_str(), O_RDONLY | O_DIRECTORY);
+  if (fd >= 0) ::fsync(fd);
+  io::close_fd(fd);
 }
 
 }  // namespace
@@ -62,7 +61,7 @@ ResultsFile::ResultsFile(fs::path path, Kind kind, std::string header)
 }
 
 ResultsFile::~ResultsFile() {
-  if (fd_ >= 0) ::close(fd_);
+  io::close_fd(fd_);
 }
 
 void ResultsFile::write_all(const std::string& text) {
@@ -124,24 +123,24 @@ void ResultsFile::finish(const std::vector<RunKey>& order) {
   for (const RunKey& k : order)
     if (const auto it = last.find(k); it != last.end()) text += it->second + "\n";
   const fs::path tmp = io::temporary_name(path_);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) system_error(tmp, "write");
   std::size_t done = 0;
   while (done < text.size()) {
     const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) {
-      ::close(fd);
+      io::close_fd(fd);
       system_error(tmp, "write");
     }
     done += static_cast<std::size_t>(n);
   }
   ::fsync(fd);
-  ::close(fd);
+  io::close_fd(fd);
   io::commit_file(tmp, path_);
   sync_dir(path_.parent_path());
   // Later appends go to the new file.
-  ::close(fd_);
+  io::close_fd(fd_);
   fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd_ < 0) system_error(path_, "open");
 }

@@ -10,6 +10,7 @@
 
 #include "core/errors.hpp"
 #include "io/config.hpp"
+#include "io/fd.hpp"
 #include "io/run_files.hpp"
 
 namespace boidloop::sweep {
@@ -25,8 +26,7 @@ SweepLock::SweepLock(const std::filesystem::path& dir) {
     const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
     std::string pid = n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : "";
     while (!pid.empty() && (pid.back() == '\n' || pid.back() == ' ')) pid.pop_back();
-    ::close(fd_);
-    fd_ = -1;
+    io::close_fd(fd_);
     throw io::ConfigError("--out " + dir.string() + ": another sweep" +
                           (pid.empty() ? std::string() : " (process " + pid + ")") +
                           " is writing there; wait for it to end, or give another --out");
@@ -36,7 +36,7 @@ SweepLock::SweepLock(const std::filesystem::path& dir) {
 }
 
 SweepLock::~SweepLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing drops the lock
+  io::close_fd(fd_);  // closing drops the lock
 }
 
 }  // namespace boidloop::sweep

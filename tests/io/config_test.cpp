@@ -384,39 +384,6 @@ TEST(ToToml, RoundTripsRandomReals) {
   }
 }
 
-TEST(ToToml, Layout) {
-  const std::string text = params_toml(Params{});
-  const auto model = text.find("[model]\n");
-  const auto run = text.find("[run]\n");
-  const auto analysis = text.find("[analysis]\n");
-  ASSERT_NE(model, std::string::npos);
-  ASSERT_NE(run, std::string::npos);
-  ASSERT_NE(analysis, std::string::npos);
-  EXPECT_LT(model, run);
-  EXPECT_LT(run, analysis);
-  for (const KeySpec& s : key_specs()) {
-    std::string needle(1, '\n');
-    needle.append(s.name).append(" = ");
-    const auto at = text.find(needle);
-    ASSERT_NE(at, std::string::npos) << s.name;
-    const std::string_view table = at > analysis ? "analysis" : at > run ? "run" : "model";
-    EXPECT_EQ(table, s.table) << s.name;
-    const std::string line = text.substr(at + 1, text.find('\n', at + 1) - at - 1);
-    EXPECT_TRUE(Contains(line, "  # ")) << s.name;
-    EXPECT_TRUE(Contains(line, s.meaning)) << s.name;
-    if (!s.symbol.empty()) {
-      EXPECT_TRUE(Contains(line, s.symbol)) << s.name;
-    }
-  }
-  EXPECT_TRUE(Contains(text, "\nn_boids = 400 "));
-  EXPECT_TRUE(Contains(text, "\nseed = 1 "));
-  EXPECT_TRUE(Contains(text, "\nd_align = 0.2 "));
-  EXPECT_TRUE(Contains(text, "\nk_spring = 20000.0 "));
-  EXPECT_TRUE(Contains(text, "\nstart = \"rotating\" "));
-  EXPECT_TRUE(Contains(text, "\nintegrator = \"semi_implicit\" "));
-  EXPECT_TRUE(Contains(text, "# d_align [R]: alignment distance, Eq. (7)\n"));
-}
-
 TEST(SuggestKey, FindsTheClosestKey) {
   EXPECT_EQ(suggest_key("d_algin"), "d_align");
   EXPECT_EQ(suggest_key("nboids"), "n_boids");

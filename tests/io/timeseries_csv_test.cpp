@@ -1,0 +1,92 @@
+#include "io/timeseries_csv.hpp"
+
+#include <gtest/gtest.h>
+
+#include <charconv>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/simulation.hpp"
+
+namespace boidloop::io {
+namespace {
+
+std::vector<std::string> split(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+  return fields;
+}
+
+double parse(const std::string& text) {
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  EXPECT_EQ(r.ec, std::errc()) << text;
+  EXPECT_EQ(r.ptr, text.data() + text.size()) << text;
+  return v;
+}
+
+// A short default run's series: two samples of a real state.
+TimeSeries series() {
+  Params p;
+  p.n_boids = 60;
+  p.n_nodes = 50;
+  Simulation sim(p);
+  TimeSeries ts;
+  ts.record(sim.state(), p.dt);
+  sim.advance(7);
+  ts.record(sim.state(), p.dt);
+  return ts;
+}
+
+TEST(TimeseriesCsv, HeaderNamesOneColumnPerField) {
+  const auto columns = split(timeseries_header());
+  ASSERT_EQ(columns.size(), 17u);
+  EXPECT_EQ(columns.front(), "step");
+  EXPECT_EQ(columns[1], "t");
+  EXPECT_EQ(columns.back(), "dominant_relative");
+}
+
+TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
+  const TimeSeries ts = series();
+  std::stringstream in(timeseries_to_csv(ts));
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line, timeseries_header());
+  for (const ClassifySample& s : ts.samples()) {
+    ASSERT_TRUE(std::getline(in, line));
+    const auto f = split(line);
+    ASSERT_EQ(f.size(), 17u) << line;
+    EXPECT_EQ(f[0], std::to_string(s.step));
+    // Shortest round-trip text: the doubles come back to the bit.
+    EXPECT_EQ(parse(f[1]), s.t);
+    EXPECT_EQ(parse(f[2]), s.obs.mean_speed);
+    EXPECT_EQ(parse(f[3]), s.obs.polarization);
+    EXPECT_EQ(parse(f[7]), s.obs.dispersion);
+    EXPECT_EQ(parse(f[8]), s.obs.perimeter);
+    EXPECT_EQ(parse(f[9]), s.obs.area);
+    EXPECT_EQ(f[12], std::to_string(s.obs.escaped));
+    EXPECT_EQ(parse(f[13]), band_sum(s.modes, 3, 7));
+    EXPECT_EQ(parse(f[14]), band_sum(s.modes, 10, 20));
+    const DominantMode d = dominant_mode(s.modes, 2);
+    EXPECT_EQ(f[15], std::to_string(d.m));
+    EXPECT_EQ(parse(f[16]), d.relative);
+  }
+  EXPECT_FALSE(std::getline(in, line)) << "an extra line: " << line;
+}
+
+TEST(TimeseriesCsv, StepsAndTimesFollowTheSamples) {
+  const TimeSeries ts = series();
+  ASSERT_EQ(ts.samples().size(), 2u);
+  EXPECT_EQ(ts.samples()[0].step, 0);
+  EXPECT_EQ(ts.samples()[1].step, 7);
+  EXPECT_EQ(ts.samples()[1].t, 7 * Params{}.dt);
+}
+
+TEST(TimeseriesCsv, AnEmptySeriesIsTheHeaderAlone) {
+  EXPECT_EQ(timeseries_to_csv(TimeSeries{}), timeseries_header() + "\n");
+}
+
+}  // namespace
+}  // namespace boidloop::io
