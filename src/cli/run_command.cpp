@@ -13,6 +13,7 @@
 #include "core/simulation.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "io/dir_lock.hpp"
 #include "io/gsd.hpp"
 #include "io/run_files.hpp"
 #include "io/state_csv.hpp"
@@ -28,7 +29,12 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
       "Run one simulation and write config.toml, summary.json, timeseries.csv, trajectory.gsd, "
       "final_state.csv, checkpoint.bin and final.png into the output directory.");
   add_config_options(*cmd, o.config);
-  cmd->add_option("--out", o.out, "output directory (default: runs/<date-time>)");
+  cmd->add_option("--out", o.out,
+                  "output directory, new or empty (default: runs/<date-time>); the run writes "
+                  "beside it into OUT.staging-PID, renamed to OUT only when complete");
+  cmd->add_flag("--overwrite", o.overwrite,
+                "--out may name an existing run directory: it is replaced whole, and only once "
+                "the new run is complete (a killed run leaves it as it was)");
   cmd->add_option("--init", o.init,
                   "start a new run from a state CSV (kind,x,y,vx,vy; e.g. a run's "
                   "final_state.csv) or a trajectory frame FILE.gsd[:FRAME] (default the last; "
@@ -52,7 +58,10 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
       "  boidloop run configs/default.toml --set d_align=1.1 --set start=still --out runs/bullet\n"
       "  boidloop run --init runs/bullet/final_state.csv --set t_max=10\n"
       "  boidloop run --init runs/bullet/trajectory.gsd:50 --out runs/from-frame-50\n"
-      "  boidloop run --restart runs/bullet/checkpoint.bin --t-max 100 --out runs/bullet-100");
+      "  boidloop run --restart runs/bullet/checkpoint.bin --t-max 100 --out runs/bullet-100\n"
+      "  boidloop run --set d_align=1.2 --out runs/bullet --overwrite   replace that run\n"
+      "One run at a time writes an --out: a second is refused with the first one's process id.\n"
+      "--restart may write into the directory of its checkpoint, which it replaces whole.");
   return cmd;
 }
 
@@ -127,6 +136,23 @@ std::pair<Params, std::optional<State>> resolve_start(const RunOptions& o) {
   return {p, std::move(start)};
 }
 
+// The lock file lives beside --out, so its parent must exist before the lock is taken.
+void make_parent(const fs::path& dir, const std::string& what) {
+  const fs::path parent = dir.lexically_normal().parent_path();
+  if (parent.empty()) return;
+  std::error_code ec;
+  fs::create_directories(parent, ec);
+  if (ec) throw EnvironmentError(what + ": cannot create " + parent.string() + ": " + ec.message());
+}
+
+// True when --restart continues a run in its own directory, which it may then replace.
+bool continues_in_place(const RunOptions& o, const fs::path& dir) {
+  if (o.restart.empty()) return false;
+  std::error_code ec;
+  const fs::path from = fs::absolute(o.restart, ec).parent_path();
+  return !ec && fs::equivalent(from, dir, ec);
+}
+
 }  // namespace
 
 int run_command(const RunOptions& o) {
@@ -134,13 +160,14 @@ int run_command(const RunOptions& o) {
   if (!check_constraints(p, o)) return code(ExitStatus::bad_input);
 
   const fs::path dir = o.out.empty() ? default_out_dir() : o.out;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec || !fs::is_directory(dir))
-    throw EnvironmentError("cannot create output directory '" + dir.string() +
-                           "': " + (ec ? ec.message() : "not a directory"));
+  const std::string what = "--out " + dir.string();
+  make_parent(dir, what);
+  const io::DirLock lock(io::RunFiles::lock_beside(dir), what, "run", true);
 
   sweep::RunDirOptions ro;
+  ro.what = what;
+  ro.existing =
+      o.overwrite || continues_in_place(o, dir) ? io::Existing::replace : io::Existing::nothing;
   ro.threads = o.threads > 0 ? o.threads : max_threads();
   ro.init = o.restart.empty() ? o.init : o.restart;
   const std::int64_t end = steps_for(p.t_max, p.dt);

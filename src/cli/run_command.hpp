@@ -18,6 +18,7 @@ struct RunOptions {
   int threads = 0;              // 0: all cores
   bool quiet = false;
   bool allow_unstable = false;
+  bool overwrite = false;  // replace the run directory at --out, once the new run is complete
 };
 
 /// Registers the subcommand; `o` must outlive parsing.

@@ -287,7 +287,9 @@ Layout load(int fd, const std::string& path) {
   return L;
 }
 
+// Files opened for writing never follow a link planted at their name (O_NOFOLLOW); inputs may.
 int open_file(const std::string& path, int flags) {
+  if ((flags & O_ACCMODE) != O_RDONLY) flags |= O_NOFOLLOW;
   int fd = -1;
   do {
     fd = ::open(path.c_str(), flags | O_CLOEXEC, 0644);

@@ -26,6 +26,25 @@ bool is_file(const fs::path& p) {
 }
 }  // namespace
 
+bool RunFiles::is_run_file(std::string_view name) {
+  constexpr std::string_view tmp = ".tmp";
+  if (name.ends_with(tmp)) name.remove_suffix(tmp.size());
+  for (const std::string_view f : kAll)
+    if (name == f) return true;
+  for (const std::string_view f : kLater)
+    if (name == f) return true;
+  return false;
+}
+
+fs::path RunFiles::lock_beside(const fs::path& dir) {
+  fs::path d = dir.lexically_normal();
+  if (d.filename().empty()) d = d.parent_path();
+  std::string name(1, '.');  // piece by piece: GCC 12 sees a false overlap in "." + std::string
+  name += d.filename().string();
+  name += ".lock";
+  return d.parent_path() / name;
+}
+
 bool RunFiles::complete() const {
   return is_file(summary());
 }

@@ -52,6 +52,14 @@ class RunFiles {
   std::filesystem::path final_png() const { return dir_ / kFinalPng; }
   std::filesystem::path analysis() const { return dir_ / kAnalysis; }
 
+  /// True when `name` is one of the files a run or a later command writes into a run directory,
+  /// or its temporary: what `run --overwrite` may replace.
+  static bool is_run_file(std::string_view name);
+
+  /// The lock file a run on `dir` holds: ".NAME.lock" beside it (the directory itself is
+  /// replaced whole when the run ends, so a lock inside it would go with it).
+  static std::filesystem::path lock_beside(const std::filesystem::path& dir);
+
   /// True when the directory holds a summary.json: it is written last, so the run there ended.
   bool complete() const;
   bool has_trajectory() const;

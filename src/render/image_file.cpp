@@ -23,6 +23,12 @@ cairo_status_t paint_on(cairo_surface_t* surface, const Painter& paint) {
   return cairo_surface_status(surface);
 }
 
+// cairo's stream callback: the bytes go into a std::string, written to the file in one piece.
+cairo_status_t append_to(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
+}
+
 }  // namespace
 
 void write_png_file(int width, int height, const Painter& paint, const std::string& path) {
@@ -32,22 +38,19 @@ void write_png_file(int width, int height, const Painter& paint, const std::stri
   if (status == CAIRO_STATUS_SUCCESS) status = paint_on(surface.get(), paint);
   if (status != CAIRO_STATUS_SUCCESS) fail(path, status);
   cairo_surface_flush(surface.get());
-  const auto tmp = io::temporary_name(path);
-  status = cairo_surface_write_to_png(surface.get(), tmp.c_str());
-  if (status != CAIRO_STATUS_SUCCESS) {
-    remove_quietly(tmp);
-    fail(path, status);
-  }
-  io::commit_file(tmp, path);
+  std::string bytes;
+  status = cairo_surface_write_to_png_stream(surface.get(), append_to, &bytes);
+  if (status != CAIRO_STATUS_SUCCESS) fail(path, status);
+  io::write_file_atomic(path, bytes);
 }
 
 void write_svg_file(int width, int height, const Painter& paint, const std::string& path) {
   if (width <= 0 || height <= 0) fail(path, CAIRO_STATUS_INVALID_SIZE);
-  const auto tmp = io::temporary_name(path);
+  std::string bytes;
   cairo_status_t status;
   {
-    // The SVG surface writes as it goes: finish it, and close the file, before the rename.
-    SurfacePtr surface(cairo_svg_surface_create(tmp.c_str(), width, height));
+    // The SVG surface writes as it goes, and its last bytes when finished.
+    SurfacePtr surface(cairo_svg_surface_create_for_stream(append_to, &bytes, width, height));
     status = cairo_surface_status(surface.get());
     if (status == CAIRO_STATUS_SUCCESS) {
 #if CAIRO_VERSION >= CAIRO_VERSION_ENCODE(1, 16, 0)
@@ -58,11 +61,8 @@ void write_svg_file(int width, int height, const Painter& paint, const std::stri
       if (status == CAIRO_STATUS_SUCCESS) status = cairo_surface_status(surface.get());
     }
   }
-  if (status != CAIRO_STATUS_SUCCESS) {
-    remove_quietly(tmp);
-    fail(path, status);
-  }
-  io::commit_file(tmp, path);
+  if (status != CAIRO_STATUS_SUCCESS) fail(path, status);
+  io::write_file_atomic(path, bytes);
 }
 
 }  // namespace boidloop::render

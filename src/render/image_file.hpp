@@ -1,6 +1,7 @@
 #pragma once
-// A drawing written to a PNG or SVG file: the surface, the temporary name renamed into place only
-// when complete, and one message for every failure. Shared by the snapshot and the montage.
+// A drawing written to a PNG or SVG file: drawn in memory, then written whole through a temporary
+// renamed into place (io/atomic_file), with one message for every failure. Shared by the snapshot
+// and the montage.
 
 #include <cairo.h>
 

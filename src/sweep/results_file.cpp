@@ -53,7 +53,7 @@ ResultsFile::ResultsFile(fs::path path, Kind kind, std::string header)
                           ": its header is not that of this sweep file (different varied or "
                           "derived keys); continue with the sweep file it was started from, or "
                           "use a new --out");
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0644);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW, 0644);
   if (fd_ < 0) system_error(path_, "open");
   if (torn && ::ftruncate(fd_, static_cast<off_t>(keep)) != 0) system_error(path_, "truncate");
   if (kind_ == Kind::csv && text.empty()) write_all(header_);
@@ -123,7 +123,7 @@ void ResultsFile::finish(const std::vector<RunKey>& order) {
   for (const RunKey& k : order)
     if (const auto it = last.find(k); it != last.end()) text += it->second + "\n";
   const fs::path tmp = io::temporary_name(path_);
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  int fd = io::create_temporary(tmp);
   if (fd < 0) system_error(tmp, "write");
   std::size_t done = 0;
   while (done < text.size()) {
@@ -141,7 +141,7 @@ void ResultsFile::finish(const std::vector<RunKey>& order) {
   sync_dir(path_.parent_path());
   // Later appends go to the new file.
   io::close_fd(fd_);
-  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  fd_ = ::open(path_.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC | O_NOFOLLOW);
   if (fd_ < 0) system_error(path_, "open");
 }
 

@@ -13,6 +13,7 @@
 #include "io/config.hpp"
 #include "io/gsd.hpp"
 #include "io/run_files.hpp"
+#include "io/staged_dir.hpp"
 #include "io/state_csv.hpp"
 #include "io/timeseries_csv.hpp"
 #include "render/snapshot.hpp"
@@ -79,7 +80,6 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const Ru
 nlohmann::json write_outputs(const fs::path& dir, const Params& p, const Simulated& r,
                              const TimeSeries& ts, const Profile& profile) {
   const io::RunFiles files(dir);
-  io::write_file_atomic(files.config(), params_toml(p));
   io::write_file_atomic(files.timeseries(), io::timeseries_to_csv(ts));
   io::write_file_atomic(files.final_state(), io::state_to_csv(r.last_good));
   io::write_checkpoint(files.checkpoint().string(), p, r.last_good);
@@ -98,19 +98,25 @@ nlohmann::json write_outputs(const fs::path& dir, const Params& p, const Simulat
 
 }  // namespace
 
-RunDirResult run_in_dir(const fs::path& dir, const Params& p, std::optional<State> start,
+RunDirResult run_in_dir(const fs::path& target, const Params& p, std::optional<State> start,
                         const RunDirOptions& o) {
+  io::StagedDir stage(target, o.existing, o.what.empty() ? target.string() : o.what,
+                      io::RunFiles::is_run_file);
+  const io::RunFiles files(stage.path());
+  // The config first: a disk that cannot take a file shows before the first step.
+  io::write_file_atomic(files.config(), params_toml(p));
   Simulation sim = start ? Simulation(p, std::move(*start)) : Simulation(p);
   sim.set_threads(o.threads);
   const std::int64_t first = sim.state().step;
   TimeSeries ts(ObserveOptions{p.border_band});
   std::optional<io::GsdWriter> gsd;
-  if (p.gsd_every > 0) gsd.emplace(io::RunFiles(dir).trajectory().string());
+  if (p.gsd_every > 0) gsd.emplace(files.trajectory().string());
   Simulated r = simulate(sim, ts, gsd ? &*gsd : nullptr, o);
   if (gsd) gsd->close();
   r.info.init = o.init;
   RunDirResult out;
-  out.summary = write_outputs(dir, p, r, ts, sim.profile());
+  out.summary = write_outputs(stage.path(), p, r, ts, sim.profile());
+  stage.commit();
   out.info = r.info;
   out.first_step = first;
   out.last_step = r.last_good.step;

@@ -11,11 +11,14 @@
 
 #include "core/params.hpp"
 #include "core/state.hpp"
+#include "io/staged_dir.hpp"
 #include "io/summary.hpp"
 
 namespace boidloop::sweep {
 
 struct RunDirOptions {
+  io::Existing existing = io::Existing::nothing;  // what may stand at the directory already
+  std::string what;  // how messages name the directory ("--out runs/a"; default its path)
   int threads = 1;   // threads inside a step
   std::string init;  // recorded in summary.json as the start ("" for Appendix A1)
   std::function<void(std::int64_t steps_done)> progress;  // called after each recorded step
@@ -30,9 +33,11 @@ struct RunDirResult {
 
 /// Simulates `p` from `start` (or Appendix A1) to t_max and writes config.toml, timeseries.csv,
 /// trajectory.gsd (when gsd_every > 0), final_state.csv, checkpoint.bin, final.png and, last,
-/// summary.json into `dir`, which must exist. Throws std::runtime_error when a file cannot be
-/// written; a non-finite state is not an exception but info.status == "failed".
-RunDirResult run_in_dir(const std::filesystem::path& dir, const Params& p,
+/// summary.json into a staging directory beside `target`, which then takes the target's place
+/// whole (io/staged_dir): the target holds the old files or all of the new ones, never a mix.
+/// Throws InputError when the target may not be written (o.existing), EnvironmentError when a
+/// file cannot be written; a non-finite state is not an exception but info.status == "failed".
+RunDirResult run_in_dir(const std::filesystem::path& target, const Params& p,
                         std::optional<State> start, const RunDirOptions& o);
 
 /// True when `dir` holds a summary.json: it is written last, so the run there finished.

@@ -19,6 +19,7 @@
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "io/run_files.hpp"
+#include "io/staged_dir.hpp"
 #include "sweep/comm.hpp"
 #include "sweep/points.hpp"
 #include "sweep/results.hpp"
@@ -76,6 +77,24 @@ bool non_empty_dir(const fs::path& dir) {
   return fs::is_directory(dir, ec) && fs::directory_iterator(dir, ec) != fs::directory_iterator();
 }
 
+// True when `dir` holds anything but the sweep's lock (just taken, so always there).
+bool holds_other_files(const fs::path& dir) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(dir, ec))
+    if (entry.path().filename() != io::SweepFiles::kLock) return true;
+  return false;
+}
+
+// Removes the staging directories of run `name` that killed workers left in `out`: by their
+// name they are this sweep's (its sweep.json lists the run), and hold no finished run.
+void remove_staging_of(const fs::path& out, const std::string& name) {
+  std::error_code ec;
+  std::vector<fs::path> stale;
+  for (const auto& entry : fs::directory_iterator(out, ec))
+    if (io::is_staging_of(entry.path().filename().string(), name)) stale.push_back(entry.path());
+  for (const fs::path& p : stale) fs::remove_all(p, ec);
+}
+
 // What rank 0 found in the output directory.
 struct Prepared {
   std::vector<int> pending;  // indices into the runs still to do
@@ -84,7 +103,7 @@ struct Prepared {
 };
 
 // Rank 0: checks and creates the output directory, recovers the rows of finished runs that the
-// tables lack, and removes unfinished run directories.
+// tables lack, and removes the staging directories of unfinished runs.
 Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const SweepOptions& o,
                  std::unique_ptr<ResultsFile>& csv, std::unique_ptr<ResultsFile>& jsonl) {
   const fs::path out = o.out;
@@ -98,6 +117,10 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
   fs::create_directories(out, ec);
   if (ec) throw EnvironmentError("--out " + o.out + ": cannot create: " + ec.message());
   auto lock = std::make_unique<SweepLock>(out);
+  if (o.resume && !fs::exists(io::SweepFiles(out).plan(), ec) && holds_other_files(out))
+    throw io::ConfigError("--out " + o.out + ": holds no " + std::string(io::SweepFiles::kPlan) +
+                          ", so it is not a sweep's directory; --resume continues only a sweep "
+                          "that boidloop started there");
 
   const std::string plan = plan_text(spec, runs);
   const fs::path plan_path = io::SweepFiles(out).plan();
@@ -131,7 +154,12 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
         continue;
       }
     }
-    fs::remove_all(dir, ec);  // unfinished: it starts again from nothing
+    if (fs::exists(fs::symlink_status(dir, ec)))
+      throw io::ConfigError("--out " + o.out + ": " + r.dir_name + " holds no finished run (no " +
+                            std::string(io::RunFiles::kSummary) +
+                            "), and a run of this sweep appears there only when complete, so it "
+                            "is not this sweep's: move it away, then --resume again");
+    remove_staging_of(out, r.dir_name);  // a killed run's: it starts again from nothing
     p.pending.push_back(i);
   }
   return p;
@@ -152,7 +180,6 @@ void work(const SweepSpec& spec, const std::vector<RunPoint>& runs, WorkQueue& q
     const fs::path dir = fs::path(o.out) / r.dir_name;
     ResultRow row;
     try {
-      fs::create_directories(dir);
       RunDirOptions ro;
       ro.threads = o.threads_per_run;
       row = result_row(spec, r, run_in_dir(dir, r.params, std::nullopt, ro).summary);

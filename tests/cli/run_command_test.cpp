@@ -291,8 +291,8 @@ TEST_F(RunCommand, RejectsOutDirThatIsAFile) {
   write("out", "not a directory\n");
   const auto r = run_short({});
   EXPECT_TRUE(r.exited) << r;
-  EXPECT_EQ(r.exit_code, 3) << r;  // the environment: --out cannot be made
-  EXPECT_TRUE(contains(r.err, "cannot create output directory")) << r;
+  EXPECT_EQ(r.exit_code, 2) << r;  // the argument: --out names a file
+  EXPECT_TRUE(contains(r.err, "exists and is not a directory")) << r;
   EXPECT_TRUE(contains(r.err, out().string())) << r;
   EXPECT_EQ(read("out"), "not a directory\n");
 }

@@ -301,7 +301,8 @@ TEST_F(MpiSweep, TwoRanksGiveTheSingleProcessTable) {
 
   // Resumed on two ranks with fewer runs left than workers: the same table again.
   fs::remove_all(out("two") / "p0001-r1");
-  fs::remove(out("two") / "p0002-r0" / "summary.json");
+  fs::rename(out("two") / "p0002-r0", out("two") / "p0002-r0.staging-4242");  // killed
+  fs::remove(out("two") / "p0002-r0.staging-4242" / "summary.json");
   const auto [rc2, log2] = mpirun("sweep tiny.toml --out two --jobs 2 --resume");
   ASSERT_EQ(rc2, 0) << log2;
   EXPECT_TRUE(contains(log2, "sweep tiny: 6 runs (4 done before, 2 now)")) << log2;

@@ -7,9 +7,12 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "core/errors.hpp"
 
 namespace boidloop::sweep {
 namespace {
@@ -91,8 +94,56 @@ TEST_F(RunDirTest, NonFiniteRunIsFailedWithItsLastGoodState) {
   EXPECT_EQ(r.summary["status"], "failed");
 }
 
-TEST_F(RunDirTest, MissingDirectoryThrows) {
-  EXPECT_THROW(run_in_dir(dir_ / "absent", tiny(), std::nullopt, {}), std::runtime_error);
+TEST_F(RunDirTest, MakesAMissingDirectoryAndLeavesNoStagingBehind) {
+  const fs::path target = dir_ / "new" / "run";
+  run_in_dir(target, tiny(), std::nullopt, {});
+  EXPECT_TRUE(run_dir_complete(target));
+  std::vector<std::string> beside;
+  for (const auto& e : fs::directory_iterator(target.parent_path()))
+    beside.push_back(e.path().filename().string());
+  EXPECT_EQ(beside, std::vector<std::string>{"run"});
+}
+
+TEST_F(RunDirTest, ADirectoryHoldingFilesIsRefusedAndKept) {
+  std::ofstream(dir_ / "notes.txt") << "mine\n";
+  EXPECT_THROW(run_in_dir(dir_, tiny(), std::nullopt, {}), InputError);
+  EXPECT_TRUE(fs::exists(dir_ / "notes.txt"));
+  EXPECT_FALSE(fs::exists(dir_ / "config.toml"));
+}
+
+// A rerun with gsd_every = 0 once kept the old trajectory beside the new summary.
+TEST_F(RunDirTest, ReplacingARunReplacesItWhole) {
+  Params first = tiny();
+  first.gsd_every = 10;
+  first.seed = 1;
+  run_in_dir(dir_, first, std::nullopt, {});
+  ASSERT_TRUE(fs::exists(dir_ / "trajectory.gsd"));
+  Params second = tiny();
+  second.seed = 2;
+  RunDirOptions o;
+  o.existing = io::Existing::replace;
+  const RunDirResult r = run_in_dir(dir_, second, std::nullopt, o);
+  EXPECT_EQ(r.summary["seed"], 2);
+  EXPECT_FALSE(fs::exists(dir_ / "trajectory.gsd"));
+  EXPECT_TRUE(run_dir_complete(dir_));
+}
+
+TEST_F(RunDirTest, AFileThatIsNoRunsStopsAReplacement) {
+  run_in_dir(dir_, tiny(), std::nullopt, {});
+  std::ofstream(dir_ / "notes.txt") << "mine\n";
+  RunDirOptions o;
+  o.existing = io::Existing::replace;
+  EXPECT_THROW(run_in_dir(dir_, tiny(), std::nullopt, o), InputError);
+  EXPECT_TRUE(fs::exists(dir_ / "notes.txt"));
+  EXPECT_TRUE(run_dir_complete(dir_));
+}
+
+TEST_F(RunDirTest, ARunThatThrowsLeavesTheTargetAsItWasAndNoStaging) {
+  const fs::path target = dir_ / "run";
+  State wrong;
+  wrong.resize(3, 60);  // tiny() has 20 boids
+  EXPECT_THROW(run_in_dir(target, tiny(), wrong, {}), std::invalid_argument);
+  EXPECT_TRUE(fs::is_empty(dir_));
 }
 
 }  // namespace

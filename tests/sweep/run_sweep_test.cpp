@@ -144,7 +144,7 @@ TEST_F(RunSweepTest, ResumeRecoversLostRowsAndRerunsUnfinishedRuns) {
   const fs::path out = dir_ / "out";
   const std::string full = read(out / "results.csv");
   // A kill after p0000-r1 finished but before its row was appended, while p0001-r0 was writing
-  // its files (no summary yet), and before p0001-r1 started.
+  // its files into its staging directory (no summary yet), and before p0001-r1 started.
   {
     std::istringstream in(full);
     std::string line, kept;
@@ -152,9 +152,11 @@ TEST_F(RunSweepTest, ResumeRecoversLostRowsAndRerunsUnfinishedRuns) {
       if (line.rfind("0,1,", 0) != 0 && line.rfind("1,", 0) != 0) kept += line + "\n";
     std::ofstream(out / "results.csv", std::ios::trunc) << kept << "1,0,p0001-r0,12";  // torn
   }
-  fs::remove(out / "p0001-r0" / "summary.json");
+  fs::rename(out / "p0001-r0", out / "p0001-r0.staging-4242");
+  fs::remove(out / "p0001-r0.staging-4242" / "summary.json");
   fs::remove_all(out / "p0001-r1");
   const SweepReport r = sweep("out", true);
+  EXPECT_FALSE(fs::exists(out / "p0001-r0.staging-4242"));
   EXPECT_EQ(r.done_before, 2);
   EXPECT_EQ(r.ran, 2);
   EXPECT_EQ(without_wall(read(out / "results.csv")), without_wall(full));
@@ -164,13 +166,44 @@ TEST_F(RunSweepTest, ResumeRecoversLostRowsAndRerunsUnfinishedRuns) {
   EXPECT_NE(read(out / "results.csv").find(row01), std::string::npos) << row01;
 }
 
+// --resume deletes only what a sweep of its own wrote: a directory without a sweep.json is not a
+// sweep's, and a run directory without a summary is not one of its runs.
+TEST_F(RunSweepTest, ResumeRefusesADirectoryWithoutItsSweepJson) {
+  const fs::path out = dir_ / "out";
+  fs::create_directories(out / "p0000-r0");
+  std::ofstream(out / "p0000-r0" / "notes.txt") << "mine\n";
+  try {
+    sweep("out", true);
+    FAIL() << "no error";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("holds no sweep.json"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(read(out / "p0000-r0" / "notes.txt"), "mine\n");
+}
+
+TEST_F(RunSweepTest, ResumeKeepsARunDirectoryItDidNotFinish) {
+  sweep("out");
+  const fs::path out = dir_ / "out";
+  fs::remove(out / "p0001-r0" / "summary.json");
+  std::ofstream(out / "p0001-r0" / "notes.txt") << "mine\n";
+  try {
+    sweep("out", true);
+    FAIL() << "no error";
+  } catch (const io::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("p0001-r0 holds no finished run"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_EQ(read(out / "p0001-r0" / "notes.txt"), "mine\n");
+  EXPECT_TRUE(fs::exists(out / "p0001-r0" / "config.toml"));
+}
+
 TEST_F(RunSweepTest, OneSweepAtATimeInADirectory) {
   sweep("out");
   const SweepLock other(dir_ / "out");  // as if another sweep were running there
   try {
     sweep("out", true);
     FAIL() << "no error";
-  } catch (const io::ConfigError& e) {
+  } catch (const InputError& e) {
     EXPECT_NE(std::string(e.what()).find("another sweep"), std::string::npos) << e.what();
   }
 }

@@ -36,7 +36,7 @@ TEST_F(SweepLockTest, SecondLockIsRefusedWithTheHolder) {
   try {
     const SweepLock second(dir_);
     FAIL() << "two locks on one directory";
-  } catch (const io::ConfigError& e) {
+  } catch (const InputError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("--out " + dir_.string() + ": another sweep (process " +
                      std::to_string(::getpid()) + ") is writing there"),
@@ -64,7 +64,7 @@ TEST_F(SweepLockTest, FreeAgainWhenTheHolderIsKilled) {
   }
   char c;
   ASSERT_EQ(::read(ready[0], &c, 1), 1);
-  EXPECT_THROW(SweepLock busy(dir_), io::ConfigError);
+  EXPECT_THROW(SweepLock busy(dir_), InputError);
   ::kill(child, SIGKILL);
   ::waitpid(child, nullptr, 0);
   EXPECT_NO_THROW(SweepLock free_again(dir_));
