@@ -20,7 +20,7 @@ build: configure
 	cmake --build --preset $(PRESET) -j $(JOBS)
 
 run: build
-	$(BUILD)/boidloop run --out $(OUT)
+	$(BUILD)/boidloop run --out $(OUT) --overwrite
 
 test: build format-check
 	ctest --preset $(PRESET) -j $(JOBS)

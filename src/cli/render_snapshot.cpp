@@ -7,6 +7,7 @@
 #include "cli/render_input.hpp"
 #include "cli/render_output.hpp"
 #include "io/file_name.hpp"
+#include "io/run_files.hpp"
 #include "render/snapshot.hpp"
 
 namespace boidloop::cli {
@@ -31,7 +32,7 @@ int render_snapshot(const RenderOptions& o) {
   }
   const Picture pic = read_picture(src, o.frame);
   if (out.empty()) {
-    out = src.gsd ? src.file.parent_path() / ("frame_" + std::to_string(pic.frame) + ".png")
+    out = src.gsd ? src.file.parent_path() / io::RunFiles::frame_png(pic.frame)
                   : src.file.parent_path() / (src.file.stem().string() + ".png");
   }
   render::SnapshotStyle style = snapshot_style(o, kSnapshotSize);

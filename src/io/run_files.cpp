@@ -26,9 +26,29 @@ bool is_file(const fs::path& p) {
 }
 }  // namespace
 
+namespace {
+constexpr std::string_view kFramePrefix = "frame_";
+constexpr std::string_view kFrameSuffix = ".png";
+
+bool is_frame_png(std::string_view name) {
+  if (!name.starts_with(kFramePrefix) || !name.ends_with(kFrameSuffix)) return false;
+  const std::string_view digits =
+      name.substr(kFramePrefix.size(), name.size() - kFramePrefix.size() - kFrameSuffix.size());
+  return !digits.empty() && digits.find_first_not_of("0123456789") == std::string_view::npos;
+}
+}  // namespace
+
+std::string RunFiles::frame_png(std::int64_t frame) {
+  std::string name(kFramePrefix);
+  name += std::to_string(frame);
+  name += kFrameSuffix;
+  return name;
+}
+
 bool RunFiles::is_run_file(std::string_view name) {
   constexpr std::string_view tmp = ".tmp";
   if (name.ends_with(tmp)) name.remove_suffix(tmp.size());
+  if (is_frame_png(name)) return true;
   for (const std::string_view f : kAll)
     if (name == f) return true;
   for (const std::string_view f : kLater)

@@ -4,6 +4,7 @@
 // is spelled once.
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -52,8 +53,11 @@ class RunFiles {
   std::filesystem::path final_png() const { return dir_ / kFinalPng; }
   std::filesystem::path analysis() const { return dir_ / kAnalysis; }
 
-  /// True when `name` is one of the files a run or a later command writes into a run directory,
-  /// or its temporary: what `run --overwrite` may replace.
+  /// `render`'s default snapshot of trajectory frame `frame`, beside the trajectory.
+  static std::string frame_png(std::int64_t frame);
+
+  /// True when `name` is one of the files a run or a later command (analyze --write, render)
+  /// writes into a run directory, or its temporary: what `run --overwrite` may replace.
   static bool is_run_file(std::string_view name);
 
   /// The lock file a run on `dir` holds: ".NAME.lock" beside it (the directory itself is

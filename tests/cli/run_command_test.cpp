@@ -4,6 +4,7 @@
 #include "cli/run_command.hpp"
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -14,6 +15,8 @@
 #include <vector>
 
 #include "cli/cli_test_support.hpp"
+#include "io/dir_lock.hpp"
+#include "io/run_files.hpp"
 #include "io/state_csv.hpp"
 
 namespace boidloop::cli {
@@ -306,6 +309,93 @@ TEST_F(RunCommand, BadInputLeavesAnExistingOutDirUntouched) {
   std::size_t entries = 0;
   for (const auto& e : fs::directory_iterator(out())) entries += e.exists() ? 1 : 0;
   EXPECT_EQ(entries, 1u);
+}
+
+// ---- An output directory is a transaction ----
+
+// Refused as bad input (exit 2), with every `needle` in the message.
+void expect_refused(const CliResult& r, std::initializer_list<std::string_view> needles) {
+  EXPECT_TRUE(r.exited) << r;
+  EXPECT_EQ(r.exit_code, 2) << r;
+  for (const auto needle : needles)
+    EXPECT_TRUE(contains(r.err, needle)) << "stderr lacks \"" << needle << "\"\n" << r;
+}
+
+TEST_F(RunCommand, AnExistingRunIsRefusedWithoutOverwrite) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  const std::string summary = read("out/summary.json");
+  const auto r = run_short({"--quiet", "--seed", "2"});
+  expect_refused(r, {"--out", "holds files already", "--overwrite"});
+  EXPECT_EQ(read("out/summary.json"), summary);
+  EXPECT_FALSE(fs::exists(path(".out.lock")));  // the lock goes with its run
+}
+
+// A rerun with gsd_every = 0 once kept the old trajectory beside the new summary.
+TEST_F(RunCommand, OverwriteReplacesTheRunWhole) {
+  expect_completed_run(run_short({"--quiet", "--set", "gsd_every=5"}), out());
+  ASSERT_TRUE(fs::exists(out() / "trajectory.gsd"));
+  const auto r = run_short({"--quiet", "--seed", "2", "--set", "gsd_every=0", "--overwrite"});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_FALSE(fs::exists(out() / "trajectory.gsd"));
+  EXPECT_EQ(read_json("out/summary.json")["seed"], 2);
+  for (const auto& e : fs::directory_iterator(path(".")))
+    EXPECT_FALSE(contains(e.path().filename().string(), ".staging-")) << e.path();
+}
+
+TEST_F(RunCommand, OverwriteReplacesOnlyARunDirectory) {
+  fs::create_directories(out());
+  write("out/notes.txt", "keep me\n");
+  const auto r = run_short({"--quiet", "--overwrite"});
+  expect_refused(r, {"holds notes.txt, which is not a file of a run"});
+  EXPECT_EQ(read("out/notes.txt"), "keep me\n");
+}
+
+// `ln -s victim DIR/trajectory.gsd` once made the run write into the victim.
+TEST_F(RunCommand, ALinkPlantedInTheOutIsNeverFollowed) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  write("victim", "precious\n");
+  for (const char* name : {"trajectory.gsd", "final_state.csv.tmp"}) {
+    fs::remove(out() / name);
+    fs::create_symlink(path("victim"), out() / name);
+    const auto r = run_short({"--quiet", "--overwrite", "--set", "gsd_every=5"});
+    expect_refused(r, {"which is not a file of a run"});
+    EXPECT_EQ(read("victim"), "precious\n") << name;
+    fs::remove(out() / name);
+  }
+}
+
+TEST_F(RunCommand, ASecondRunOnOneOutIsRefusedWithTheFirstsProcessId) {
+  const io::DirLock first(io::RunFiles::lock_beside(out()), "--out out", "run", true);
+  const auto r = run_short({"--quiet"});
+  expect_bad_input(r, {"another run (process " + std::to_string(::getpid()) + ")"}, out());
+  EXPECT_FALSE(fs::exists(out()));
+}
+
+// An --out that cannot be written is found before the first step, not after the whole run
+// (this one would take hours).
+TEST_F(RunCommand, AnUnwritableOutIsFoundBeforeTheFirstStep) {
+  write("file", "x\n");
+  const auto r = run({"run", "--quiet", "--set", "t_max=100000", "--set", "gsd_every=0",
+                      "--out", path("file/sub").string()});
+  EXPECT_TRUE(r.exited) << r;
+  EXPECT_EQ(r.exit_code, 3) << r;
+  EXPECT_TRUE(contains(r.err, path("file").string())) << r;
+}
+
+TEST_F(RunCommand, RestartMayReplaceItsOwnDirectory) {
+  const fs::path whole = path("whole");
+  expect_completed_run(run({"run", "--set", "t_max=10", "--quiet", "--out", whole.string()}),
+                       whole);
+  expect_completed_run(run({"run", "--set", "t_max=5", "--quiet", "--out", out().string()}),
+                       out());
+  const auto r = run({"run", "--restart", (out() / "checkpoint.bin").string(), "--t-max", "10",
+                      "--quiet", "--out", out().string()});
+  expect_completed_run(r, out());
+  EXPECT_EQ(read("out/checkpoint.bin"), testing::read_file(whole / "checkpoint.bin"));
+  // Into another run's directory it needs --overwrite like any run.
+  const auto again = run({"run", "--restart", (out() / "checkpoint.bin").string(), "--t-max",
+                          "10", "--quiet", "--out", whole.string()});
+  expect_refused(again, {"holds files already"});
 }
 
 // ---- Runs that work ----

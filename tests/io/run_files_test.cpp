@@ -35,6 +35,24 @@ TEST(RunFiles, NamesEachFileInItsDirectory) {
   EXPECT_EQ(s.run("p0001-r0").summary(), fs::path("sweep/p0001-r0/summary.json"));
 }
 
+// What `run --overwrite` may replace: the files of a run and of the commands that add to one.
+TEST(RunFiles, KnowsTheFilesARunDirectoryMayHold) {
+  for (const std::string_view name : RunFiles::kAll) EXPECT_TRUE(RunFiles::is_run_file(name));
+  EXPECT_TRUE(RunFiles::is_run_file("analysis.json"));
+  EXPECT_TRUE(RunFiles::is_run_file("trajectory.gsd.tmp"));
+  EXPECT_TRUE(RunFiles::is_run_file(RunFiles::frame_png(120)));
+  EXPECT_EQ(RunFiles::frame_png(120), "frame_120.png");
+  for (const char* other : {"notes.txt", "frame_.png", "frame_1a.png", "frame_3.svg",
+                            "summary.json.bak", ".tmp", "config.toml.tmp.tmp"})
+    EXPECT_FALSE(RunFiles::is_run_file(other)) << other;
+}
+
+TEST(RunFiles, ARunsLockIsBesideItsDirectory) {
+  EXPECT_EQ(RunFiles::lock_beside("runs/a"), fs::path("runs/.a.lock"));
+  EXPECT_EQ(RunFiles::lock_beside("runs/a/"), fs::path("runs/.a.lock"));
+  EXPECT_EQ(RunFiles::lock_beside("a"), fs::path(".a.lock"));
+}
+
 class RunFilesDir : public ::testing::Test {
  protected:
   void SetUp() override {
