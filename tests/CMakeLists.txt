@@ -24,6 +24,9 @@ if(BOIDLOOP_APPS)
   boidloop_layer_tests(render boidloop_render)
   boidloop_layer_tests(sweep boidloop_sweep)
   boidloop_layer_tests(cli boidloop_cli)
+  # Not one file per source: the commands tried as a careless or hostile user would, killed at
+  # random moments, fed generated and broken inputs.
+  boidloop_layer_tests(robustness boidloop_cli)
 endif()
 
 # GSD trajectories as Debian's python3-gsd (gsd.hoomd) reads them: gsd_fixture writes a trajectory

@@ -60,14 +60,10 @@ inline std::string boidloop_exe() {
   return BOIDLOOP_EXE;
 }
 
-/// Runs the binary with `args` in directory `cwd`; stdout and stderr go through files in
-/// `capture_dir`, so a large output cannot block the child.
-inline CliResult run_binary(const std::vector<std::string>& args, const fs::path& cwd,
-                            const fs::path& capture_dir) {
-  CliResult r;
-  const fs::path out_file = capture_dir / "stdout.txt";
-  const fs::path err_file = capture_dir / "stderr.txt";
-
+/// Starts the binary with `args` in directory `cwd`, stdout and stderr into the files `out_file`
+/// and `err_file`; returns its process id, or -1 (and a test failure) when it cannot start.
+inline pid_t spawn_binary(const std::vector<std::string>& args, const fs::path& cwd,
+                          const fs::path& out_file, const fs::path& err_file) {
   std::vector<std::string> storage;
   storage.reserve(args.size() + 1);
   storage.push_back(boidloop_exe());
@@ -90,8 +86,20 @@ inline CliResult run_binary(const std::vector<std::string>& args, const fs::path
   posix_spawn_file_actions_destroy(&actions);
   if (rc != 0) {
     ADD_FAILURE() << "posix_spawn " << argv[0] << ": " << std::strerror(rc);
-    return r;
+    return -1;
   }
+  return pid;
+}
+
+/// Runs the binary with `args` in directory `cwd`; stdout and stderr go through files in
+/// `capture_dir`, so a large output cannot block the child.
+inline CliResult run_binary(const std::vector<std::string>& args, const fs::path& cwd,
+                            const fs::path& capture_dir) {
+  CliResult r;
+  const fs::path out_file = capture_dir / "stdout.txt";
+  const fs::path err_file = capture_dir / "stderr.txt";
+  const pid_t pid = spawn_binary(args, cwd, out_file, err_file);
+  if (pid < 0) return r;
   int status = 0;
   while (waitpid(pid, &status, 0) < 0) {
     if (errno != EINTR) {
