@@ -17,6 +17,8 @@ class TimeSeries {
   void record(const State& s, double dt) {
     samples_.push_back(make_sample(s, static_cast<double>(s.step) * dt, m_max_, opt_));
   }
+  /// Appends a sample recorded before (a restarted run's history, from its checkpoint).
+  void append(const ClassifySample& sample) { samples_.push_back(sample); }
   std::span<const ClassifySample> samples() const { return samples_; }
   bool empty() const { return samples_.empty(); }
 

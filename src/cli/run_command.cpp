@@ -104,10 +104,17 @@ State read_init(const std::string& spec) {
   return s;
 }
 
+struct Start {
+  Params p;
+  std::optional<State> state;
+  std::vector<ClassifySample> history;  // a checkpoint's samples
+};
+
 // The parameters and start of the run: a checkpoint's, or the config's with an optional --init.
-std::pair<Params, std::optional<State>> resolve_start(const RunOptions& o) {
+Start resolve_start(const RunOptions& o) {
   Params p;
   std::optional<State> start;
+  std::vector<ClassifySample> history;
   if (!o.restart.empty()) {
     if (!o.config.config.empty() || !o.config.sets.empty() || o.config.seed)
       throw io::ConfigError("--restart " + o.restart +
@@ -116,6 +123,7 @@ std::pair<Params, std::optional<State>> resolve_start(const RunOptions& o) {
     io::Checkpoint c = io::read_checkpoint(o.restart);
     p = c.params;
     start = std::move(c.state);
+    history = std::move(c.samples);
   } else {
     p = resolve_params(o.config);
     if (!o.init.empty()) {
@@ -133,7 +141,7 @@ std::pair<Params, std::optional<State>> resolve_start(const RunOptions& o) {
     throw io::ConfigError("--restart " + o.restart +
                           ": the checkpoint is at t = " + std::to_string(start->step * p.dt) +
                           ", after t_max = " + std::to_string(p.t_max) + "; give a later --t-max");
-  return {p, std::move(start)};
+  return {p, std::move(start), std::move(history)};
 }
 
 // The lock file lives beside --out, so its parent must exist before the lock is taken.
@@ -156,7 +164,7 @@ bool continues_in_place(const RunOptions& o, const fs::path& dir) {
 }  // namespace
 
 int run_command(const RunOptions& o) {
-  auto [p, start] = resolve_start(o);
+  auto [p, start, history] = resolve_start(o);
   if (!check_constraints(p, o)) return code(ExitStatus::bad_input);
 
   const fs::path dir = o.out.empty() ? default_out_dir() : o.out;
@@ -170,6 +178,11 @@ int run_command(const RunOptions& o) {
       o.overwrite || continues_in_place(o, dir) ? io::Existing::replace : io::Existing::nothing;
   ro.threads = o.threads > 0 ? o.threads : max_threads();
   ro.init = o.restart.empty() ? o.init : o.restart;
+  if (!o.restart.empty()) {
+    // The checkpoint's own run directory holds the trajectory to continue.
+    ro.history = std::move(history);
+    ro.history_trajectory = io::RunFiles(fs::path(o.restart).parent_path()).trajectory().string();
+  }
   const std::int64_t end = steps_for(p.t_max, p.dt);
   const std::int64_t first = start ? start->step : 0;
   ProgressBar bar(end - first, "steps", !o.quiet);

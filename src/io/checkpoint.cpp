@@ -1,5 +1,6 @@
 #include "io/checkpoint.hpp"
 
+#include <array>
 #include <bit>
 #include <cerrno>
 #include <climits>
@@ -72,8 +73,10 @@ class Cursor {
     return v;
   }
 
-  void doubles(std::vector<double>& out, std::size_t n) {
-    need(8 * n, "state arrays");
+  double f64(const char* what) { return std::bit_cast<double>(u64(what)); }
+
+  void doubles(std::vector<double>& out, std::size_t n, const char* what = "state arrays") {
+    need(8 * n, what);
     out.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       out[i] = std::bit_cast<double>(get_u64(bytes_.data() + pos_ + 8 * i));
@@ -91,6 +94,73 @@ class Cursor {
   std::size_t pos_ = 0;
 };
 
+// The Observables in declaration order: the reals, then the two integers.
+constexpr int kObservableReals = 12;
+
+std::array<double*, kObservableReals> reals_of(Observables& o) {
+  return {&o.mean_speed,       &o.polarization,    &o.boid_tangential,
+          &o.node_tangential,  &o.perimeter,       &o.area,
+          &o.angular_momentum, &o.dispersion,      &o.area_ratio,
+          &o.perimeter_ratio,  &o.border_fraction, &o.max_spring_strain};
+}
+
+void put_samples(std::string& payload, std::span<const ClassifySample> samples) {
+  const std::size_t n_modes = samples.empty() ? 0 : samples.front().modes.amplitude.size();
+  put_u64(payload, samples.size());
+  put_u64(payload, n_modes);
+  const auto put_f64 = [&](double d) { put_u64(payload, std::bit_cast<std::uint64_t>(d)); };
+  for (const ClassifySample& c : samples) {
+    if (c.modes.amplitude.size() != n_modes || c.modes.phase.size() != n_modes)
+      throw std::invalid_argument("checkpoint: the samples have different numbers of modes");
+    put_u64(payload, static_cast<std::uint64_t>(c.step));
+    put_f64(c.t);
+    Observables o = c.obs;
+    for (const double* v : reals_of(o)) put_f64(*v);
+    put_u64(payload, static_cast<std::uint64_t>(static_cast<std::int64_t>(o.escaped)));
+    put_u64(payload, static_cast<std::uint64_t>(static_cast<std::int64_t>(o.rotation)));
+    put_f64(c.modes.cx);
+    put_f64(c.modes.cy);
+    for (const double a : c.modes.amplitude) put_f64(a);
+    for (const double ph : c.modes.phase) put_f64(ph);
+  }
+}
+
+std::size_t sample_bytes(std::uint64_t n_modes) {
+  return 8 * (2 + kObservableReals + 2 + 2 + 2 * static_cast<std::size_t>(n_modes));
+}
+
+// An int that was written from one: anything else is corruption.
+int small_int(std::uint64_t bits, const std::string& source) {
+  const auto v = static_cast<std::int64_t>(bits);
+  if (v < INT_MIN || v > INT_MAX)
+    throw FormatError(source + ": corrupt checkpoint: a sample's count " + std::to_string(v) +
+                      " is out of range");
+  return static_cast<int>(v);
+}
+
+std::vector<ClassifySample> read_samples(Cursor& in, const std::string& source) {
+  const std::uint64_t n = in.u64("sample count");
+  const std::uint64_t n_modes = in.u64("mode count");
+  if (n_modes > 100000 || n > in.left() / sample_bytes(n_modes) ||
+      in.left() != n * sample_bytes(n_modes))
+    throw FormatError(source + ": corrupt checkpoint: " + std::to_string(n) + " samples of " +
+                      std::to_string(n_modes) + " modes do not fill the " +
+                      std::to_string(in.left()) + " bytes left");
+  std::vector<ClassifySample> out(static_cast<std::size_t>(n));
+  for (ClassifySample& c : out) {
+    c.step = static_cast<std::int64_t>(in.u64("samples"));
+    c.t = in.f64("samples");
+    for (double* v : reals_of(c.obs)) *v = in.f64("samples");
+    c.obs.escaped = small_int(in.u64("samples"), source);
+    c.obs.rotation = small_int(in.u64("samples"), source);
+    c.modes.cx = in.f64("samples");
+    c.modes.cy = in.f64("samples");
+    in.doubles(c.modes.amplitude, static_cast<std::size_t>(n_modes), "samples");
+    in.doubles(c.modes.phase, static_cast<std::size_t>(n_modes), "samples");
+  }
+  return out;
+}
+
 }  // namespace
 
 std::uint64_t fnv1a64(std::string_view bytes) {
@@ -102,7 +172,8 @@ std::uint64_t fnv1a64(std::string_view bytes) {
   return h;
 }
 
-std::string checkpoint_bytes(const Params& p, const State& s) {
+std::string checkpoint_bytes(const Params& p, const State& s,
+                             std::span<const ClassifySample> samples) {
   const std::string toml = params_toml(p);
   std::string payload;
   payload.reserve(toml.size() + 32 + 8 * 4 * (s.x.size() + s.nx.size()));
@@ -125,6 +196,7 @@ std::string checkpoint_bytes(const Params& p, const State& s) {
   put_array(s.ny, s.nx.size(), "ny");
   put_array(s.ux, s.nx.size(), "ux");
   put_array(s.uy, s.nx.size(), "uy");
+  put_samples(payload, samples);
 
   std::string out(kCheckpointMagic);
   put_u32(out, kCheckpointVersion);
@@ -144,9 +216,10 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
     fail("truncated checkpoint: " + std::to_string(bytes.size()) +
          " bytes, fewer than the 32 of its header");
   const std::uint32_t version = get_u32(bytes.data() + 8);
-  if (version != kCheckpointVersion)
+  if (version != 1 && version != kCheckpointVersion)
     fail("checkpoint format version " + std::to_string(version) +
-         " is not supported (this build reads version " + std::to_string(kCheckpointVersion) + ")");
+         " is not supported (this build reads versions 1 to " + std::to_string(kCheckpointVersion) +
+         ")");
   const std::uint32_t reserved = get_u32(bytes.data() + 12);
   if (reserved != 0)
     fail("corrupt checkpoint: reserved header field is " + std::to_string(reserved) + ", not 0");
@@ -181,8 +254,10 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
   if (n_boids > INT_MAX || n_nodes > INT_MAX)
     fail("corrupt checkpoint: implausible particle counts " + std::to_string(n_boids) + " and " +
          std::to_string(n_nodes));
+  // Version 2 goes on with at least the two counts of its samples.
   const std::uint64_t expected = 8 * 4 * (n_boids + n_nodes);
-  if (in.left() != expected)
+  const std::uint64_t after = version == 1 ? 0 : 16;
+  if (version == 1 ? in.left() != expected : in.left() < expected + after)
     fail("corrupt checkpoint: " + std::to_string(n_boids) + " boids and " +
          std::to_string(n_nodes) + " nodes need " + std::to_string(expected) +
          " bytes of state, the payload has " + std::to_string(in.left()));
@@ -190,11 +265,13 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
   const auto nn = static_cast<std::size_t>(n_nodes);
   for (auto* v : {&c.state.x, &c.state.y, &c.state.vx, &c.state.vy}) in.doubles(*v, nb);
   for (auto* v : {&c.state.nx, &c.state.ny, &c.state.ux, &c.state.uy}) in.doubles(*v, nn);
+  if (version >= 2) c.samples = read_samples(in, source);
   return c;
 }
 
-void write_checkpoint(const std::string& path, const Params& p, const State& s) {
-  write_file_atomic(path, checkpoint_bytes(p, s));
+void write_checkpoint(const std::string& path, const Params& p, const State& s,
+                      std::span<const ClassifySample> samples) {
+  write_file_atomic(path, checkpoint_bytes(p, s, samples));
 }
 
 Checkpoint read_checkpoint(const std::string& path) {

@@ -4,7 +4,7 @@
 // Layout (every number little-endian):
 //   offset  size  field
 //        0     8  magic: 89 'B' 'L' 'C' 'K' 0d 0a 1a
-//        8     4  format version (uint32, 1)
+//        8     4  format version (uint32, 2; version 1, without the samples, is read too)
 //       12     4  reserved (uint32, 0)
 //       16     8  payload size in bytes (uint64)
 //       24     8  FNV-1a 64 hash of the payload (uint64)
@@ -13,12 +13,20 @@
 //                   int64 step
 //                   uint64 n_boids, uint64 n_nodes
 //                   float64 arrays x, y, vx, vy (n_boids each), nx, ny, ux, uy (n_nodes each)
-// The file ends with the payload.
+//                   uint64 n_samples, uint64 n_modes (m_max + 1, the same for every sample)
+//                   per sample: int64 step, float64 t, the Observables (float64 each, in
+//                   declaration order, the two integers as int64), float64 cx, cy, then
+//                   n_modes amplitudes and n_modes phases
+// The file ends with the payload. The samples are the run's time series so far, so that a
+// restarted run's timeseries.csv and summary are those of the run that did not stop.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
+#include "analysis/classify.hpp"
 #include "core/params.hpp"
 #include "core/state.hpp"
 #include "io/state_csv.hpp"  // FormatError
@@ -30,23 +38,26 @@ inline constexpr std::string_view kCheckpointMagic{
     "\x89"
     "BLCK\r\n\x1a",
     8};
-inline constexpr std::uint32_t kCheckpointVersion = 1;
+inline constexpr std::uint32_t kCheckpointVersion = 2;
 
 struct Checkpoint {
   Params params;
   State state;
+  std::vector<ClassifySample> samples;  // the time series up to the state (none in version 1)
 };
 
-/// The checkpoint file's bytes.
-std::string checkpoint_bytes(const Params& p, const State& s);
+/// The checkpoint file's bytes. Every sample must have as many modes as the first.
+std::string checkpoint_bytes(const Params& p, const State& s,
+                             std::span<const ClassifySample> samples = {});
 
 /// Parses checkpoint bytes; `source` names the file in messages. Throws FormatError when the bytes
 /// are cut short, corrupt (checksum), of another kind or of an unknown version.
 Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source);
 
 /// Writes a checkpoint through a temporary name and a rename (write_file_atomic): the file at
-/// `path` is either the old one or the new one. Throws std::runtime_error on I/O failure.
-void write_checkpoint(const std::string& path, const Params& p, const State& s);
+/// `path` is either the old one or the new one. Throws EnvironmentError on I/O failure.
+void write_checkpoint(const std::string& path, const Params& p, const State& s,
+                      std::span<const ClassifySample> samples = {});
 
 /// Reads a checkpoint; a file that cannot be read throws FormatError too.
 Checkpoint read_checkpoint(const std::string& path);

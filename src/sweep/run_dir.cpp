@@ -39,10 +39,46 @@ io::GsdLog frame_log(const Observables& o) {
           {"escaped", static_cast<double>(o.escaped)}};
 }
 
+// Copies the frames of `from` before step `first` that the run which did not stop would have
+// written (multiples of gsd_every) into `gsd`, when `from` ends at the start state bit for bit;
+// false, copying nothing, when it does not (another run's file, or none).
+bool copy_prior_frames(const std::string& from, const State& start, const Params& p,
+                       io::GsdWriter& gsd) {
+  std::error_code ec;
+  if (from.empty() || !fs::is_regular_file(from, ec)) return false;
+  const io::GsdReader in(from);
+  if (in.n_frames() == 0) return false;
+  const State end = in.read_state(-1);
+  if (end.step != start.step || end.x != start.x || end.y != start.y || end.vx != start.vx ||
+      end.vy != start.vy || end.nx != start.nx || end.ny != start.ny || end.ux != start.ux ||
+      end.uy != start.uy)
+    return false;
+  for (std::int64_t k = 0; k + 1 < in.n_frames(); ++k) {
+    const io::GsdFrame f = in.read_frame(k);
+    if (f.state.step < start.step && f.state.step % p.gsd_every == 0)
+      gsd.write_frame(f.state, f.time, f.log);
+  }
+  return true;
+}
+
+// The samples of a restart's history that the run which did not stop holds: those before the
+// start on the sampling or the frame grid (the last sample of the stopped run, at its end, is
+// on neither unless the end is).
+void append_history(TimeSeries& ts, const std::vector<ClassifySample>& history, std::int64_t first,
+                    const Params& p) {
+  for (const ClassifySample& h : history) {
+    const bool on_grid =
+        h.step % p.sample_every == 0 || (p.gsd_every > 0 && h.step % p.gsd_every == 0);
+    if (h.step < first && on_grid) ts.append(h);
+  }
+}
+
 // Steps from the start state to round(t_max/dt); samples and frames fall on multiples of
 // sample_every and gsd_every counted from step 0, so a restarted run records what the
-// uninterrupted one would have.
-Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const RunDirOptions& o) {
+// uninterrupted one would have. A run without a past also records its first step; one with a
+// past (`continued`, `frames_continued`) has it already where the grid has it.
+Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, bool continued,
+                   bool frames_continued, const RunDirOptions& o) {
   const Params& p = sim.params();
   const std::int64_t end = steps_for(p.t_max, p.dt);
   const std::int64_t first = sim.step_count();
@@ -51,8 +87,9 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const Ru
   const auto t0 = std::chrono::steady_clock::now();
   auto record = [&](bool last) {
     const std::int64_t step = sim.step_count();
-    const bool sample = step % p.sample_every == 0 || last || step == first;
-    const bool frame = gsd && (step % p.gsd_every == 0 || last || step == first);
+    const bool at_first = step == first;
+    const bool sample = step % p.sample_every == 0 || last || (at_first && !continued);
+    const bool frame = gsd && (step % p.gsd_every == 0 || last || (at_first && !frames_continued));
     if (!sample && !frame) return;
     const State& s = sim.state();  // rebuilt only here, not every step
     ts.record(s, p.dt);
@@ -60,6 +97,7 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, const Ru
     if (frame) gsd->write_frame(s, sim.time(), frame_log(ts.samples().back().obs));
     if (o.progress) o.progress(s.step - first);
   };
+  r.last_good = sim.state();  // until a sample replaces it (a restart may not record its start)
   record(first == end);
   try {
     while (sim.step_count() < end) {
@@ -82,7 +120,7 @@ nlohmann::json write_outputs(const fs::path& dir, const Params& p, const Simulat
   const io::RunFiles files(dir);
   io::write_file_atomic(files.timeseries(), io::timeseries_to_csv(ts));
   io::write_file_atomic(files.final_state(), io::state_to_csv(r.last_good));
-  io::write_checkpoint(files.checkpoint().string(), p, r.last_good);
+  io::write_checkpoint(files.checkpoint().string(), p, r.last_good, ts.samples());
   render::SnapshotStyle style;
   char label[64];
   std::snprintf(label, sizeof label, "t = %.1f t_R", r.info.t);
@@ -109,9 +147,14 @@ RunDirResult run_in_dir(const fs::path& target, const Params& p, std::optional<S
   sim.set_threads(o.threads);
   const std::int64_t first = sim.state().step;
   TimeSeries ts(ObserveOptions{p.border_band});
+  append_history(ts, o.history, first, p);
   std::optional<io::GsdWriter> gsd;
-  if (p.gsd_every > 0) gsd.emplace(files.trajectory().string());
-  Simulated r = simulate(sim, ts, gsd ? &*gsd : nullptr, o);
+  bool frames_continued = false;
+  if (p.gsd_every > 0) {
+    gsd.emplace(files.trajectory().string());
+    frames_continued = copy_prior_frames(o.history_trajectory, sim.state(), p, *gsd);
+  }
+  Simulated r = simulate(sim, ts, gsd ? &*gsd : nullptr, !o.history.empty(), frames_continued, o);
   if (gsd) gsd->close();
   r.info.init = o.init;
   RunDirResult out;

@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
+#include "analysis/classify.hpp"
 #include "core/params.hpp"
 #include "core/state.hpp"
 #include "io/staged_dir.hpp"
@@ -22,6 +24,10 @@ struct RunDirOptions {
   int threads = 1;   // threads inside a step
   std::string init;  // recorded in summary.json as the start ("" for Appendix A1)
   std::function<void(std::int64_t steps_done)> progress;  // called after each recorded step
+  // A restart's past (its checkpoint's samples, and the trajectory beside it): with them the
+  // run's timeseries.csv and trajectory.gsd are those of the run that did not stop.
+  std::vector<ClassifySample> history;
+  std::string history_trajectory;  // "" or a trajectory.gsd that ends at the start state
 };
 
 struct RunDirResult {

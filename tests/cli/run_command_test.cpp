@@ -16,6 +16,7 @@
 
 #include "cli/cli_test_support.hpp"
 #include "io/dir_lock.hpp"
+#include "io/gsd.hpp"
 #include "io/run_files.hpp"
 #include "io/state_csv.hpp"
 
@@ -375,8 +376,8 @@ TEST_F(RunCommand, ASecondRunOnOneOutIsRefusedWithTheFirstsProcessId) {
 // (this one would take hours).
 TEST_F(RunCommand, AnUnwritableOutIsFoundBeforeTheFirstStep) {
   write("file", "x\n");
-  const auto r = run({"run", "--quiet", "--set", "t_max=100000", "--set", "gsd_every=0",
-                      "--out", path("file/sub").string()});
+  const auto r = run({"run", "--quiet", "--set", "t_max=100000", "--set", "gsd_every=0", "--out",
+                      path("file/sub").string()});
   EXPECT_TRUE(r.exited) << r;
   EXPECT_EQ(r.exit_code, 3) << r;
   EXPECT_TRUE(contains(r.err, path("file").string())) << r;
@@ -386,15 +387,14 @@ TEST_F(RunCommand, RestartMayReplaceItsOwnDirectory) {
   const fs::path whole = path("whole");
   expect_completed_run(run({"run", "--set", "t_max=10", "--quiet", "--out", whole.string()}),
                        whole);
-  expect_completed_run(run({"run", "--set", "t_max=5", "--quiet", "--out", out().string()}),
-                       out());
+  expect_completed_run(run({"run", "--set", "t_max=5", "--quiet", "--out", out().string()}), out());
   const auto r = run({"run", "--restart", (out() / "checkpoint.bin").string(), "--t-max", "10",
                       "--quiet", "--out", out().string()});
   expect_completed_run(r, out());
   EXPECT_EQ(read("out/checkpoint.bin"), testing::read_file(whole / "checkpoint.bin"));
   // Into another run's directory it needs --overwrite like any run.
-  const auto again = run({"run", "--restart", (out() / "checkpoint.bin").string(), "--t-max",
-                          "10", "--quiet", "--out", whole.string()});
+  const auto again = run({"run", "--restart", (out() / "checkpoint.bin").string(), "--t-max", "10",
+                          "--quiet", "--out", whole.string()});
   expect_refused(again, {"holds files already"});
 }
 
@@ -553,11 +553,44 @@ TEST_F(RunCommand, RestartFromCheckpointContinuesBitForBit) {
             testing::read_file(whole / "final_state.csv"));
   EXPECT_EQ(testing::read_file(rest / "checkpoint.bin"),
             testing::read_file(whole / "checkpoint.bin"));
-  // The continuation samples the same steps as the uninterrupted run.
-  const std::string all = testing::read_file(whole / "timeseries.csv");
-  const std::string tail = testing::read_file(rest / "timeseries.csv");
-  const std::string body = tail.substr(tail.find('\n') + 1);
-  EXPECT_NE(all.find(body), std::string::npos);
+  // The continuation's time series is the uninterrupted run's, from step 0.
+  EXPECT_EQ(testing::read_file(rest / "timeseries.csv"),
+            testing::read_file(whole / "timeseries.csv"));
+}
+
+// Stopped at a step on neither the sampling nor the frame grid (once an extra row of
+// timeseries.csv), and continued twice: the files are those of the run that did not stop.
+TEST_F(RunCommand, RestartGivesTheFilesOfTheRunThatDidNotStop) {
+  const std::vector<std::string> small{"--set", "n_boids=100", "--set", "n_nodes=80", "--quiet"};
+  const auto run_to = [&](const std::string& t_max, const fs::path& dir) {
+    std::vector<std::string> a{"run", "--set", "t_max=" + t_max, "--out", dir.string()};
+    a.insert(a.end(), small.begin(), small.end());
+    return run(a);
+  };
+  const fs::path whole = path("whole"), part = path("part");
+  ASSERT_EQ(run_to("3", whole).exit_code, 0);
+  ASSERT_EQ(run_to("1.237", part).exit_code, 0);  // step 1237
+  for (const char* t : {"2.051", "3"}) {
+    const auto r = run({"run", "--restart", (part / "checkpoint.bin").string(), "--t-max", t,
+                        "--quiet", "--out", part.string()});
+    ASSERT_EQ(r.exit_code, 0) << r;
+  }
+  for (const char* f : {"timeseries.csv", "trajectory.gsd", "final_state.csv", "checkpoint.bin"})
+    EXPECT_EQ(testing::read_file(part / f), testing::read_file(whole / f)) << f;
+  const auto a = read_json("whole/summary.json"), b = read_json("part/summary.json");
+  EXPECT_EQ(a["analysis"], b["analysis"]);
+  EXPECT_EQ(a["final"], b["final"]);
+}
+
+// A checkpoint moved away from its run continues, its trajectory starting where it starts.
+TEST_F(RunCommand, RestartWithoutItsTrajectoryStartsOneThere) {
+  ASSERT_EQ(run({"run", "--set", "t_max=1.25", "--quiet", "--out", out().string()}).exit_code, 0);
+  fs::copy_file(out() / "checkpoint.bin", path("moved.bin"));
+  const auto r = run({"run", "--restart", path("moved.bin").string(), "--t-max", "2", "--quiet",
+                      "--out", path("rest").string()});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  const auto steps = read_json("out/summary.json")["steps"].get<std::int64_t>();
+  EXPECT_EQ(io::GsdReader(path("rest/trajectory.gsd").string()).read_state(0).step, steps);
 }
 
 // A trajectory frame holds the exact doubles: starting from frame 10 (step 1000) and running

@@ -120,7 +120,7 @@ TEST_F(CheckpointFile, LayoutIsAsDocumented) {
   EXPECT_EQ(b.substr(0, 8), std::string("\x89"
                                         "BLCK\r\n\x1a",
                                         8));
-  EXPECT_EQ(b.substr(8, 8), std::string("\1\0\0\0\0\0\0\0", 8));
+  EXPECT_EQ(b.substr(8, 8), std::string("\2\0\0\0\0\0\0\0", 8));
   const std::string_view payload = std::string_view(b).substr(32);
   std::uint64_t size = 0, sum = 0;
   for (int i = 7; i >= 0; --i) {
@@ -129,9 +129,63 @@ TEST_F(CheckpointFile, LayoutIsAsDocumented) {
   }
   EXPECT_EQ(size, payload.size());
   EXPECT_EQ(sum, fnv1a64(payload));
-  // The payload ends with the 12 doubles of 1 boid and 2 nodes: x first, uy of node 1 last.
-  EXPECT_EQ(b.substr(b.size() - 8), std::string("\0\0\0\0\0\0\0\xc0", 8));
-  EXPECT_EQ(b.substr(b.size() - 12 * 8, 8), std::string("\0\0\0\0\0\0\xf0\x3f", 8));
+  // The payload ends with the 12 doubles of 1 boid and 2 nodes (x first, uy of node 1 last),
+  // then the counts of no samples and no modes.
+  EXPECT_EQ(b.substr(b.size() - 16), std::string(16, '\0'));
+  EXPECT_EQ(b.substr(b.size() - 16 - 8, 8), std::string("\0\0\0\0\0\0\0\xc0", 8));
+  EXPECT_EQ(b.substr(b.size() - 16 - 12 * 8, 8), std::string("\0\0\0\0\0\0\xf0\x3f", 8));
+}
+
+std::vector<std::uint64_t> bits(const std::vector<double>& v) {
+  std::vector<std::uint64_t> out;
+  for (const double d : v) out.push_back(std::bit_cast<std::uint64_t>(d));
+  return out;
+}
+
+// The samples come back to the bit: a restarted run continues the time series and analysis of
+// the run that did not stop.
+TEST_F(CheckpointFile, SamplesRoundTripExactly) {
+  const State s = random_state(4, 9, 2);
+  std::vector<ClassifySample> samples;
+  for (int k = 0; k < 3; ++k) {
+    State at = random_state(4, 9, 10 + k);
+    at.step = 10 * k;
+    samples.push_back(make_sample(at, 0.01 * k, 6));
+  }
+  samples[1].obs.escaped = 3;
+  samples[2].obs.rotation = -1;
+  const Checkpoint c = parse_checkpoint(checkpoint_bytes(unusual_params(), s, samples), "c");
+  ASSERT_EQ(c.samples.size(), samples.size());
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    const ClassifySample &a = samples[k], &b = c.samples[k];
+    EXPECT_EQ(a.step, b.step);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(a.t), std::bit_cast<std::uint64_t>(b.t));
+    EXPECT_EQ(a.obs.polarization, b.obs.polarization);
+    EXPECT_EQ(a.obs.max_spring_strain, b.obs.max_spring_strain);
+    EXPECT_EQ(a.obs.escaped, b.obs.escaped);
+    EXPECT_EQ(a.obs.rotation, b.obs.rotation);
+    EXPECT_EQ(a.modes.cx, b.modes.cx);
+    EXPECT_EQ(bits(a.modes.amplitude), bits(b.modes.amplitude));
+    EXPECT_EQ(bits(a.modes.phase), bits(b.modes.phase));
+  }
+  samples[1].modes.amplitude.pop_back();
+  EXPECT_THROW(checkpoint_bytes(Params{}, s, samples), std::invalid_argument);
+}
+
+// Checkpoints of version 1 (no samples) still restart.
+TEST_F(CheckpointFile, VersionOneIsRead) {
+  const State s = random_state(3, 5, 4);
+  std::string b = checkpoint_bytes(Params{}, s);
+  b.resize(b.size() - 16);  // no sample counts
+  b[8] = 1;
+  const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
+  for (int i = 0; i < 8; ++i) {
+    b[16 + i] = static_cast<char>(size >> (8 * i));
+    b[24 + i] = static_cast<char>(sum >> (8 * i));
+  }
+  const Checkpoint c = parse_checkpoint(b, "v1.ckpt");
+  EXPECT_EQ(c.state.x, s.x);
+  EXPECT_TRUE(c.samples.empty());
 }
 
 TEST_F(CheckpointFile, Fnv1a64KnownValues) {
@@ -192,12 +246,12 @@ TEST_F(CheckpointFile, EveryCorruptByteIsReported) {
 
 TEST_F(CheckpointFile, VersionAndWrongKinds) {
   std::string b = checkpoint_bytes(Params{}, State{});
-  b[8] = 2;
+  b[8] = 3;
   try {
     parse_checkpoint(b, "c.ckpt");
     FAIL();
   } catch (const FormatError& e) {
-    EXPECT_TRUE(Contains(e.what(), "version 2 is not supported"));
+    EXPECT_TRUE(Contains(e.what(), "version 3 is not supported"));
   }
   spit(path("p.ckpt"), std::string("\x89PNG\r\n\x1a\n", 8) + std::string(100, '\0'));
   EXPECT_TRUE(Contains(error_of(path("p.ckpt")), "not a boidloop checkpoint (it is a PNG image)"));
