@@ -1,20 +1,21 @@
 #include "cli/view_command.hpp"
 
-#include <httplib.h>
-#include <sys/socket.h>
+#include <arpa/inet.h>
+#include <netinet/in.h>
 
 #include <atomic>
+#include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
+#include <functional>
 #include <thread>
 
 namespace boidloop::cli {
 
 namespace {
-
-constexpr const char* kHost = "127.0.0.1";
 
 // Set by the signal handler, read by the thread that stops the server: a handler may only touch
 // a lock-free atomic, not the server itself.
@@ -24,41 +25,75 @@ extern "C" void request_stop(int) {
   g_stop_requested = true;
 }
 
+enum class HostKind { not_an_address, loopback, other };
+
+// Numeric addresses only: a name would need a resolver, which may hang or answer differently
+// from one run to the next.
+HostKind host_kind(const std::string& host) {
+  in_addr v4{};
+  if (::inet_pton(AF_INET, host.c_str(), &v4) == 1)
+    return (ntohl(v4.s_addr) >> 24) == 127 ? HostKind::loopback : HostKind::other;
+  in6_addr v6{};
+  if (::inet_pton(AF_INET6, host.c_str(), &v6) == 1)
+    return IN6_IS_ADDR_LOOPBACK(&v6) ? HostKind::loopback : HostKind::other;
+  return HostKind::not_an_address;
+}
+
+// host:port as a URL writes it (an IPv6 address in brackets).
+std::string authority(const std::string& host, int port) {
+  std::string out;
+  if (host.find(':') != std::string::npos) {
+    out += '[';
+    out += host;
+    out += ']';
+  } else {
+    out += host;
+  }
+  out += ':';
+  out += std::to_string(port);
+  return out;
+}
+
+bool has_index(const std::string& root) {
+  std::error_code ec;
+  return !root.empty() &&
+         std::filesystem::is_regular_file(std::filesystem::path(root) / "index.html", ec);
+}
+
+// The message for a failed bind, on the option the user can change to fix it.
+void report_bind_failure(const ViewOptions& o, int error) {
+  const std::string where = authority(o.host, o.port);
+  if (error == EADDRINUSE || error == EACCES)
+    std::fprintf(stderr,
+                 "boidloop view: error: --port %d: cannot listen on %s (in use, or not "
+                 "allowed); choose another port, or --port 0 for any free one\n",
+                 o.port, where.c_str());
+  else
+    std::fprintf(stderr,
+                 "boidloop view: error: --host %s: cannot listen on %s (%s); give an address "
+                 "of this machine, or leave --host out for %s\n",
+                 o.host.c_str(), where.c_str(), std::strerror(error), kLoopbackHost);
+}
+
+// Serves until SIGINT or SIGTERM. `announce` runs once the signals are caught: whoever reads
+// the address it prints may stop the server at once.
+void serve_until_signalled(ViewServer& server, const std::function<void()>& announce) {
+  g_stop_requested = false;
+  std::signal(SIGINT, request_stop);
+  std::signal(SIGTERM, request_stop);
+  announce();
+  std::thread watcher([&server] {
+    while (!g_stop_requested) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    server.stop();
+  });
+  server.listen();
+  g_stop_requested = true;  // listen() ended on its own: let the watcher go
+  watcher.join();
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+}
+
 }  // namespace
-
-struct ViewServer::Impl {
-  httplib::Server server;
-};
-
-ViewServer::ViewServer(const std::string& root) : impl_(std::make_unique<Impl>()) {
-  // SO_REUSEADDR alone: httplib's default adds SO_REUSEPORT, with which a second viewer would
-  // bind a port already served and never be told.
-  impl_->server.set_socket_options([](int sock) {
-    int yes = 1;
-    setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  });
-  impl_->server.set_mount_point("/", root);
-  // The engine is JavaScript with the WebAssembly inside; say so, and never serve a stale one.
-  impl_->server.set_file_extension_and_mimetype_mapping("js", "text/javascript");
-  impl_->server.set_file_request_handler([](const httplib::Request&, httplib::Response& res) {
-    res.set_header("Cache-Control", "no-store");
-  });
-}
-
-ViewServer::~ViewServer() = default;
-
-int ViewServer::bind(int port) {
-  if (port == 0) return impl_->server.bind_to_any_port(kHost);
-  return impl_->server.bind_to_port(kHost, port) ? port : -1;
-}
-
-void ViewServer::listen() {
-  impl_->server.listen_after_bind();
-}
-
-void ViewServer::stop() {
-  impl_->server.stop();
-}
 
 CLI::App* add_view_command(CLI::App& app, ViewOptions& o) {
   CLI::App* cmd = app.add_subcommand(
@@ -66,16 +101,22 @@ CLI::App* add_view_command(CLI::App& app, ViewOptions& o) {
       "Serve the live viewer on http://127.0.0.1:PORT/ until Ctrl-C: the simulation running in "
       "the browser (WebAssembly), with a slider for every parameter, the measurements as it "
       "runs, and export of a picture or a config for `boidloop run`.");
-  cmd->add_option("--port", o.port, "TCP port on 127.0.0.1; 0 picks a free one")
+  cmd->add_option("--port", o.port, "TCP port; 0 picks a free one")
       ->check(CLI::Range(0, 65535))
       ->capture_default_str();
+  cmd->add_option("--host", o.host,
+                  "IP address to listen on: 127.0.0.1 is this machine only; another (0.0.0.0: "
+                  "every interface) lets other machines open the viewer, with a warning")
+      ->capture_default_str();
   cmd->add_option("--root", o.root,
-                  "directory of the built page (default: this build's web directory)");
+                  "directory of the built page (default: this build's web directory), read "
+                  "into memory at start (at most 64 MiB)");
   cmd->footer("The page also works opened from disk: open " +
               (web_root().empty() ? std::string("<build>/web") : web_root()) +
               "/index.html in a browser.\n"
               "Example:\n"
-              "  boidloop view --port 8080    then open http://127.0.0.1:8080/");
+              "  boidloop view --port 8080    then open http://127.0.0.1:8080/\n"
+              "  boidloop view --host 0.0.0.0 other machines too: http://THIS-MACHINE:8080/");
   return cmd;
 }
 
@@ -89,40 +130,41 @@ std::string web_root() {
 
 int view_command(const ViewOptions& o) {
   const std::string root = o.root.empty() ? web_root() : o.root;
-  const std::filesystem::path index = std::filesystem::path(root) / "index.html";
-  std::error_code ec;
-  if (root.empty() || !std::filesystem::is_regular_file(index, ec)) {
+  if (!has_index(root)) {
     std::fprintf(stderr,
                  "boidloop view: error: --root %s: no index.html there; build the viewer (cmake "
                  "with emscripten installed, BOIDLOOP_WEB=ON) or name its directory with --root\n",
                  root.empty() ? "(none)" : root.c_str());
     return 2;
   }
-  ViewServer server(root);
-  const int port = server.bind(o.port);
-  if (port < 0) {
+  const HostKind kind = host_kind(o.host);
+  if (kind == HostKind::not_an_address) {
     std::fprintf(stderr,
-                 "boidloop view: error: --port %d: cannot listen on %s:%d (in use, or not "
-                 "allowed); choose another port, or --port 0 for any free one\n",
-                 o.port, kHost, o.port);
+                 "boidloop view: error: --host %s: not an IP address; give one of this "
+                 "machine's, such as %s (the default) or 0.0.0.0 (every interface)\n",
+                 o.host.c_str(), kLoopbackHost);
     return 2;
   }
-  std::printf("boidloop view: serving %s on http://%s:%d/ (Ctrl-C stops)\n", root.c_str(), kHost,
-              port);
-  std::fflush(stdout);
+  if (kind == HostKind::other)
+    std::fprintf(stderr,
+                 "boidloop view: warning: --host %s: the viewer is then reachable from other "
+                 "machines, and anyone who can reach this address can load the page\n",
+                 o.host.c_str());
 
-  g_stop_requested = false;
-  std::signal(SIGINT, request_stop);
-  std::signal(SIGTERM, request_stop);
-  std::thread watcher([&server] {
-    while (!g_stop_requested) std::this_thread::sleep_for(std::chrono::milliseconds(100));
-    server.stop();
+  ViewServer server(root);
+  for (const auto& link : server.site().links_outside())
+    std::fprintf(stderr, "boidloop view: warning: --root %s: %s not served: a link to outside it\n",
+                 root.c_str(), link.c_str());
+  const int port = server.bind(o.port, o.host);
+  if (port < 0) {
+    report_bind_failure(o, errno);
+    return 2;
+  }
+  serve_until_signalled(server, [&] {
+    std::printf("boidloop view: serving %s on http://%s/ (Ctrl-C stops)\n", root.c_str(),
+                authority(o.host, port).c_str());
+    std::fflush(stdout);
   });
-  server.listen();
-  g_stop_requested = true;  // listen() ended on its own: let the watcher go
-  watcher.join();
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
   std::printf("boidloop view: stopped\n");
   return 0;
 }
