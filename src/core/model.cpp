@@ -37,6 +37,16 @@ double stable_dt(Integrator integ, double w2, double gamma) {
   return gamma / (w2 + 0.25 * gamma * gamma);
 }
 
+// The same for the semi-implicit scheme with the damping included: v' = v - dt (w^2 x + gamma v),
+// x' = x + dt v' has the characteristic polynomial z^2 - (2 - gamma dt - w^2 dt^2) z + 1 - gamma
+// dt, whose roots stay inside the unit circle while w^2 dt^2 + 2 gamma dt < 4 (and gamma dt < 2,
+// implied): dt < (sqrt(gamma^2 + 4 w^2) - gamma) / w^2, which is 2/omega without damping.
+double damped_stable_dt(Integrator integ, double w2, double gamma) {
+  if (integ != Integrator::semi_implicit || gamma <= 0 || w2 <= 0)
+    return stable_dt(integ, w2, gamma);
+  return (std::sqrt(gamma * gamma + 4 * w2) - gamma) / w2;
+}
+
 Constraint make(std::string id, std::string description, double value, double limit, bool upper,
                 Severity severity) {
   const bool ok = upper ? value < limit : value >= limit;
@@ -112,15 +122,18 @@ std::vector<Constraint> check(const Params& p) {
   c.push_back(make("stab-bending",
                    scheme + ": bending, zig-zag mode omega = 4 sqrt(alpha_bend/(m_node Ds^3))", dt,
                    stable_dt(integ, omega2_bending(mm), m.gamma_damp), true, Severity::hard));
-  c.push_back(make("stab-boundary", scheme + ": springs and bending together", dt,
-                   stable_dt(integ, omega2_springs(mm) + omega2_bending(mm), m.gamma_damp), true,
-                   Severity::hard));
+  c.push_back(make("stab-boundary", scheme + ": springs, bending and damping together", dt,
+                   damped_stable_dt(integ, omega2_springs(mm) + omega2_bending(mm), m.gamma_damp),
+                   true, Severity::hard));
   // A bounce off the wall is transient, so its limit is the oscillator bound of either scheme.
   c.push_back(make(
       "stab-interact", "node-boid contact stiffness F_interact/d_interact on the reduced mass", dt,
       stable_dt(Integrator::semi_implicit, omega2_interact(mm), 0.0), true, Severity::hard));
   c.push_back(make("stab-align", "velocity relaxation alpha_align dt < 2", dt,
                    m.alpha_align > 0 ? 2.0 / m.alpha_align : kInf, true, Severity::hard));
+  // u <- (1 - gamma dt) u in either scheme: the loop's rigid motions, which no spring holds.
+  c.push_back(make("stab-damping", "node velocity damping gamma_damp dt < 2", dt,
+                   m.gamma_damp > 0 ? 2.0 / m.gamma_damp : kInf, true, Severity::hard));
   return c;
 }
 

@@ -69,11 +69,12 @@ void check_point(const SweepSpec& spec, const RunPoint& r) {
     throw io::ConfigError(at(spec, line_of(spec, key)) + ": at " + describe(r) + ": " + *err);
   }
   for (const auto& c : check(r.params)) {
-    if (c.ok || c.severity != Severity::hard) continue;
+    if (c.ok || c.severity != Severity::hard || spec.allow_unstable) continue;
     std::ostringstream os;
     os << at(spec, line_of(spec, "dt")) << ": at " << describe(r) << ": dt = " << r.params.dt
        << " breaks the stability limit (" << c.description << ": " << c.value << " should be "
-       << (c.upper ? "<" : ">=") << " " << c.limit << "); use dt < " << max_stable_dt(r.params);
+       << (c.upper ? "<" : ">=") << " " << c.limit << "); use dt < " << max_stable_dt(r.params)
+       << ", or allow_unstable = true in [sweep] to run it anyway";
     throw io::ConfigError(os.str());
   }
 }

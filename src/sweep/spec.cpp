@@ -25,8 +25,8 @@ namespace fs = std::filesystem;
 using io::ConfigError;
 
 constexpr std::array<std::string_view, 4> kTables{"sweep", "base", "vary", "derived"};
-constexpr std::array<std::string_view, 6> kSweepKeys{"name",         "replicas", "seed",
-                                                     "trajectories", "combine",  "base"};
+constexpr std::array<std::string_view, 7> kSweepKeys{
+    "name", "replicas", "seed", "trajectories", "combine", "base", "allow_unstable"};
 constexpr auto& kBaseTables = kParamTables;
 constexpr std::array<std::string_view, 4> kVaryForms{"values", "first", "log", "linear"};
 // More values than this in one key, or runs in one sweep, is a typo, not a sweep.
@@ -129,6 +129,9 @@ class SpecReader {
       } else if (key == "trajectories") {
         if (!v->is_boolean()) wrong("true or false");
         s.trajectories = v->as_boolean()->get();
+      } else if (key == "allow_unstable") {
+        if (!v->is_boolean()) wrong("true or false");
+        s.allow_unstable = v->as_boolean()->get();
       } else if (key == "combine") {
         const auto* c = v->as_string();
         if (c == nullptr || (c->get() != "product" && c->get() != "zip"))

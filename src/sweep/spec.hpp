@@ -37,8 +37,9 @@ struct SweepSpec {
   std::string source;  // the sweep file, as named in messages
   std::string name;    // [sweep] name, or the file's stem
   int replicas = 1;
-  std::uint64_t seed = 1;     // base of every run's derived seed (derived_seed)
-  bool trajectories = false;  // trajectory.gsd in each run directory
+  std::uint64_t seed = 1;       // base of every run's derived seed (derived_seed)
+  bool trajectories = false;    // trajectory.gsd in each run directory
+  bool allow_unstable = false;  // run points whose dt breaks a hard stability limit
   Combine combine = Combine::product;
   Params base;                                      // the base config with [base.*] applied
   std::map<std::string, std::uint32_t> base_lines;  // line of each [base.*] key

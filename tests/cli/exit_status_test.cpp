@@ -43,11 +43,12 @@ class ExitStatusCli : public CliTest {
     CliTest::SetUp();
     write("a_file", "x");  // an --out below it cannot be made, even by root
     write("bad.toml", "[model]\nd_align = -1\n");
-    // Damping this strong passes the stability check and turns non-finite within 100 steps.
-    write("blow.toml", "[model]\nn_boids = 50\ngamma_damp = 1e5\n[run]\nt_max = 1.0\n");
+    // Springs this stiff break their stability limit a thousandfold: allowed, they turn
+    // non-finite within 100 steps.
+    write("blow.toml", "[model]\nn_boids = 50\nk_spring = 1e9\n[run]\nt_max = 1.0\n");
     write("sweep.toml",
-          "[sweep]\nname = \"s\"\nbase = \"blow.toml\"\n[vary.d_align]\n"
-          "values = [0.2]\n");
+          "[sweep]\nname = \"s\"\nbase = \"blow.toml\"\nallow_unstable = true\n"
+          "[vary.d_align]\nvalues = [0.2]\n");
     write("bad_sweep.toml", "[sweep]\nname = \"s\"\n[vary.d_align]\nvalues = [-1.0]\n");
   }
   void expect(const CliResult& r, ExitStatus s, std::string_view said) {
@@ -63,7 +64,7 @@ TEST_F(ExitStatusCli, Run) {
          "d_align = -1");
   expect(run({"run", "--set", "t_max=0.1", "--quiet", "--out", out_below_a_file()}),
          ExitStatus::environment, "a_file");
-  expect(run({"run", "blow.toml", "--quiet", "--out", path("r2").string()}),
+  expect(run({"run", "blow.toml", "--quiet", "--allow-unstable", "--out", path("r2").string()}),
          ExitStatus::simulation_failed, "non-finite");
 }
 

@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <map>
+#include <string>
 
 namespace boidloop {
 namespace {
@@ -62,6 +64,43 @@ TEST(Model, ExplicitEulerIsReportedUnstableAtTableOne) {
   // Undamped, explicit Euler grows at every dt.
   p.gamma_damp = 0;
   EXPECT_EQ(max_stable_dt(p), 0);
+}
+
+// The semi-implicit limit with damping, checked on the scheme itself: one node-like oscillator
+// x'' = -w^2 x - gamma x' stepped as the integrator steps it decays just below the limit of
+// stab-boundary's formula and grows just above it.
+TEST(Model, DampedSemiImplicitLimitIsWhereTheSchemeTurnsUnstable) {
+  Params p;  // its springs and bending give w^2; its damping gamma_damp
+  p.gamma_damp = 300;
+  const auto limit = by_id(p).at("stab-boundary").limit;
+  const Model m = derive(p);
+  const double w2 =
+      4 * m.k_s / m.m_node + 16 * m.alpha_bend / (m.m_node * m.delta_s * m.delta_s * m.delta_s);
+  const auto amplitude_after = [&](double dt) {
+    double x = 1, v = 0;
+    for (int k = 0; k < 5000; ++k) {
+      v -= dt * (w2 * x + p.gamma_damp * v);
+      x += dt * v;
+    }
+    return std::fabs(x) + std::fabs(v) * dt;
+  };
+  EXPECT_LT(amplitude_after(0.98 * limit), 1e-3);
+  EXPECT_GT(amplitude_after(1.02 * limit), 1e3);
+  // Without damping it is omega dt < 2.
+  p.gamma_damp = 0;
+  EXPECT_DOUBLE_EQ(by_id(p).at("stab-boundary").limit, 2 / std::sqrt(w2));
+}
+
+// gamma_damp = 1e5 once passed every check and blew up at step 63: u <- (1 - gamma dt) u.
+TEST(Model, StrongDampingBreaksItsOwnLimit) {
+  Params p;
+  p.gamma_damp = 1e5;
+  const auto c = by_id(p);
+  EXPECT_FALSE(c.at("stab-damping").ok);
+  EXPECT_EQ(c.at("stab-damping").severity, Severity::hard);
+  EXPECT_DOUBLE_EQ(c.at("stab-damping").limit, 2e-5);
+  EXPECT_NE(c.at("stab-damping").description.find("gamma_damp"), std::string::npos);
+  EXPECT_LE(max_stable_dt(p), 2e-5);
 }
 
 TEST(Model, LargeDtBreaksAHardLimit) {

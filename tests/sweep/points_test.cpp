@@ -123,6 +123,14 @@ TEST(SweepPoints, PointBreakingTheStabilityLimit) {
   const std::string e = error_of("[vary.dt]\nvalues = [0.005, 0.2]\n");
   EXPECT_NE(e.find("s.toml:1: at point 1 (dt = 0.2)"), std::string::npos) << e;
   EXPECT_NE(e.find("stability limit"), std::string::npos) << e;
+  EXPECT_NE(e.find("allow_unstable = true"), std::string::npos) << e;
+}
+
+TEST(SweepPoints, AllowUnstableRunsPointsBeyondTheLimit) {
+  const auto runs = runs_of("[sweep]\nallow_unstable = true\n[vary.dt]\nvalues = [0.005, 0.2]\n");
+  ASSERT_EQ(runs.size(), 2u);
+  EXPECT_EQ(runs[1].params.dt, 0.2);
+  EXPECT_NE(error_of("[sweep]\nallow_unstable = 1\n").find("true or false"), std::string::npos);
 }
 
 TEST(SweepPoints, DerivedValueOutOfRange) {
