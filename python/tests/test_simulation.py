@@ -156,7 +156,7 @@ def test_run_refuses_a_time_already_passed(reference_params):
 
 def test_a_dt_beyond_the_stability_limit_is_refused_as_by_the_cli(reference_params):
     unstable = boidloop.Params(dt=0.2, t_max=100.0)
-    with pytest.raises(ValueError, match=r"dt = 0.2 breaks .*stab-springs.*use dt < 0.00693"):
+    with pytest.raises(ValueError, match=r"dt = 0.2 breaks .*stab-springs.*use dt < 0.00692983"):
         boidloop.Simulation(unstable)
     sim = boidloop.Simulation(reference_params)
     with pytest.raises(ValueError, match="allow_unstable=True"):
