@@ -31,7 +31,7 @@ def test_keywords_and_attributes_set_keys():
 
 
 @pytest.mark.parametrize("key, value, words", [
-    ("d_align", -0.2, ["d_align", "-0.2", "> 0"]),
+    ("d_align", -0.2, ["d_align", "-0.2", "in [1e-06, 1000]"]),
     ("n_boids", 0, ["n_boids", "0", "[1, 10000000]"]),
     ("seed", -1, ["seed", "-1"]),
     ("start", "spinning", ["start", "spinning", "rotating|still"]),

@@ -40,11 +40,12 @@ double stable_dt(Integrator integ, double w2, double gamma) {
 // The same for the semi-implicit scheme with the damping included: v' = v - dt (w^2 x + gamma v),
 // x' = x + dt v' has the characteristic polynomial z^2 - (2 - gamma dt - w^2 dt^2) z + 1 - gamma
 // dt, whose roots stay inside the unit circle while w^2 dt^2 + 2 gamma dt < 4 (and gamma dt < 2,
-// implied): dt < (sqrt(gamma^2 + 4 w^2) - gamma) / w^2, which is 2/omega without damping.
+// implied): dt < (sqrt(gamma^2 + 4 w^2) - gamma) / w^2 = 4 / (sqrt(gamma^2 + 4 w^2) + gamma),
+// which is 2/omega without damping.
 double damped_stable_dt(Integrator integ, double w2, double gamma) {
   if (integ != Integrator::semi_implicit || gamma <= 0 || w2 <= 0)
     return stable_dt(integ, w2, gamma);
-  return (std::sqrt(gamma * gamma + 4 * w2) - gamma) / w2;
+  return 4.0 / (std::sqrt(gamma * gamma + 4 * w2) + gamma);  // no cancellation at large gamma
 }
 
 Constraint make(std::string id, std::string description, double value, double limit, bool upper,

@@ -96,7 +96,7 @@ constexpr std::array kSpecs{
                                    .symbol = "M_nodes/M_boids",
                                    .meaning = "boundary to boid mass ratio",
                                    .slider = {0.3, 100, true}},
-                                  0, kOpen)),
+                                  1e-6, kClosed, 1e6)),
     key<&Params::alpha_align>(real({.name = "alpha_align",
                                     .table = "model",
                                     .symbol = "alpha_align",
@@ -104,7 +104,7 @@ constexpr std::array kSpecs{
                                     .meaning = "alignment and propulsion rate",
                                     .equation = "Eq. (5)",
                                     .slider = {0.1, 30, true}},
-                                   0, kClosed)),
+                                   0, kClosed, 1e6)),
     key<&Params::d_align>(real({.name = "d_align",
                                 .table = "model",
                                 .symbol = "d_align",
@@ -112,7 +112,7 @@ constexpr std::array kSpecs{
                                 .meaning = "alignment distance",
                                 .equation = "Eq. (7)",
                                 .slider = {0.003, 5, true}},
-                               0, kOpen)),
+                               1e-6, kClosed, 1e3)),
     key<&Params::u_repel>(real({.name = "u_repel",
                                 .table = "model",
                                 .symbol = "U_repel",
@@ -120,7 +120,7 @@ constexpr std::array kSpecs{
                                 .meaning = "repulsion strength",
                                 .equation = "Eq. (4)",
                                 .slider = {0.003, 5, true}},
-                               0, kClosed)),
+                               0, kClosed, 1e6)),
     key<&Params::d_repel>(real({.name = "d_repel",
                                 .table = "model",
                                 .symbol = "d_repel",
@@ -128,7 +128,7 @@ constexpr std::array kSpecs{
                                 .meaning = "repulsion length; cutoff 2 d_repel",
                                 .equation = "Eq. (4)",
                                 .slider = {0.01, 1, true}},
-                               0, kOpen)),
+                               1e-6, kClosed, 10)),
     key<&Params::alpha_bend>(real({.name = "alpha_bend",
                                    .table = "model",
                                    .symbol = "alpha_bend",
@@ -136,7 +136,7 @@ constexpr std::array kSpecs{
                                    .meaning = "bending moment",
                                    .equation = "Eq. (15)",
                                    .slider = {1e-5, 1, true}},
-                                  0, kClosed)),
+                                  0, kClosed, 1e6)),
     key<&Params::gamma_damp>(real({.name = "gamma_damp",
                                    .table = "model",
                                    .symbol = "gamma_damp",
@@ -144,7 +144,7 @@ constexpr std::array kSpecs{
                                    .meaning = "node velocity damping",
                                    .equation = "Eq. (19)",
                                    .slider = {1e-3, 10, true}},
-                                  0, kClosed)),
+                                  0, kClosed, 1e6)),
     key<&Params::k_spring>(real({.name = "k_spring",
                                  .table = "model",
                                  .symbol = "k_s/m_node",
@@ -152,7 +152,7 @@ constexpr std::array kSpecs{
                                  .meaning = "spring constant per node mass",
                                  .equation = "Eq. (18)",
                                  .slider = {100, 1e6, true}},
-                                0, kOpen)),
+                                1e-6, kClosed, 1e12)),
     key<&Params::f_interact>(real({.name = "f_interact",
                                    .table = "model",
                                    .symbol = "F_interact",
@@ -160,7 +160,7 @@ constexpr std::array kSpecs{
                                    .meaning = "node-boid force strength",
                                    .equation = "Eq. (20)",
                                    .slider = {0.01, 100, true}},
-                                  0, kClosed)),
+                                  0, kClosed, 1e6)),
     key<&Params::d_interact>(real({.name = "d_interact",
                                    .table = "model",
                                    .symbol = "d_interact",
@@ -168,7 +168,7 @@ constexpr std::array kSpecs{
                                    .meaning = "node-boid length; cutoff 3 d_interact",
                                    .equation = "Eq. (20)",
                                    .slider = {0.002, 0.2, true}},
-                                  0, kOpen)),
+                                  1e-6, kClosed, 10)),
     // [run]
     key<&Params::dt>(real({.name = "dt",
                            .table = "run",
@@ -176,7 +176,7 @@ constexpr std::array kSpecs{
                            .unit = "t_R",
                            .meaning = "time step",
                            .slider = {1e-4, 0.02, true}},
-                          0, kOpen)),
+                          0, kOpen, 1)),
     key<&Params::t_max>(real({.name = "t_max",
                               .table = "run",
                               .symbol = "t_max",
@@ -241,17 +241,17 @@ constexpr std::array kSpecs{
                                .table = "analysis",
                                .unit = "t_R",
                                .meaning = "time averages and classification over the last window"},
-                              0, kOpen)),
+                              0, kOpen, 1e9)),
     key<&Params::border_band>(real({.name = "border_band",
                                     .table = "analysis",
                                     .unit = "R",
                                     .meaning = "band along the loop counted as near the boundary"},
-                                   0, kOpen)),
+                                   0, kOpen, 10)),
     key<&Params::bullet_dispersion>(real({.name = "bullet_dispersion",
                                           .table = "analysis",
                                           .unit = "v0",
                                           .meaning = "bullet: velocity dispersion below this"},
-                                         0, kOpen)),
+                                         0, kOpen, 1e3)),
     key<&Params::bullet_polarization>(real({.name = "bullet_polarization",
                                             .table = "analysis",
                                             .meaning = "bullet: polarization above this"},
@@ -261,7 +261,7 @@ constexpr std::array kSpecs{
               .table = "analysis",
               .unit = "v0",
               .meaning = "circulating: |mean tangential boid velocity| above this"},
-             0, kClosed)),
+             0, kClosed, 1e3)),
     key<&Params::circulating_border>(
         real({.name = "circulating_border",
               .table = "analysis",
@@ -272,23 +272,23 @@ constexpr std::array kSpecs{
                                    .table = "analysis",
                                    .unit = "A_0",
                                    .meaning = "circle: every mode A_m, m >= 2, below this"},
-                                  0, kOpen)),
+                                  0, kOpen, 1e3)),
     key<&Params::sprocket_min>(real({.name = "sprocket_min",
                                      .table = "analysis",
                                      .unit = "A_0",
                                      .meaning = "sprocket: dominant mode A_m, m >= 3, above this"},
-                                    0, kOpen)),
+                                    0, kOpen, 1e3)),
     key<&Params::sprocket_dominance>(
         real({.name = "sprocket_dominance",
               .table = "analysis",
               .meaning = "sprocket: dominant mode over the second largest"},
-             1, kClosed)),
+             1, kClosed, 1e6)),
     key<&Params::rotating_tangential>(
         real({.name = "rotating_tangential",
               .table = "analysis",
               .unit = "v0",
               .meaning = "boundary rotating: |mean tangential node velocity| above this"},
-             0, kClosed)),
+             0, kClosed, 1e3)),
 };
 
 bool in_range(const KeySpec& s, double v) {
@@ -323,9 +323,12 @@ std::string describe_range(const KeySpec& s) {
        << static_cast<long long>(s.max) << "]";
     return os.str();
   }
-  os << (s.min_inclusive ? ">= " : "> ") << format_number(s.min);
-  if (std::isfinite(s.max))
-    os << (s.max_inclusive ? " and <= " : " and < ") << format_number(s.max);
+  if (!std::isfinite(s.max)) {
+    os << (s.min_inclusive ? ">= " : "> ") << format_number(s.min);
+    return os.str();
+  }
+  os << "in " << (s.min_inclusive ? '[' : '(') << format_number(s.min) << ", "
+     << format_number(s.max) << (s.max_inclusive ? ']' : ')');
   return os.str();
 }
 

@@ -52,7 +52,7 @@ TEST_F(AnalyzeCommand, RefusesModelKeysAndMissingRuns) {
   EXPECT_TRUE(testing::contains(r.err, "nowhere")) << r;
   r = run({"analyze", path("run").string(), "--set", "window=-1"});
   EXPECT_EQ(r.exit_code, 2) << r;
-  EXPECT_TRUE(testing::contains(r.err, "window = -1: must be > 0")) << r;
+  EXPECT_TRUE(testing::contains(r.err, "window = -1: must be in (0, 1e+09]")) << r;
 }
 
 }  // namespace

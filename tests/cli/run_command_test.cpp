@@ -121,7 +121,7 @@ TEST_F(RunCommand, RejectsNegativeSize) {
 
 TEST_F(RunCommand, RejectsZeroSize) {
   const auto r = run_config("[model]\nd_repel = 0\n");
-  expect_bad_input(r, {"bad.toml:2", "d_repel = 0", "> 0"}, out());
+  expect_bad_input(r, {"bad.toml:2", "d_repel = 0", "in [1e-06, 10]"}, out());
 }
 
 TEST_F(RunCommand, RejectsFourNodes) {
@@ -207,7 +207,7 @@ TEST_F(RunCommand, RejectsSetBadValue) {
 
 TEST_F(RunCommand, RejectsSetOutOfRange) {
   const auto r = run_short({"--set", "d_align=-1"});
-  expect_bad_input(r, {"d_align", "-1", "> 0"}, out());
+  expect_bad_input(r, {"d_align", "-1", "in [1e-06, 1000]"}, out());
 }
 
 TEST_F(RunCommand, RejectsSetUnknownTable) {

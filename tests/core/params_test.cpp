@@ -8,8 +8,12 @@
 #include <fstream>
 #include <iterator>
 #include <map>
+#include <memory>
+#include <random>
 #include <set>
 #include <string>
+
+#include "core/model.hpp"
 
 namespace boidloop {
 namespace {
@@ -52,7 +56,7 @@ TEST(Params, OutOfRangeValuesNameKeyValueAndRange) {
   Params p;
   auto err = set_number(p, "d_align", -0.2);
   ASSERT_TRUE(err);
-  EXPECT_EQ(*err, "d_align = -0.2: must be > 0");
+  EXPECT_EQ(*err, "d_align = -0.2: must be in [1e-06, 1000]");
   err = set_number(p, "n_nodes", 4);
   ASSERT_TRUE(err);
   EXPECT_NE(err->find("n_nodes = 4"), std::string::npos);
@@ -92,6 +96,41 @@ TEST(Params, ValidateChecksCrossKeyRules) {
   err = validate(p);
   ASSERT_TRUE(err);
   EXPECT_NE(err->find("k_spring = -1"), std::string::npos);
+}
+
+// border_band = 1e308 once passed validation and then asked for a vector larger than max_size(),
+// and mass_ratio = 5e-324 gave the advice "use dt < 0". Every key's range keeps the derived
+// quantities finite and positive: at every corner of the ranges of the model's keys (each at its
+// bottom or top, 2000 random corners), the masses, spring constant and stability limits are
+// normal numbers, and the only refusal is a stability limit (which names dt and the cause).
+TEST(Params, NoValueInRangeMakesADerivedQuantityOverflowOrVanish) {
+  EXPECT_TRUE(set_number(*std::make_unique<Params>(), "border_band", 1e308));
+  EXPECT_TRUE(set_number(*std::make_unique<Params>(), "mass_ratio", 5e-324));
+  std::mt19937_64 rng(5);
+  for (int corner = 0; corner < 2000; ++corner) {
+    Params p;
+    std::string where;
+    for (const KeySpec& s : key_specs()) {
+      if (s.table != "model" || s.type != KeyType::real) continue;
+      const bool top = (rng() & 1) != 0;
+      const double v = top ? s.max : (s.min_inclusive ? s.min : std::nextafter(s.min, s.max));
+      ASSERT_FALSE(set_number(p, s.name, v)) << s.name;
+      where += std::string(s.name) + "=" + get_text(p, s) + " ";
+    }
+    p.n_nodes = (rng() & 1) != 0 ? 5 : 10000000;
+    p.n_boids = (rng() & 1) != 0 ? 1 : 10000000;
+    ASSERT_FALSE(validate(p)) << where;
+    const Model m = derive(p);
+    for (const double v : {m.m_boid, m.m_node, m.delta_s, m.k_s})
+      EXPECT_TRUE(std::isnormal(v)) << v << " at " << where;
+    for (const Constraint& c : check(p)) {
+      EXPECT_FALSE(std::isnan(c.value)) << c.id << " at " << where;
+      EXPECT_FALSE(std::isnan(c.limit)) << c.id << " at " << where;
+      EXPECT_GE(c.limit, 0) << c.id << " at " << where;
+    }
+    EXPECT_TRUE(max_stable_dt(p) > 0) << where;
+    if (HasFailure()) break;
+  }
 }
 
 TEST(Params, StepCountMustFitComfortablyInSixtyFourBits) {

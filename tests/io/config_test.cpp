@@ -5,9 +5,11 @@
 #include "core/params_toml.hpp"
 #include "io_test_support.hpp"
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -140,7 +142,7 @@ TEST(Config, WrongType) {
   EXPECT_EQ(config_error("[model]\n\n\nn_boids = \"many\"\n"),
             "config.toml:4: n_boids = \"many\": wrong type, expected an integer in [1, 10000000]");
   EXPECT_EQ(config_error("[model]\nd_align = true\n"),
-            "config.toml:2: d_align = true: wrong type, expected a number > 0");
+            "config.toml:2: d_align = true: wrong type, expected a number in [1e-06, 1000]");
   EXPECT_EQ(config_error("[run]\nstart = 1\n"),
             "config.toml:2: start = 1: wrong type, expected a string, one of rotating|still");
   EXPECT_TRUE(Contains(config_error("[model]\nd_align = [1, 2]\n"),
@@ -156,12 +158,13 @@ TEST(Config, IntegerKeysRejectFloats) {
 
 TEST(Config, NegativeSize) {
   EXPECT_EQ(config_error("[model]\nn_boids = 400\n\n\n\n\nd_align = -0.2\n"),
-            "config.toml:7: d_align = -0.2: must be > 0");
+            "config.toml:7: d_align = -0.2: must be in [1e-06, 1000]");
 }
 
 TEST(Config, ZeroSize) {
-  EXPECT_EQ(config_error("[model]\nd_repel = 0\n"), "config.toml:2: d_repel = 0: must be > 0");
-  EXPECT_EQ(config_error("[run]\ndt = 0.0\n"), "config.toml:2: dt = 0.0: must be > 0");
+  EXPECT_EQ(config_error("[model]\nd_repel = 0\n"),
+            "config.toml:2: d_repel = 0: must be in [1e-06, 10]");
+  EXPECT_EQ(config_error("[run]\ndt = 0.0\n"), "config.toml:2: dt = 0.0: must be in (0, 1]");
 }
 
 TEST(Config, TooFewNodes) {
@@ -171,14 +174,14 @@ TEST(Config, TooFewNodes) {
 
 TEST(Config, UpperBoundOfARange) {
   EXPECT_EQ(config_error("[run]\ninit_radius = 1.5\n"),
-            "config.toml:2: init_radius = 1.5: must be > 0 and <= 1");
+            "config.toml:2: init_radius = 1.5: must be in (0, 1]");
 }
 
 TEST(Config, NonFiniteReals) {
   EXPECT_EQ(config_error("[model]\nk_spring = inf\n"),
-            "config.toml:2: k_spring = inf: must be finite and > 0");
+            "config.toml:2: k_spring = inf: must be finite and in [1e-06, 1e+12]");
   EXPECT_EQ(config_error("[model]\nk_spring = nan\n"),
-            "config.toml:2: k_spring = nan: must be finite and > 0");
+            "config.toml:2: k_spring = nan: must be finite and in [1e-06, 1e+12]");
 }
 
 TEST(Config, ChoiceOutsideItsSet) {
@@ -210,7 +213,7 @@ TEST(Config, CrossKeyRulesNameTheFileAndLine) {
 TEST(Config, ReportsTheFirstProblemInFileOrder) {
   // alpha_align sorts before u_repel, but u_repel comes first in the file.
   EXPECT_EQ(config_error("[model]\nu_repel = -1\nalpha_align = -1\n"),
-            "config.toml:2: u_repel = -1: must be >= 0");
+            "config.toml:2: u_repel = -1: must be in [0, 1e+06]");
   EXPECT_EQ(config_error("[run]\nzzzzz = 1\n[model]\naaaaa = 1\n"),
             "config.toml:2: unknown key 'zzzzz' in [run]");
 }
@@ -239,7 +242,7 @@ TEST_F(TempDir, FileErrorsNameThePath) {
     load_config(path.string());
     ADD_FAILURE() << "no error";
   } catch (const ConfigError& e) {
-    EXPECT_EQ(std::string(e.what()), path.string() + ":2: d_align = -1: must be > 0");
+    EXPECT_EQ(std::string(e.what()), path.string() + ":2: d_align = -1: must be in [1e-06, 1000]");
   }
 }
 
@@ -296,8 +299,8 @@ TEST(Override, BadForms) {
   EXPECT_EQ(override_error("d_align="), "--set d_align=: expected key=value");
   EXPECT_EQ(override_error("model.=1"), "--set model.=1: expected key=value");
   EXPECT_EQ(override_error("d_align=abc"),
-            "--set d_align=abc: 'abc' is not a TOML value; expected a number > 0");
-  EXPECT_EQ(override_error("d_align=-1"), "--set: d_align = -1: must be > 0");
+            "--set d_align=abc: 'abc' is not a TOML value; expected a number in [1e-06, 1000]");
+  EXPECT_EQ(override_error("d_align=-1"), "--set: d_align = -1: must be in [1e-06, 1000]");
   EXPECT_EQ(override_error("n_nodes=4"), "--set: n_nodes = 4: must be an integer in [5, 10000000]");
   EXPECT_EQ(override_error("n_boids=400.5"),
             "--set: n_boids = 400.5: wrong type, expected an integer in [1, 10000000]");
@@ -344,7 +347,7 @@ TEST(ToToml, RoundTripsOddValues) {
   p.start = Start::still;
   p.integrator = Integrator::explicit_euler;
   p.k_spring = 12345.0;  // integral, must still read back as a real
-  p.mass_ratio = 1e300;
+  p.mass_ratio = std::nextafter(1e6, 0.0);
   p.alpha_bend = std::numeric_limits<double>::denorm_min();
   p.gamma_damp = -0.0;
   p.u_repel = 0.0;
@@ -361,16 +364,23 @@ TEST(ToToml, RoundTripsOddValues) {
 
 TEST(ToToml, RoundTripsRandomReals) {
   std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::uniform_real_distribution<double> mantissa(1.0, 2.0);
   std::uniform_int_distribution<int> exponent(-60, 60);
+  // Log-uniform over the key's range (from 1e-300 where it starts at 0).
+  const auto draw = [&](const KeySpec& s) {
+    const double lo = std::max(s.min, 1e-300), hi = s.max;
+    return std::clamp(lo * std::pow(hi / lo, unit(rng)), lo, hi);
+  };
   for (int trial = 0; trial < 500; ++trial) {
     Params p;
     for (const KeySpec& s : key_specs()) {
       if (s.type != KeyType::real || s.table != "model") continue;
-      ASSERT_FALSE(set_number(p, s.name, std::ldexp(mantissa(rng), exponent(rng))).has_value());
+      ASSERT_FALSE(set_number(p, s.name, draw(s)).has_value());
     }
-    p.dt = std::ldexp(mantissa(rng), exponent(rng) / 3);  // t_max/dt stays below 1e12 steps
-    p.t_max = std::ldexp(mantissa(rng), -exponent(rng) / 3);
+    const int e = std::abs(exponent(rng)) / 4;
+    p.dt = std::ldexp(mantissa(rng), -1 - e);  // <= 1, and t_max/dt far below 1e12 steps
+    p.t_max = std::ldexp(mantissa(rng), e);
     p.init_radius = std::ldexp(mantissa(rng), -1 - trial % 20);
     p.inner_radius = p.init_radius * std::ldexp(mantissa(rng), -2);
     p.seed = rng() >> 11;
