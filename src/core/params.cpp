@@ -348,12 +348,22 @@ std::string meaning_with_equation(const KeySpec& s) {
   return std::string(s.meaning) + ", " + std::string(s.equation);
 }
 
-std::string range_error(const KeySpec& s, std::string_view shown) {
+std::string clip_text(std::string_view text, std::size_t max) {
+  if (text.size() <= max) return std::string(text);
+  std::string out(text.substr(0, max));
+  out += "... (";
+  out += std::to_string(text.size());
+  out += " characters)";
+  return out;
+}
+
+std::string range_error(const KeySpec& s, std::string_view shown_text) {
+  const std::string shown = clip_text(shown_text);
   // Every range is of finite numbers; "inf: must be > 0" alone would read as a contradiction.
   // NaN and infinities are named as such.
   const bool infinite =
       shown.find("inf") != std::string_view::npos || shown.find("nan") != std::string_view::npos;
-  return std::string(s.name) + " = " + std::string(shown) + ": must be " +
+  return std::string(s.name) + " = " + shown + ": must be " +
          (infinite && s.type != KeyType::choice ? "finite and " : "") + describe_range(s);
 }
 

@@ -123,6 +123,10 @@ std::string_view choice_text(const KeySpec& spec, int index);
 /// Every spelling of a choice key, in the order of its enum's values (none for other keys).
 std::vector<std::string_view> choice_list(const KeySpec& spec);
 
+/// `text` as an error message quotes a value or a name: whole up to `max` characters, else its
+/// first `max` and "... (N characters)", so that a megabyte of bad input is not echoed back.
+std::string clip_text(std::string_view text, std::size_t max = 80);
+
 /// The message for `shown` (the value as the user wrote it) out of the key's range:
 /// "key = shown: must be <range>". Every surface reports a bad value with it.
 std::string range_error(const KeySpec& spec, std::string_view shown);

@@ -115,7 +115,7 @@ bool before(const Entry& a, const Entry& b) {
   if (!table_named(key).empty())
     throw ConfigError(at + ": '" + key + "' must be a table, written [" + key + "]");
   if (e.node->is_table() || e.node->is_array_of_tables()) {
-    std::string msg = at + ": unknown table [" + key + "]";
+    std::string msg = at + ": unknown table [" + clip_text(key) + "]";
     const std::string s = suggest_table(key);
     msg += s.empty() ? "; the tables are [model], [run] and [analysis]"
                      : "; did you mean [" + s + "]?";
@@ -124,7 +124,8 @@ bool before(const Entry& a, const Entry& b) {
   if (const KeySpec* spec = find_key(key))
     throw ConfigError(at + ": key '" + key + "' belongs in [" + str(spec->table) +
                       "], not at top level");
-  throw ConfigError(at + ": unknown key '" + key + "' at top level" + did_you_mean(key, ""));
+  throw ConfigError(at + ": unknown key '" + clip_text(key) + "' at top level" +
+                    did_you_mean(key, ""));
 }
 
 }  // namespace
@@ -200,7 +201,7 @@ Params parse_config(std::string_view text, const std::string& source) {
 
     const KeySpec* spec = find_key(key);
     if (spec == nullptr)
-      throw ConfigError(at + ": unknown key '" + key + "' in [" + str(e.table) + "]" +
+      throw ConfigError(at + ": unknown key '" + clip_text(key) + "' in [" + str(e.table) + "]" +
                         did_you_mean(key, e.table));
     if (spec->table != e.table)
       throw ConfigError(at + ": key '" + key + "' belongs in [" + str(spec->table) + "], not [" +
@@ -226,7 +227,7 @@ Params load_config(const std::string& path) {
 }
 
 void apply_override(Params& p, std::string_view assignment) {
-  const std::string head = "--set " + str(assignment) + ": ";
+  const std::string head = "--set " + clip_text(assignment) + ": ";
   const auto eq = assignment.find('=');
   if (eq == std::string_view::npos) throw ConfigError(head + "expected key=value");
   std::string_view name = trim(assignment.substr(0, eq));
@@ -241,13 +242,13 @@ void apply_override(Params& p, std::string_view assignment) {
     if (table_named(table).empty()) {
       const std::string s = suggest_table(table);
       throw ConfigError(
-          head + "unknown table '" + str(table) + "'" +
+          head + "unknown table '" + clip_text(table) + "'" +
           (s.empty() ? "; the tables are model, run and analysis" : "; did you mean '" + s + "'?"));
     }
   }
   const KeySpec* spec = find_key(name);
   if (spec == nullptr)
-    throw ConfigError(head + "unknown key '" + str(name) + "'" + did_you_mean(name, table));
+    throw ConfigError(head + "unknown key '" + clip_text(name) + "'" + did_you_mean(name, table));
   if (!table.empty() && spec->table != table)
     throw ConfigError(head + "key '" + str(name) + "' belongs in [" + str(spec->table) +
                       "], not [" + str(table) + "]");
@@ -260,7 +261,7 @@ void apply_override(Params& p, std::string_view assignment) {
     try {
       doc = toml::parse("v = " + str(text));
     } catch (const toml::parse_error&) {
-      throw ConfigError(head + "'" + str(text) + "' is not a TOML value; expected " +
+      throw ConfigError(head + "'" + clip_text(text) + "' is not a TOML value; expected " +
                         expected(*spec));
     }
     const toml::node* value = doc.get("v");

@@ -21,6 +21,11 @@ std::string closest_name(std::string_view name, const Range& candidates, NameOf 
   std::size_t best_distance = kMaxSuggestionDistance + 1;
   for (const auto& c : candidates) {
     const std::string_view candidate = name_of(c);
+    // The distance is at least the difference in length: a long name (a megabyte pasted by
+    // mistake) is far from every candidate without computing it.
+    const std::size_t gap = name.size() > candidate.size() ? name.size() - candidate.size()
+                                                           : candidate.size() - name.size();
+    if (gap > kMaxSuggestionDistance) continue;
     const std::size_t d = edit_distance(name, candidate);
     if (d < best_distance) {
       best_distance = d;

@@ -1,5 +1,6 @@
 #include "io/toml_text.hpp"
 
+#include "core/params.hpp"
 #include "core/params_toml.hpp"
 
 #include <algorithm>
@@ -35,14 +36,14 @@ std::string toml_quoted(std::string_view s) {
 std::string show_value(const toml::node& n) {
   if (const auto* v = n.as_floating_point()) return show_real(v->get());
   if (const auto* v = n.as_integer()) return std::to_string(v->get());
-  if (const auto* v = n.as_string()) return toml_quoted(v->get());
+  if (const auto* v = n.as_string()) return clip_text(toml_quoted(v->get()));
   if (const auto* v = n.as_boolean()) return v->get() ? "true" : "false";
   if (n.is_table()) return "{...}";
   std::ostringstream os;
   n.visit([&os](const auto& x) { os << x; });
   std::string s = os.str();
   std::replace(s.begin(), s.end(), '\n', ' ');
-  return s;
+  return clip_text(s);
 }
 
 }  // namespace boidloop::io

@@ -133,6 +133,15 @@ TEST(Params, NoValueInRangeMakesADerivedQuantityOverflowOrVanish) {
   }
 }
 
+TEST(Params, ClipTextKeepsShortTextAndCutsLongText) {
+  EXPECT_EQ(clip_text("abc"), "abc");
+  EXPECT_EQ(clip_text(std::string(80, 'a')), std::string(80, 'a'));
+  EXPECT_EQ(clip_text(std::string(81, 'a')), std::string(80, 'a') + "... (81 characters)");
+  EXPECT_EQ(clip_text("abcdef", 2), "ab... (6 characters)");
+  const std::string e = *set_choice(*std::make_unique<Params>(), "start", std::string(5000, 'x'));
+  EXPECT_LT(e.size(), 200u) << e;
+}
+
 TEST(Params, StepCountMustFitComfortablyInSixtyFourBits) {
   Params p;
   p.dt = 1e-300;

@@ -312,6 +312,20 @@ TEST(Override, BadForms) {
             "--set d_align=1\nn_boids=3: expected a single value after '='");
 }
 
+// A 10 MB bad value was once echoed whole; now at most 80 characters of it, with its length.
+TEST(Override, ALongBadValueIsQuotedShort) {
+  const std::string big(10'000'000, '7');
+  for (const std::string& assignment :
+       {"d_align=" + big + "x", "start=x" + big, "d_align=\"" + big + "\"", big + "=1"}) {
+    const std::string e = override_error(assignment);
+    EXPECT_LT(e.size(), 400u) << e.substr(0, 400);
+    EXPECT_TRUE(Contains(e, " characters)")) << e.substr(0, 400);
+  }
+  const std::string file_error = config_error("[model]\nd_align = \"" + big + "\"\n");
+  EXPECT_LT(file_error.size(), 400u) << file_error.substr(0, 400);
+  EXPECT_TRUE(Contains(file_error, "config.toml:2: d_align = \"7777"));
+}
+
 TEST(Override, UnknownKeysAndTables) {
   EXPECT_TRUE(Contains(override_error("foo=1"), "--set foo=1: unknown key 'foo'"));
   EXPECT_EQ(override_error("d_algn=0.3"),
