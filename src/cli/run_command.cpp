@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "cli/exit_status.hpp"
+#include "cli/memory_limit.hpp"
 #include "cli/progress.hpp"
 #include "core/checks.hpp"
 #include "core/errors.hpp"
@@ -51,6 +52,7 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
   cmd->add_flag("--quiet,-q", o.quiet, "no progress bar and no warnings");
   cmd->add_flag("--allow-unstable", o.allow_unstable,
                 "run even when dt breaks the integrator's stability limit");
+  add_memory_limit_option(*cmd, o.memory_limit);
   cmd->footer(
       "Examples:\n"
       "  boidloop run                                  the default: Table I, rotating start, "
@@ -166,6 +168,7 @@ bool continues_in_place(const RunOptions& o, const fs::path& dir) {
 int run_command(const RunOptions& o) {
   auto [p, start, history] = resolve_start(o);
   if (!check_constraints(p, o)) return code(ExitStatus::bad_input);
+  check_memory(p, 1, o.memory_limit);
 
   const fs::path dir = o.out.empty() ? default_out_dir() : o.out;
   const std::string what = "--out " + dir.string();

@@ -18,7 +18,8 @@ struct RunOptions {
   int threads = 0;              // 0: all cores
   bool quiet = false;
   bool allow_unstable = false;
-  bool overwrite = false;  // replace the run directory at --out, once the new run is complete
+  bool overwrite = false;    // replace the run directory at --out, once the new run is complete
+  std::string memory_limit;  // --memory-limit SIZE; "" for the available memory
 };
 
 /// Registers the subcommand; `o` must outlive parsing.

@@ -2,13 +2,18 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include "cli/exit_status.hpp"
+#include "cli/memory_limit.hpp"
 #include "cli/progress.hpp"
+#include "core/memory_estimate.hpp"
 #include "io/config.hpp"
 #include "io/run_files.hpp"
 #include "sweep/comm.hpp"
@@ -79,12 +84,13 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& o) {
          "cores of a machine are shared among its ranks)")
       ->check(CLI::Range(0, 4096));
   cmd->add_flag("--resume", o.resume,
-                "continue an interrupted sweep in --out: finished runs are kept, unfinished run "
-                "directories are removed and run again");
+                "continue an interrupted sweep in --out: finished runs are kept, the staging "
+                "directories of unfinished runs are removed and those runs run again");
   cmd->add_flag("--quiet,-q", o.quiet, "no progress bar and no messages about failed runs");
   cmd->add_option("--threads-per-run", o.threads_per_run,
                   "threads inside each run's steps (default 1; results are the same bits)")
       ->check(CLI::Range(1, 1024));
+  add_memory_limit_option(*cmd, o.memory_limit);
   cmd->footer(
       "A sweep file (see docs/sweeps.md):\n"
       "  [sweep]\n"
@@ -114,8 +120,25 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& o) {
   return cmd;
 }
 
+namespace {
+
+// The largest run of the sweep, as many times as runs go at once (--jobs, else one per core).
+void check_sweep_memory(const sweep::SweepSpec& spec, const SweepCommandOptions& o) {
+  const std::vector<sweep::RunPoint> runs = sweep::expand(spec);
+  if (runs.empty()) return;
+  const auto largest = std::max_element(runs.begin(), runs.end(), [](const auto& a, const auto& b) {
+    return estimate_memory(a.params).total() < estimate_memory(b.params).total();
+  });
+  const int cores = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+  const int at_once = std::min<int>(static_cast<int>(runs.size()), o.jobs > 0 ? o.jobs : cores);
+  check_memory(largest->params, at_once, o.memory_limit);
+}
+
+}  // namespace
+
 int sweep_command(const SweepCommandOptions& o) {
   const sweep::SweepSpec spec = sweep::read_sweep_spec(o.spec);
+  check_sweep_memory(spec, o);
   sweep::SweepOptions so;
   so.out = o.out;
   so.jobs = o.jobs;

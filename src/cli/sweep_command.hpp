@@ -13,6 +13,7 @@ struct SweepCommandOptions {
   bool resume = false;
   bool quiet = false;
   int threads_per_run = 1;
+  std::string memory_limit;  // --memory-limit SIZE; "" for the available memory
 };
 
 /// Registers the subcommand; `o` must outlive parsing.
