@@ -17,19 +17,7 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Contains;
 
-class DirLockTest : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("boidloop_dir_lock_test_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
-};
+using DirLockTest = testing::TempDirTest;
 
 TEST_F(DirLockTest, ASecondHolderIsRefusedWithTheFirstsProcessId) {
   const DirLock first(dir_ / ".run.lock", "--out run", "run", true);

@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <random>
 #include <string>
 #include <string_view>
 
@@ -13,5 +15,27 @@ inline ::testing::AssertionResult Contains(const std::string& text, std::string_
   if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
 }
+
+/// A fresh directory for each test, named after it, under the system's temporary directory, and
+/// removed after it.
+class TempDirTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    std::string name = "boidloop_";
+    name += info->test_suite_name();
+    name += '_';
+    name += info->name();
+    name += '_';
+    name += std::to_string(std::random_device{}());
+    dir_ = std::filesystem::temp_directory_path() / name;
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override {
+    std::error_code ec;
+    std::filesystem::remove_all(dir_, ec);
+  }
+  std::filesystem::path dir_;
+};
 
 }  // namespace boidloop::io::testing

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include "io_test_support.hpp"
+
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -53,19 +55,7 @@ TEST(RunFiles, ARunsLockIsBesideItsDirectory) {
   EXPECT_EQ(RunFiles::lock_beside("a"), fs::path(".a.lock"));
 }
 
-class RunFilesDir : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("boidloop_run_files_test_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
-  fs::path dir_;
-};
+using RunFilesDir = testing::TempDirTest;
 
 TEST_F(RunFilesDir, IsCompleteOnlyWithASummaryAndReadsIt) {
   const RunFiles f(dir_);

@@ -19,17 +19,8 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Contains;
 
-class StagedDirTest : public ::testing::Test {
+class StagedDirTest : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("boidloop_staged_dir_test_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
   static void write(const fs::path& p, const std::string& text) {
     std::ofstream(p, std::ios::binary) << text;
   }
@@ -43,7 +34,6 @@ class StagedDirTest : public ::testing::Test {
     return out;
   }
   static bool run_file(const std::string& name) { return name == "a" || name == "b"; }
-  fs::path dir_;
 };
 
 TEST_F(StagedDirTest, FilesAppearAtTheTargetOnlyOnCommit) {

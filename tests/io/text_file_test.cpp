@@ -17,23 +17,13 @@ namespace {
 namespace fs = std::filesystem;
 using testing::Contains;
 
-class TextFile : public ::testing::Test {
+class TextFile : public testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("boidloop_text_file_test_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
   std::string write(const std::string& name, const std::string& text) {
     const fs::path path = dir_ / name;
     std::ofstream(path, std::ios::binary) << text;
     return path.string();
   }
-  fs::path dir_;
 };
 
 TEST_F(TextFile, ReadsEveryByte) {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/errors.hpp"
+#include "io/io_test_support.hpp"
 #include "render_test_support.hpp"
 
 namespace boidloop::render {
@@ -26,17 +27,8 @@ void halves(cairo_t* cr) {
   cairo_fill(cr);
 }
 
-class ImageFile : public ::testing::Test {
+class ImageFile : public io::testing::TempDirTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("boidloop_image_file_test_" + std::to_string(std::random_device{}()));
-    fs::create_directories(dir_);
-  }
-  void TearDown() override {
-    std::error_code ec;
-    fs::remove_all(dir_, ec);
-  }
   // Only the file named: no temporary is left beside it.
   void expect_only(const fs::path& file) {
     int n = 0;
@@ -46,7 +38,6 @@ class ImageFile : public ::testing::Test {
     }
     EXPECT_EQ(n, fs::exists(file) ? 1 : 0);
   }
-  fs::path dir_;
 };
 
 TEST_F(ImageFile, PngHoldsWhatWasPaintedAtItsSize) {
