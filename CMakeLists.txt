@@ -90,6 +90,23 @@ if(BOIDLOOP_APPS)
   target_compile_definitions(boidloop_cli PRIVATE BOIDLOOP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   add_executable(boidloop src/cli/main.cpp)
   target_link_libraries(boidloop PRIVATE boidloop_cli)
+  # The man page and the bash completion, written by the binary from its own help text.
+  set(BOIDLOOP_MAN ${CMAKE_BINARY_DIR}/share/man/man1/boidloop.1)
+  set(BOIDLOOP_COMPLETION ${CMAKE_BINARY_DIR}/share/bash-completion/completions/boidloop)
+  add_custom_command(
+    OUTPUT ${BOIDLOOP_MAN} ${BOIDLOOP_COMPLETION}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_BINARY_DIR}/share/man/man1
+            ${CMAKE_BINARY_DIR}/share/bash-completion/completions
+    COMMAND $<TARGET_FILE:boidloop> --man-page > ${BOIDLOOP_MAN}
+    COMMAND $<TARGET_FILE:boidloop> --bash-completion > ${BOIDLOOP_COMPLETION}
+    DEPENDS boidloop
+    COMMENT "boidloop.1 and the bash completion from the help text")
+  add_custom_target(boidloop_help_files ALL DEPENDS ${BOIDLOOP_MAN} ${BOIDLOOP_COMPLETION})
+  include(GNUInstallDirs)
+  install(TARGETS boidloop RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(FILES ${BOIDLOOP_MAN} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${BOIDLOOP_COMPLETION}
+          DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions)
 endif()
 
 # The Python module (python/): ON when Debian's pybind11 is found; it needs the io layer. FindPython

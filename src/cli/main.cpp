@@ -4,9 +4,13 @@
 #include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
+#include <string>
+#include <vector>
 
 #include "cli/analyze_command.hpp"
+#include "cli/command_line_hint.hpp"
 #include "cli/exit_status.hpp"
+#include "cli/help_export.hpp"
 #include "cli/info_command.hpp"
 #include "cli/paper_command.hpp"
 #include "cli/render_command.hpp"
@@ -46,10 +50,20 @@ int main(int argc, char** argv) {
   CLI::App* paper_cmd = add_paper_command(app, paper);
   CLI::App* view_cmd = add_view_command(app, view);
 
+  // The build writes the man page and the completion script from the same help text.
+  if (argc == 2 &&
+      (std::string(argv[1]) == "--man-page" || std::string(argv[1]) == "--bash-completion")) {
+    const bool man = std::string(argv[1]) == "--man-page";
+    std::fputs((man ? man_page(app) : bash_completion(app)).c_str(), stdout);
+    return code(ExitStatus::success);
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? code(ExitStatus::success) : code(ExitStatus::bad_input);
+    if (app.exit(e) == 0) return code(ExitStatus::success);
+    std::fputs(command_line_hint(app, std::vector<std::string>(argv + 1, argv + argc)).c_str(),
+               stderr);
+    return code(ExitStatus::bad_input);
   }
   try {
     if (run_cmd->parsed()) return run_command(run);

@@ -1,5 +1,6 @@
 #include "cli/run_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -18,6 +19,7 @@
 #include "io/gsd.hpp"
 #include "io/run_files.hpp"
 #include "io/state_csv.hpp"
+#include "io/suggest.hpp"
 #include "sweep/run_dir.hpp"
 
 namespace boidloop::cli {
@@ -50,6 +52,11 @@ CLI::App* add_run_command(CLI::App& app, RunOptions& o) {
                   "results are the same bits for any count")
       ->check(CLI::Range(0, 1024));
   cmd->add_flag("--quiet,-q", o.quiet, "no progress bar and no warnings");
+  cmd->add_option("--no-warn", o.no_warn,
+                  "do not warn about these constraints of the Appendix, e.g. --no-warn A10 (which "
+                  "Table I itself breaks); the progress bar stays")
+      ->delimiter(',')
+      ->type_name("ID[,ID...]");
   cmd->add_flag("--allow-unstable", o.allow_unstable,
                 "run even when dt breaks the integrator's stability limit");
   add_memory_limit_option(*cmd, o.memory_limit);
@@ -76,18 +83,41 @@ std::string default_out_dir() {
   return buf;
 }
 
-// Refuses a dt that breaks a hard limit (unless allowed); prints the soft constraints it breaks.
+// The soft constraints --no-warn names; InputError for a name that is none of them.
+std::vector<std::string> silenced(const Params& p, const RunOptions& o) {
+  std::vector<std::string> soft;
+  for (const auto& c : check(p))
+    if (c.severity == Severity::soft) soft.push_back(c.id);
+  for (const std::string& id : o.no_warn) {
+    if (std::find(soft.begin(), soft.end(), id) != soft.end()) continue;
+    std::string list;
+    for (const std::string& s : soft) list += (list.empty() ? "" : ", ") + s;
+    const std::string near = io::closest_name(id, soft);
+    throw io::ConfigError("--no-warn " + clip_text(id) + ": not a warning of the Appendix" +
+                          (near.empty() ? "" : "; did you mean " + near + "?") +
+                          " (the warnings are " + list + ")");
+  }
+  return o.no_warn;
+}
+
+// Refuses a dt that breaks a hard limit (unless allowed); prints the soft constraints it breaks
+// that --no-warn does not name.
 bool check_constraints(const Params& p, const RunOptions& o) {
+  const std::vector<std::string> quiet = silenced(p, o);
   std::string hard, soft;
   for (const auto& c : check(p)) {
     if (c.ok) continue;
+    if (c.severity == Severity::soft && std::find(quiet.begin(), quiet.end(), c.id) != quiet.end())
+      continue;
     std::ostringstream line;
     line << "  " << c.id << ": " << c.description << ": " << c.value << " should be "
          << (c.upper ? "<" : ">=") << " " << c.limit << "\n";
     (c.severity == Severity::hard ? hard : soft) += line.str();
   }
   if (!soft.empty() && !o.quiet)
-    std::fprintf(stderr, "boidloop: warning: outside the paper's constraints (Appendix):\n%s",
+    std::fprintf(stderr,
+                 "boidloop: warning: outside the paper's constraints (Appendix; --no-warn ID "
+                 "silences one):\n%s",
                  soft.c_str());
   if (hard.empty() || o.allow_unstable) return true;
   std::fprintf(stderr,

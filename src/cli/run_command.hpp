@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "cli/config_options.hpp"
 
@@ -20,6 +21,7 @@ struct RunOptions {
   bool allow_unstable = false;
   bool overwrite = false;    // replace the run directory at --out, once the new run is complete
   std::string memory_limit;  // --memory-limit SIZE; "" for the available memory
+  std::vector<std::string> no_warn;  // soft constraints not to warn about (A10, ...)
 };
 
 /// Registers the subcommand; `o` must outlive parsing.

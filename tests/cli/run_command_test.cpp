@@ -398,6 +398,22 @@ TEST_F(RunCommand, RestartMayReplaceItsOwnDirectory) {
   expect_refused(again, {"holds files already"});
 }
 
+// ---- Warnings ----
+
+// Every default run printed the A10 warning, and only --quiet, which hides the progress too,
+// silenced it.
+TEST_F(RunCommand, NoWarnSilencesOneWarningAndRefusesAnUnknownOne) {
+  const auto loud = run({"run", "--set", "t_max=0.05", "--out", path("loud").string()});
+  EXPECT_TRUE(contains(loud.err, "A10:")) << loud;
+  const auto r =
+      run({"run", "--set", "t_max=0.05", "--no-warn", "A10", "--out", path("quiet_a10").string()});
+  EXPECT_EQ(r.exit_code, 0) << r;
+  EXPECT_FALSE(contains(r.err, "warning")) << r;
+  EXPECT_TRUE(contains(r.err, "steps in")) << r;  // the report stays
+  const auto bad = run_short({"--no-warn", "A11"});
+  expect_bad_input(bad, {"--no-warn A11", "did you mean A10?"}, out());
+}
+
 // ---- Runs that work ----
 
 TEST_F(RunCommand, ShortRunWritesAllFiles) {
