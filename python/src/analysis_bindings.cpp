@@ -11,6 +11,7 @@
 #include "analysis/observables.hpp"
 #include "analysis/run_analysis.hpp"
 #include "bindings.hpp"
+#include "io/summary.hpp"
 
 namespace boidloop::python {
 
@@ -55,46 +56,10 @@ py::dict classification_dict(const Classification& c) {
   return d;
 }
 
-py::dict growth_dict(const GrowthFit& g) {
-  py::dict d;
-  d["growth"] = g.growth;
-  d["gamma"] = g.gamma;
-  d["gamma_err"] = g.gamma_err;
-  d["t_start"] = g.t_start;
-  d["t_end"] = g.t_end;
-  d["reason"] = g.reason;
-  d["rise"] = g.rise;
-  d["r2"] = g.r2;
-  d["n_points"] = g.n_points;
-  return d;
-}
-
-py::dict analysis_dict(const RunAnalysis& a) {
-  py::dict means = observables_dict(a.means.obs);
-  means["t_start"] = a.means.t_start;
-  means["t_end"] = a.means.t_end;
-  means["n_samples"] = a.means.n_samples;
-  means["band_3_7"] = a.means.band_3_7;
-  means["band_10_20"] = a.means.band_10_20;
-  py::dict dominant;
-  dominant["m"] = a.dominant.m;
-  dominant["amplitude"] = a.dominant.amplitude;
-  dominant["relative"] = a.dominant.relative;
-  py::dict theory;
-  theory["k_crit_R"] = a.theory.k_crit_R;
-  theory["lambda_crit_over_R"] = a.theory.lambda_crit_over_R;
-  theory["lambda_crit_eq27"] = a.theory.lambda_crit_eq27;
-  theory["m_crit"] = a.theory.m_crit;
-  theory["delta_lag_3_7"] = a.theory.delta_lag_3_7;
-  theory["delta_lag_10_20"] = a.theory.delta_lag_10_20;
-  py::dict d;
-  d["means"] = means;
-  d["classification"] = classification_dict(a.classification);
-  d["dominant"] = dominant;
-  d["growth_3_7"] = growth_dict(a.growth_3_7);
-  d["growth_10_20"] = growth_dict(a.growth_10_20);
-  d["theory"] = theory;
-  return d;
+// The analysis as summary.json holds it, key for key (io/summary.hpp), so that a notebook and a
+// run directory speak of the same quantities by the same names; undefined numbers are None.
+py::object analysis_object(const RunAnalysis& a) {
+  return py::module_::import("json").attr("loads")(io::analysis_json(a).dump());
 }
 
 // py::vectorize broadcasts the number arguments; Params goes by value because pybind11 2.10
@@ -156,7 +121,7 @@ void bind_analysis(py::module_& m) {
   m.def(
       "_analyze",
       [](const std::vector<ClassifySample>& samples, const Params& p) {
-        return analysis_dict(analyze_run(p, samples));
+        return analysis_object(analyze_run(p, samples));
       },
       py::arg("samples"), py::arg("params"));
   bind_linear_theory(m);

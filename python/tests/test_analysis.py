@@ -1,6 +1,7 @@
 """The analysis functions on constructed states with known answers, and the linear theory of
 Sec. III C vectorised over numpy arrays."""
 
+import json
 import math
 
 import numpy
@@ -89,8 +90,22 @@ def test_classify_and_analyze_a_simulation():
     # 1 t_R is shorter than the classifier's shortest window (5 t_R).
     assert (c["flock"], c["boundary"]) == ("unclassified", "unclassified") and c["reason"]
     a = boidloop.analyze(sim)
-    assert a["theory"]["k_crit_R"] == pytest.approx(37.8, abs=0.05)
-    assert a["means"]["n_samples"] == len(sim.samples)
+    assert a["linear_theory"]["k_crit_R"] == pytest.approx(37.8, abs=0.05)
+    assert a["window"]["n_samples"] == len(sim.samples)
+
+
+def test_analyze_names_its_numbers_as_summary_json_does(cli_run, reference_params):
+    summary = json.loads((cli_run / "summary.json").read_text())["analysis"]
+    sim = boidloop.Simulation(reference_params, seed=7)
+    sim.run()
+    a = boidloop.analyze(sim)
+
+    def shape(d):
+        return {k: shape(v) if isinstance(v, dict) else None for k, v in d.items()}
+
+    assert shape(a) == shape(summary)
+    assert a["linear_theory"] == summary["linear_theory"]
+    assert a["classification"]["thresholds"] == summary["classification"]["thresholds"]
 
 
 def test_k_crit_at_defaults_and_phase_velocity_there():
