@@ -61,17 +61,28 @@
     ctx.fillText(`A₀ = ${amplitude[0].toFixed(3)}`, w - 80, top + 8);
   }
 
+  /// The time axis of the band-sum plot: the points' own extent, at most the last `span` t_R, so
+  /// that the curve spans the width and the two labels name its ends; `at(t)` is the fraction of
+  /// the width at which time t is drawn.
+  function bandAxis(points, span) {
+    const tEnd = points.length ? points[points.length - 1].t : 0;
+    const tFirst = points.length ? points[0].t : 0;
+    const tStart = Math.max(tFirst, tEnd - span);
+    const extent = tEnd - tStart;
+    return { tStart, tEnd, at: (t) => (extent > 0 ? (t - tStart) / extent : 0) };
+  }
+
   /// A scrolling plot of {t, a, b} points over the last `span` t_R.
   function drawBands(canvas, points, span) {
     const { ctx, w, h } = fit(canvas);
     ctx.clearRect(0, 0, w, h);
     const left = 34, bottom = 16, top = 6;
-    const tEnd = points.length ? points[points.length - 1].t : 0;
-    const tStart = Math.max(0, tEnd - span);
+    const axis = bandAxis(points, span);
+    const { tStart, tEnd } = axis;
     let max = 0;
     for (const p of points) if (p.t >= tStart) max = Math.max(max, p.a, p.b);
     const yTop = niceTop(max);
-    const X = (t) => left + (w - left - 2) * (span > 0 ? (t - tStart) / span : 0);
+    const X = (t) => left + (w - left - 2) * axis.at(t);
     const Y = (v) => h - bottom - (h - bottom - top) * Math.min(1, v / yTop);
     ctx.strokeStyle = GRID;
     ctx.beginPath();
@@ -81,7 +92,7 @@
     ctx.font = '10px sans-serif';
     ctx.fillText(yTop.toPrecision(1), 2, top + 8);
     ctx.fillText('0', 2, h - bottom);
-    ctx.fillText(`t = ${tStart.toFixed(0)}`, left, h - 4);
+    ctx.fillText(`t = ${tStart.toFixed(1)}`, left, h - 4);
     ctx.fillText(`${tEnd.toFixed(1)} t_R`, w - 48, h - 4);
     for (const [key, colour] of [['a', NAVY], ['b', ORANGE]]) {
       ctx.strokeStyle = colour;
@@ -105,5 +116,7 @@
     return s;
   }
 
-  root.boidloopCharts = { drawModes, drawBands, bandSum };
+  const api = { drawModes, drawBands, bandSum, bandAxis };
+  if (typeof module !== 'undefined' && module.exports) module.exports = api;
+  else root.boidloopCharts = api;
 })(this);
