@@ -162,8 +162,9 @@ TEST(SweepSpec, WrongTypesAndRanges) {
       Mentions(error_of("[base.model]\nn_boids = 0\n"), {"s.toml:2", "[base.model] n_boids = 0"}));
   EXPECT_TRUE(Mentions(error_of("[base.run]\nn_boids = 10\n"),
                        {"s.toml:2", "'n_boids' belongs in [base.model]"}));
-  EXPECT_TRUE(Mentions(error_of("[vary.d_align]\nvalues = [0.1, -0.2]\n"),
-                       {"s.toml:2", "[vary.d_align] value: d_align = -0.2", "must be in [1e-06, 1000]"}));
+  EXPECT_TRUE(
+      Mentions(error_of("[vary.d_align]\nvalues = [0.1, -0.2]\n"),
+               {"s.toml:2", "[vary.d_align] value: d_align = -0.2", "must be in [1e-06, 1000]"}));
   EXPECT_TRUE(Mentions(error_of("[vary.d_align]\nvalues = []\n"),
                        {"s.toml:2", "[vary.d_align] values = []", "empty"}));
   EXPECT_TRUE(Mentions(error_of("[vary.d_align]\nlog = { min = 0, max = 1, count = 3 }\n"),
