@@ -89,4 +89,38 @@ void sincos(double x, double& s, double& c) {
   }
 }
 
+double log(double x) {
+  if (x != x || x < 0) return std::numeric_limits<double>::quiet_NaN();
+  if (x == 0) return -std::numeric_limits<double>::infinity();
+  if (x > std::numeric_limits<double>::max()) return x;
+  int k = 0;
+  if (x < std::numeric_limits<double>::min()) x *= detail::pow2(54), k = -54;  // exact
+  const auto b = detail::bit_cast<std::uint64_t>(x);
+  k += static_cast<int>((b >> 52) & 0x7ff) - 1023;
+  // The mantissa as a number in [1, 2), then in [sqrt(1/2), sqrt(2)) (halving is exact).
+  double m = detail::bit_cast<double>((b & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);
+  if (m > 1.4142135623730951) m *= 0.5, ++k;
+  // f = m - 1 is exact (Sterbenz). With s = f/(2 + f): 2s = f - s f, so
+  // ln(1 + f) = 2s + 2s^3/3 + ... = f - s (f - T) with T = 2s^2/3 + 2s^4/5 + ...: the leading
+  // f carries no rounding, and s only enters the correction.
+  const double f = m - 1.0;
+  const double s = f / (2.0 + f);
+  const double z = s * s;
+  double p = 2.0 / 23;
+  p = p * z + 2.0 / 21;
+  p = p * z + 2.0 / 19;
+  p = p * z + 2.0 / 17;
+  p = p * z + 2.0 / 15;
+  p = p * z + 2.0 / 13;
+  p = p * z + 2.0 / 11;
+  p = p * z + 2.0 / 9;
+  p = p * z + 2.0 / 7;
+  p = p * z + 2.0 / 5;
+  p = p * z + 2.0 / 3;
+  const double t = z * p;
+  const double ln_m = f - s * (f - t);
+  const double dk = k;  // k ln2_hi is exact for |k| < 2^11
+  return dk * detail::ln2_hi + (dk * detail::ln2_lo + ln_m);
+}
+
 }  // namespace boidloop::pmath

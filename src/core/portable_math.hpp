@@ -138,6 +138,11 @@ inline F exp_negative_single(F x) {
 /// e^x, within 2 ulp of the true value for every finite x (Cody-Waite reduction, degree-13 Taylor).
 double exp(double x);
 
+/// ln x for x > 0 (every finite x, subnormals included), within 2 ulp; ln 0 = -inf, and NaN for
+/// x < 0. x = 2^k m with sqrt(1/2) <= m < sqrt(2), ln m = 2 atanh(s) with s = (m - 1)/(m + 1),
+/// the odd series in s to s^23 (truncation below 1e-18 relative).
+double log(double x);
+
 /// sin x and cos x for |x| <= 1e6, within 2 ulp (reduction by pi/2 in three parts, Taylor).
 void sincos(double x, double& s, double& c);
 

@@ -87,5 +87,26 @@ TEST(PortableMath, SinCosAreWithinTwoUlpOfLibm) {
   EXPECT_LE(worst, 2);
 }
 
+// ln x against libm over the decades the Box-Muller draws reach (2^-53 .. 1) and beyond, near 1,
+// at powers of two and among the subnormals.
+TEST(PortableMath, LogIsWithinTwoUlpOfLibm) {
+  std::int64_t worst = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const double u = rng::uniform(7, 0, k);
+    const double x = std::ldexp(0.5 + u, -60 + k % 120);
+    worst = std::max(worst, ulps(pmath::log(x), std::log(x)));
+    const double near1 = 1.0 + (u - 0.5) * 1e-3;
+    if (near1 != 1.0) worst = std::max(worst, ulps(pmath::log(near1), std::log(near1)));
+    const double sub = std::ldexp(0.5 + u, -1060);
+    worst = std::max(worst, ulps(pmath::log(sub), std::log(sub)));
+  }
+  EXPECT_LE(worst, 2);
+  EXPECT_EQ(pmath::log(1.0), 0.0);
+  for (int e = -1074; e <= 1023; e += 7)
+    EXPECT_LE(ulps(pmath::log(std::ldexp(1.0, e)), std::log(std::ldexp(1.0, e))), 1) << e;
+  EXPECT_EQ(pmath::log(0.0), -std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(pmath::log(-1.0)));
+}
+
 }  // namespace
 }  // namespace boidloop

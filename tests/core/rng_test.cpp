@@ -44,5 +44,34 @@ TEST(Rng, NeighbouringStreamsAreUncorrelated) {
   EXPECT_NEAR(sxy / n, 0.0, 4.0 / 12 / std::sqrt(n));
 }
 
+// Box-Muller: mean 0, variance 1, fourth moment 3, and the tail fraction beyond 2 sigma of a
+// standard normal (0.0455), each within about 4 standard errors over 2 10^5 draws.
+TEST(Rng, NormalHasTheMomentsOfAStandardNormal) {
+  const int n = 200000;
+  double s1 = 0, s2 = 0, s4 = 0;
+  int beyond2 = 0;
+  for (int k = 0; k < n; ++k) {
+    const double z = rng::normal(3, rng::kRotationStreams + 17, k);
+    s1 += z, s2 += z * z, s4 += z * z * z * z;
+    beyond2 += std::fabs(z) > 2;
+    ASSERT_TRUE(std::isfinite(z));
+  }
+  EXPECT_NEAR(s1 / n, 0.0, 4 / std::sqrt(n));
+  EXPECT_NEAR(s2 / n, 1.0, 4 * std::sqrt(2.0 / n));
+  EXPECT_NEAR(s4 / n, 3.0, 4 * std::sqrt(96.0 / n));
+  const double p2 = 0.04550026389635842;
+  EXPECT_NEAR(static_cast<double>(beyond2) / n, p2, 4 * std::sqrt(p2 * (1 - p2) / n));
+  EXPECT_EQ(rng::normal(3, 9, 5), rng::normal(3, 9, 5));
+  EXPECT_NE(rng::normal(3, 9, 5), rng::normal(3, 9, 6));
+}
+
+// The noise streams stay apart from those of the initial conditions (0 .. n_boids - 1) and from
+// each other for any step count a run can reach (1e12 steps < 2^40).
+TEST(Rng, NoiseStreamsDoNotOverlapTheInitialOnes) {
+  EXPECT_GT(rng::kRotationStreams, 10000000ULL);
+  EXPECT_GT(rng::kReversalStreams, rng::kRotationStreams + (1ULL << 40));
+  EXPECT_NE(rng::bits(1, rng::kRotationStreams, 0), rng::bits(1, rng::kReversalStreams, 0));
+}
+
 }  // namespace
 }  // namespace boidloop
