@@ -96,14 +96,25 @@ PairArrays arrays_of(const NeighbourGrid& g, const PairList& pairs) {
           static_cast<int>(pairs.first.size()) - 1};
 }
 
+// The weight of v_j in w_i, Eq. (7): +1, or in nematic mode -1 where v_i . v_j < 0. Symmetric in
+// i and j bit for bit (a product commutes exactly), so both sides of a pair agree.
+template <bool kNematic>
+inline double align_sign(v2d vi, v2d vj) {
+  if constexpr (kNematic)
+    return vi[0] * vj[0] + vi[1] * vj[1] < 0 ? -1.0 : 1.0;
+  else
+    return 1.0;
+}
+
 // Newton's third law pair by pair. Pairs come grouped by their first boid i, whose sums stay in
 // registers; the partner j receives its share at once, unless it lies beyond j_end, in the next
 // block, which gathers that share itself (add_from_below). Every boid thus receives its
 // contributions in pair order, the same for any thread count. The four sums (fx, fy, wx, wy) of a
 // boid travel as one vector, lane by lane the same operations as four scalars. kAllAlign: every
 // listed pair aligns (d_align >= 2 d_repel, as at Table I); the bits are the same either way.
-// kLast: the last block, whose partners all lie within it.
-template <bool kAllAlign, bool kLast>
+// kLast: the last block, whose partners all lie within it. kNematic: align_mode = nematic (the
+// polar path keeps its operations: no sign is computed there).
+template <bool kAllAlign, bool kNematic, bool kLast>
 void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, int j_end,
                 BoidSums* sums, unsigned char* __restrict aligns) {
   const auto [pos, vel, first, partner, k, r2, n_first] = arrays_of(g, pairs);
@@ -118,7 +129,14 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, in
       // The same subtraction as in find_boid_pairs, so the same bits as the r2 it measured.
       const v2d f = k[p] * (pi - pos[j]);
       own_f += f;
-      if constexpr (kAllAlign) {
+      if constexpr (kAllAlign && kNematic) {
+        const double sign = align_sign<true>(vi, vel[j]);
+        own_w += sign * vel[j];
+        if (kLast || j < j_end) {
+          sums[j].fw += concat(-f, sign * vi);
+          aligns[j] = 1;
+        }
+      } else if constexpr (kAllAlign) {
         own_w += vel[j];
         if (kLast || j < j_end) {
           sums[j].fw += concat(-f, vi);  // a - b is a + (-b), bit for bit
@@ -127,7 +145,7 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, in
       } else {
         // Eq. (7): j != i and 0 < r < d_align. A 0/1 weight keeps the loop free of branches.
         const bool aligned = r2[p] < align2;
-        const double w = aligned ? 1.0 : 0.0;
+        const double w = aligned ? align_sign<kNematic>(vi, vel[j]) : 0.0;
         own_w += w * vel[j];
         own_aligns |= aligned;
         if (kLast || j < j_end) {
@@ -146,7 +164,7 @@ void accumulate(const NeighbourGrid& g, const PairList& pairs, double align2, in
 // lies in the rows below the block: what accumulate() would have added, from the same pairs found
 // again from this side (find_boid_pairs_from_below) with the same r^2 and force, and in the same
 // order of addition (rows upwards, boids in cell order), before the block's own pairs add theirs.
-template <bool kAllAlign>
+template <bool kAllAlign, bool kNematic>
 void add_from_below(const NeighbourGrid& g, const PairList& pairs, double align2, BoidSums* sums,
                     unsigned char* __restrict aligns) {
   const auto [pos, vel, first, partner, k, r2, n_first] = arrays_of(g, pairs);
@@ -154,16 +172,19 @@ void add_from_below(const NeighbourGrid& g, const PairList& pairs, double align2
     const int j = pairs.a0 + l;
     v4d in = sums[j].fw;
     unsigned char in_aligns = aligns[j];
-    const v2d pj = pos[j];
+    const v2d pj = pos[j], pj_v = vel[j];
     for (int p = first[l]; p < first[l + 1]; ++p) {
       const int i = partner[p];
       const v2d f = k[p] * (pos[i] - pj);  // as accumulate() computes it from i's side
-      if constexpr (kAllAlign) {
+      if constexpr (kAllAlign && kNematic) {
+        in += concat(-f, align_sign<true>(vel[i], pj_v) * vel[i]);
+        in_aligns = 1;
+      } else if constexpr (kAllAlign) {
         in += concat(-f, vel[i]);
         in_aligns = 1;
       } else {
         const bool aligned = r2[p] < align2;
-        in += concat(-f, (aligned ? 1.0 : 0.0) * vel[i]);
+        in += concat(-f, (aligned ? align_sign<kNematic>(vel[i], pj_v) : 0.0) * vel[i]);
         in_aligns |= aligned;
       }
     }
@@ -177,7 +198,7 @@ constexpr int kChunkBoids = 2048;
 
 // Everything the boids of rows [row_lo, row_hi) receive from boid-boid pairs. kSingle:
 // pair_precision = mixed.
-template <bool kAllNear, bool kAllAlign, bool kSingle>
+template <bool kAllNear, bool kAllAlign, bool kSingle, bool kNematic>
 void block_forces(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingle& single,
                   double cut2, double align2, int row_lo, int row_hi, int kernel_threads,
                   PairList& pairs, PairList& from_below, BoidSums* sums, unsigned char* aligns) {
@@ -188,7 +209,7 @@ void block_forces(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSin
   if (row_lo > 0) {
     find_boid_pairs_from_below(g, cut2, row_lo, row_hi, from_below);
     repel_kernel<kAllNear, kSingle>(law, single, from_below, kernel_threads);
-    add_from_below<kAllAlign>(g, from_below, align2, sums, aligns);
+    add_from_below<kAllAlign, kNematic>(g, from_below, align2, sums, aligns);
   }
   // The block's own pairs a few rows at a time, so that the list stays in the second-level cache:
   // its first boids come in the same order as in one pass, and so does every boid's sum.
@@ -199,13 +220,13 @@ void block_forces(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSin
     find_boid_pairs(g, cut2, r0, r1, pairs);
     repel_kernel<kAllNear, kSingle>(law, single, pairs, kernel_threads);
     if (j_end == g.n_boids())
-      accumulate<kAllAlign, true>(g, pairs, align2, j_end, sums, aligns);
+      accumulate<kAllAlign, kNematic, true>(g, pairs, align2, j_end, sums, aligns);
     else
-      accumulate<kAllAlign, false>(g, pairs, align2, j_end, sums, aligns);
+      accumulate<kAllAlign, kNematic, false>(g, pairs, align2, j_end, sums, aligns);
   }
 }
 
-template <bool kAllNear, bool kAllAlign, bool kSingle>
+template <bool kAllNear, bool kAllAlign, bool kSingle, bool kNematic>
 void all_blocks(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingle& single,
                 double cut2, double align2, ForceScratch& s, int threads, BlockCut block_cut) {
   const std::vector<int> rows = row_blocks(g, block_cut);
@@ -215,7 +236,7 @@ void all_blocks(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingl
   // One block (a small or a dense system) still shares its kernel among the threads.
   const int kernel_threads = n_blocks == 1 ? threads : 1;
   auto one = [&](int b) {
-    block_forces<kAllNear, kAllAlign, kSingle>(
+    block_forces<kAllNear, kAllAlign, kSingle, kNematic>(
         g, law, single, cut2, align2, rows[b], rows[b + 1], kernel_threads, s.boid_pairs[b],
         s.pairs_from_below[b], s.sums.data(), s.aligns.data());
   };
@@ -239,11 +260,21 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
   s.aligns.resize(static_cast<std::size_t>(nb));
   const RepelLawSingle single(m);
   const bool all_near = law.cut2 >= cut2, all_align = align2 >= cut2;
+  const bool nematic = m.align_mode == AlignMode::nematic;
   const auto run = [&]<bool kAllNear, bool kAllAlign>() {
-    if (m.pair_precision == PairPrecision::mixed)
-      all_blocks<kAllNear, kAllAlign, true>(g, law, single, cut2, align2, s, threads, block_cut);
+    const auto with = [&]<bool kSingle, bool kNematic>() {
+      all_blocks<kAllNear, kAllAlign, kSingle, kNematic>(g, law, single, cut2, align2, s, threads,
+                                                         block_cut);
+    };
+    const bool mixed = m.pair_precision == PairPrecision::mixed;
+    if (mixed && nematic)
+      with.template operator()<true, true>();
+    else if (mixed)
+      with.template operator()<true, false>();
+    else if (nematic)
+      with.template operator()<false, true>();
     else
-      all_blocks<kAllNear, kAllAlign, false>(g, law, single, cut2, align2, s, threads, block_cut);
+      with.template operator()<false, false>();
   };
   if (all_near && all_align)
     run.template operator()<true, true>();
@@ -270,6 +301,7 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
 void add_boid_forces_all_pairs(const Model& m, const State& s, Forces& f) {
   const RepelLaw law(m);
   const double align2 = m.d_align * m.d_align;
+  const bool nematic = m.align_mode == AlignMode::nematic;
   for (int i = 0; i < s.n_boids(); ++i) {
     double wx = 0, wy = 0, fx = 0, fy = 0;
     int n_align = 0;
@@ -277,7 +309,11 @@ void add_boid_forces_all_pairs(const Model& m, const State& s, Forces& f) {
       const double dx = s.x[i] - s.x[j], dy = s.y[i] - s.y[j];
       const double r2 = dx * dx + dy * dy;
       if (r2 == 0) continue;  // i itself, or a coincident boid: no direction, no force
-      if (r2 < align2) wx += s.vx[j], wy += s.vy[j], ++n_align;
+      if (r2 < align2) {
+        // Eq. (7); nematic: -v_j where v_i . v_j < 0.
+        const double sign = nematic && s.vx[i] * s.vx[j] + s.vy[i] * s.vy[j] < 0 ? -1.0 : 1.0;
+        wx += sign * s.vx[j], wy += sign * s.vy[j], ++n_align;
+      }
       if (r2 < law.cut2) {
         const double k = law.over_r(std::sqrt(r2));
         fx += k * dx, fy += k * dy;

@@ -192,7 +192,7 @@ void order_cells_by_id(const int* id, CellList& cl, std::vector<int>& ids, int t
 void NeighbourGrid::build(const Model& m, const State& s, int threads, const int* id) {
   const int max_cells = 4 * (s.n_boids() + s.n_nodes()) + 64;
   const Extent e = extent_of(s, threads);
-  geometry = make_geometry(e, m.cut_boid(), max_cells, 2);
+  geometry = make_geometry(e, m.cut_grid(), max_cells, 2);
   if (id != nullptr && s.n_boids() <= kSortByIdMax) {
     // Binning the boids in the order of their ids leaves every cell ordered by id at once.
     by_id.resize(static_cast<std::size_t>(s.n_boids()));

@@ -32,6 +32,10 @@ struct ForceScratch {
   PairList node_pairs;
   std::vector<BoidSums> sums;
   std::vector<unsigned char> aligns;  // 1 where a boid has a neighbour within d_align (Eq. 7)
+  // Cohesion (cohere_forces.hpp): its pairs, and each boid's sum of x_j - x_i and count.
+  PairList cohere_pairs;
+  std::vector<v2d> cohere_sums;
+  std::vector<int> cohere_counts;
 };
 
 }  // namespace boidloop

@@ -12,6 +12,11 @@ namespace boidloop {
 /// Semi-implicit Euler (default, docs/model.md): v <- v + dt F/m, then x <- x + dt v with the new
 /// v; the scheme of both of the authors' codes, stable for omega dt < 2. Explicit Euler (Eqs. 1-2,
 /// 8-9 as printed): x <- x + dt v with the old v; unstable at Table I.
-void integrate(const Model& m, const Forces& f, State& s, int threads);
+/// With noise_rot or reverse_rate (docs/model.md, Extensions), each boid's velocity is then turned
+/// and perhaps reversed, after v <- v + dt F/m and before x <- x + dt v (semi-implicit; explicit
+/// Euler: after both, so the new v moves the boid from the next step on), by draws keyed by
+/// (seed, s.step, the boid's id): `ids` gives the id of each boid of `s` (null: its index), so
+/// that where a boid is stored changes no draw.
+void integrate(const Model& m, const Forces& f, State& s, int threads, const int* ids = nullptr);
 
 }  // namespace boidloop

@@ -32,6 +32,9 @@ MemoryEstimate estimate_memory(const Params& p) {
   const double neighbours = std::min(nb, kCrowding * nb * c * c);
   const double node_neighbours = std::min(nb, kCrowding * nb * 9 * p.d_interact * p.d_interact);
   e.pairs = kBytesPerPair * (0.5 * nb * neighbours + nn * node_neighbours);
+  // Cohesion lists every pair within d_cohere once more, in one list.
+  if (p.alpha_cohere > 0)
+    e.pairs += kBytesPerPair * 0.5 * nb * std::min(nb, kCrowding * nb * p.d_cohere * p.d_cohere);
   const double steps = std::round(p.t_max / p.dt);
   // A sample at every multiple of sample_every and at every trajectory frame.
   const double n = steps / p.sample_every + (p.gsd_every > 0 ? steps / p.gsd_every : 0) + 2;

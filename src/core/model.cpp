@@ -72,6 +72,12 @@ Model derive(const Params& p) {
   m.gamma_damp = p.gamma_damp;
   m.f_interact = p.f_interact;
   m.d_interact = p.d_interact;
+  m.noise_rot = p.noise_rot;
+  m.reverse_rate = p.reverse_rate;
+  m.align_mode = p.align_mode;
+  m.alpha_cohere = p.alpha_cohere;
+  m.d_cohere = p.d_cohere;
+  m.seed = p.seed;
   m.dt = p.dt;
   m.integrator = p.integrator;
   m.pair_precision = p.pair_precision;
@@ -132,6 +138,9 @@ std::vector<Constraint> check(const Params& p) {
       stable_dt(Integrator::semi_implicit, omega2_interact(mm), 0.0), true, Severity::hard));
   c.push_back(make("stab-align", "velocity relaxation alpha_align dt < 2", dt,
                    m.alpha_align > 0 ? 2.0 / m.alpha_align : kInf, true, Severity::hard));
+  // Cohesion relaxes v towards v0 c_hat at rate alpha_cohere, as alignment does towards w_hat.
+  c.push_back(make("stab-cohere", "cohesion relaxation alpha_cohere dt < 2", dt,
+                   m.alpha_cohere > 0 ? 2.0 / m.alpha_cohere : kInf, true, Severity::hard));
   // u <- (1 - gamma dt) u in either scheme: the loop's rigid motions, which no spring holds.
   c.push_back(make("stab-damping", "node velocity damping gamma_damp dt < 2", dt,
                    m.gamma_damp > 0 ? 2.0 / m.gamma_damp : kInf, true, Severity::hard));

@@ -2,6 +2,7 @@
 // Model: the constants a step needs, derived once from Params (docs/model.md, "Units and
 // parameters").
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,13 @@ struct Model {
   double gamma_damp = 0;
   double f_interact = 0;
   double d_interact = 0;
+  // Extensions (docs/model.md, Extensions).
+  double noise_rot = 0;     // D_r: rotational diffusion, in the integrator
+  double reverse_rate = 0;  // reversals per t_R, in the integrator
+  AlignMode align_mode = AlignMode::polar;
+  double alpha_cohere = 0;  // 0: no cohesion
+  double d_cohere = 0;
+  std::uint64_t seed = 0;  // the noise draws of a step (integrator.hpp)
   double dt = 0;
   Integrator integrator = Integrator::semi_implicit;
   PairPrecision pair_precision = PairPrecision::double_precision;
@@ -32,6 +40,11 @@ struct Model {
   double cut_repel() const { return 2.0 * d_repel; }        // Eq. (4)
   double cut_interact() const { return 3.0 * d_interact; }  // Eq. (20)
   double cut_boid() const { return d_align > cut_repel() ? d_align : cut_repel(); }
+  bool cohesion() const { return alpha_cohere > 0; }
+  /// What the grid's pair search must reach: cut_boid(), and d_cohere where cohesion is on.
+  double cut_grid() const { return cohesion() && d_cohere > cut_boid() ? d_cohere : cut_boid(); }
+  /// Whether the integrator turns or reverses velocities.
+  bool velocity_noise() const { return noise_rot > 0 || reverse_rate > 0; }
 };
 
 /// The derived constants of `p`. `p` must be valid (validate(p) empty).

@@ -169,6 +169,49 @@ constexpr std::array kSpecs{
                                    .equation = "Eq. (20)",
                                    .slider = {0.002, 0.2, true}},
                                   1e-6, kClosed, 10)),
+    // [model], extensions beyond the paper (docs/model.md, Extensions): all off by default.
+    key<&Params::noise_rot>(real({.name = "noise_rot",
+                                  .table = "model",
+                                  .symbol = "D_r",
+                                  .unit = "1/t_R",
+                                  .meaning = "rotational noise: each step turns every boid's "
+                                             "velocity by sqrt(2 D_r dt) times a standard normal",
+                                  .equation = "docs/model.md, Extensions",
+                                  .slider = {0.001, 10, true}},
+                                 0, kClosed, 1e6)),
+    key<&Params::reverse_rate>(real({.name = "reverse_rate",
+                                     .table = "model",
+                                     .symbol = "r_rev",
+                                     .unit = "1/t_R",
+                                     .meaning = "rate of reversals v -> -v, each step with "
+                                                "probability 1 - exp(-r_rev dt)",
+                                     .equation = "docs/model.md, Extensions",
+                                     .slider = {0.001, 10, true}},
+                                    0, kClosed, 1e6)),
+    key<&Params::align_mode>(
+        choice({.name = "align_mode",
+                .table = "model",
+                .meaning = "alignment sum: polar (the paper) or nematic (a neighbour moving "
+                           "against v_i counts with -v_j)",
+                .equation = "Eq. (7); docs/model.md, Extensions"},
+               "polar|nematic")),
+    key<&Params::alpha_cohere>(real({.name = "alpha_cohere",
+                                     .table = "model",
+                                     .symbol = "alpha_cohere",
+                                     .unit = "1/t_R",
+                                     .meaning = "cohesion rate: steers towards the mean position "
+                                                "of the neighbours within d_cohere; 0: off",
+                                     .equation = "docs/model.md, Extensions",
+                                     .slider = {0.01, 30, true}},
+                                    0, kClosed, 1e6)),
+    key<&Params::d_cohere>(real({.name = "d_cohere",
+                                 .table = "model",
+                                 .symbol = "d_cohere",
+                                 .unit = "R",
+                                 .meaning = "cohesion distance",
+                                 .equation = "docs/model.md, Extensions",
+                                 .slider = {0.003, 5, true}},
+                                1e-6, kClosed, 1e3)),
     // [run]
     key<&Params::dt>(real({.name = "dt",
                            .table = "run",
@@ -397,6 +440,10 @@ std::string_view to_string(PairPrecision p) {
   return choice_text(*find_key("pair_precision"), static_cast<int>(p));
 }
 
+std::string_view to_string(AlignMode a) {
+  return choice_text(*find_key("align_mode"), static_cast<int>(a));
+}
+
 double get_number(const Params& p, std::string_view name) {
   const KeySpec* s = find_key(name);
   return s == nullptr ? std::nan("") : s->get(p);
@@ -471,6 +518,10 @@ Params similar_at_fixed_density(const Params& base, int n_boids) {
   p.d_align = base.d_align * s;
   p.d_repel = base.d_repel * s;
   p.d_interact = base.d_interact * s;
+  p.noise_rot = base.noise_rot / s;  // rates, like alpha_align
+  p.reverse_rate = base.reverse_rate / s;
+  p.alpha_cohere = base.alpha_cohere / s;
+  p.d_cohere = base.d_cohere * s;
   p.alpha_bend = base.alpha_bend * s * s * s;
   p.gamma_damp = base.gamma_damp / s;
   p.k_spring = base.k_spring / (s * s);

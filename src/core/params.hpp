@@ -17,6 +17,9 @@ enum class Integrator { semi_implicit, explicit_euler };
 /// The arithmetic of the boid-boid pair terms: IEEE double throughout (the reference), or each
 /// pair's force in single precision with every boid's total in double (docs/performance.md).
 enum class PairPrecision { double_precision, mixed };
+/// Whose velocities the alignment sum of Eq. (7) adds: polar (as they are, the paper) or nematic
+/// (each neighbour's turned to the side of v_i: docs/model.md, Extensions).
+enum class AlignMode { polar, nematic };
 
 struct Params {
   // [model] -- Table I with the default series values of Table II.
@@ -32,6 +35,12 @@ struct Params {
   double k_spring = 2e4;     // k_s t_R^2 / m_node, Eq. (18)
   double f_interact = 1.5;   // F_interact R / (M_boids v0^2), Eq. (20)
   double d_interact = 0.02;  // d_interact / R, Eq. (20)
+  // Extensions beyond the paper (docs/model.md, Extensions); every one off by default.
+  double noise_rot = 0.0;                   // D_r t_R: rotational diffusion of each velocity
+  double reverse_rate = 0.0;                // t_R^-1: rate of reversals v -> -v
+  AlignMode align_mode = AlignMode::polar;  // the sign of each neighbour's v in Eq. (7)
+  double alpha_cohere = 0.0;                // alpha_cohere t_R: cohesion rate
+  double d_cohere = 0.2;                    // d_cohere / R: cohesion distance
 
   // [run]
   double dt = 0.005;    // dt / t_R
@@ -147,6 +156,7 @@ std::string meaning_with_equation(const KeySpec& spec);
 std::string_view to_string(Start s);
 std::string_view to_string(Integrator i);
 std::string_view to_string(PairPrecision p);
+std::string_view to_string(AlignMode a);
 
 /// The same physics at N boids and fixed boid density: the reference system of `base` (400 boids in
 /// a loop of radius R) grown to radius R sqrt(N/400) with unchanged local interactions, expressed

@@ -11,6 +11,7 @@
 #include "core/boid_forces.hpp"
 #include "core/boundary_forces.hpp"
 #include "core/checks.hpp"
+#include "core/cohere_forces.hpp"
 #include "core/initial.hpp"
 #include "core/integrator.hpp"
 #include "core/interact_forces.hpp"
@@ -98,6 +99,7 @@ void Simulation::step() {
   clock.lap(Phase::grid);
 
   add_boid_forces(model_, grid_, scratch_, forces_, threads_);  // Eqs. (4)-(7)
+  if (model_.cohesion()) add_cohere_forces(model_, grid_, scratch_, forces_, threads_);
   clock.lap(Phase::boid_forces);
 
   add_boundary_forces(model_, state_, forces_, threads_);  // Eqs. (15), (18), (19)
@@ -106,7 +108,7 @@ void Simulation::step() {
   add_interact_forces(model_, grid_, scratch_, forces_, threads_);  // Eq. (20)
   clock.lap(Phase::interact_forces);
 
-  integrate(model_, forces_, state_, threads_);
+  integrate(model_, forces_, state_, threads_, id_.data());
   clock.lap(Phase::integrate);
 
   auto err = check_finite(state_, model_.dt);

@@ -190,5 +190,100 @@ TEST(BoidForces, CoincidentBoidsExertNothingAndAZeroSumSteersToZero) {
   EXPECT_NEAR(f.bx[2], -m.alpha_align * m.m_boid * 1.0 + repel, 1e-15);
 }
 
+Model with_align_mode(Params p, AlignMode mode) {
+  p.align_mode = mode;
+  return derive(p);
+}
+
+// Nematic alignment only changes the sign of pairs moving against each other: where every pair
+// has v_i . v_j > 0 (all velocities inside one quadrant) the two modes give the same bits, for
+// each of the kernels (every pair aligns; some only repel; some only align) and both precisions.
+TEST(BoidForces, NematicAndPolarAgreeWhenNoPairMovesAgainstTheOther) {
+  for (const PairPrecision precision : kPrecisions)
+    for (double d_align : {0.2, 0.01, 1.1}) {
+      Params p;
+      p.d_align = d_align;
+      p.d_repel = d_align > 1 ? 0.4 : 0.1;
+      p.pair_precision = precision;
+      State s = testing::random_state(2000, 150, 21);
+      for (int i = 0; i < 2000; ++i) s.vx[i] = std::fabs(s.vx[i]), s.vy[i] = std::fabs(s.vy[i]);
+      const Forces polar = grid_forces(with_align_mode(p, AlignMode::polar), s, 2, {256, 1});
+      const Forces nematic = grid_forces(with_align_mode(p, AlignMode::nematic), s, 2, {256, 1});
+      int differ = 0;
+      for (int i = 0; i < 2000; ++i)
+        differ += polar.bx[i] != nematic.bx[i] || polar.by[i] != nematic.by[i];
+      EXPECT_EQ(differ, 0) << "d_align " << d_align;
+    }
+}
+
+// Eq. (7) in nematic mode on a constructed triple: w_i = sum_j s_ij v_j, s_ij = -1 where
+// v_i . v_j < 0. Boid 0 (1, 0) meets boid 1 (-1, 0) head on and boid 2 (0.5, 0.5) at 45 degrees.
+TEST(BoidForces, NematicAlignmentCountsAnAntiparallelNeighbourWithMinusItsVelocity) {
+  Params p;
+  p.u_repel = 0;
+  State s;
+  s.resize(3, 5);
+  s.x = {0.0, 0.1, 0.05};
+  s.y = {0.0, 0.0, 0.05};
+  s.vx = {1.0, -1.0, 0.5};
+  s.vy = {0.0, 0.0, 0.5};
+  const Model polar = with_align_mode(p, AlignMode::polar);
+  const Model nematic = with_align_mode(p, AlignMode::nematic);
+  const double c = polar.alpha_align * polar.m_boid;
+  // The force of Eqs. (5)-(6) for w = (wx, wy) on boid i.
+  const auto expected = [&](int i, double wx, double wy) {
+    const double w = std::hypot(wx, wy);
+    return std::pair{c * (wx / w - s.vx[i]), c * (wy / w - s.vy[i])};
+  };
+  struct Case {
+    int i;
+    double polar_wx, polar_wy, nematic_wx, nematic_wy;
+  };
+  // Boid 0: polar v1 + v2 = (-0.5, 0.5); nematic -v1 + v2 = (1.5, 0.5).
+  // Boid 1: polar v0 + v2 = (1.5, 0.5); nematic -v0 - v2 = (-1.5, -0.5) (both against it).
+  // Boid 2: v2 . v0 > 0, v2 . v1 < 0: polar (0, 0) (w_hat = 0); nematic v0 - v1 = (2, 0).
+  for (const Case k : {Case{0, -0.5, 0.5, 1.5, 0.5}, Case{1, 1.5, 0.5, -1.5, -0.5}}) {
+    for (const Forces& f : {brute_forces(polar, s), grid_forces(polar, s)}) {
+      const auto [ex, ey] = expected(k.i, k.polar_wx, k.polar_wy);
+      EXPECT_NEAR(f.bx[k.i], ex, 1e-15) << "polar, boid " << k.i;
+      EXPECT_NEAR(f.by[k.i], ey, 1e-15) << "polar, boid " << k.i;
+    }
+    for (const Forces& f : {brute_forces(nematic, s), grid_forces(nematic, s)}) {
+      const auto [ex, ey] = expected(k.i, k.nematic_wx, k.nematic_wy);
+      EXPECT_NEAR(f.bx[k.i], ex, 1e-15) << "nematic, boid " << k.i;
+      EXPECT_NEAR(f.by[k.i], ey, 1e-15) << "nematic, boid " << k.i;
+    }
+  }
+  for (const Forces& f : {brute_forces(nematic, s), grid_forces(nematic, s)}) {
+    const auto [ex, ey] = expected(2, 2.0, 0.0);
+    EXPECT_NEAR(f.bx[2], ex, 1e-15);
+    EXPECT_NEAR(f.by[2], ey, 1e-15);
+  }
+  const Forces f = grid_forces(polar, s);
+  EXPECT_NEAR(f.bx[2], -c * 0.5, 1e-15);  // w = 0: only -alpha m v
+  EXPECT_NEAR(f.by[2], -c * 0.5, 1e-15);
+}
+
+// Nematic mode through the grid equals the all-pairs reference at random velocities, and gives
+// the same bits for any blocks and threads, for each kernel.
+TEST(BoidForces, NematicGridEqualsAllPairsAndBlocksAndThreadsGiveTheSameBits) {
+  for (double d_align : {0.2, 0.01, 1.1}) {
+    Params p;
+    p.d_align = d_align;
+    p.d_repel = d_align > 1 ? 0.4 : 0.1;
+    const Model m = with_align_mode(p, AlignMode::nematic);
+    const State s = testing::random_state(3000, 150, 23);
+    const Forces one = grid_forces(m, s, 1, {1 << 30}), b = brute_forces(m, s);
+    const Forces blocks = grid_forces(m, s, 2, {64, 1});
+    int differ = 0;
+    for (int i = 0; i < 3000; ++i) {
+      differ += blocks.bx[i] != one.bx[i] || blocks.by[i] != one.by[i];
+      EXPECT_NEAR(one.bx[i], b.bx[i], 1e-12) << "d_align " << d_align << " boid " << i;
+      EXPECT_NEAR(one.by[i], b.by[i], 1e-12) << "d_align " << d_align << " boid " << i;
+    }
+    EXPECT_EQ(differ, 0) << "d_align " << d_align;
+  }
+}
+
 }  // namespace
 }  // namespace boidloop

@@ -2,6 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <vector>
+
 namespace boidloop {
 namespace {
 
@@ -59,6 +62,110 @@ TEST(Integrator, SemiImplicitOscillatorIsStableBelowOmegaDtTwoAndNotAbove) {
     else
       EXPECT_GT(amax, 1e10);
   }
+}
+
+// Noise: one boid, no force, a large sample of steps.
+State moving_boids(int n) {
+  State s;
+  s.resize(n, 1);
+  for (int i = 0; i < n; ++i) s.x[i] = i, s.vx[i] = 0.6, s.vy[i] = 0.8;
+  return s;
+}
+
+// The rotation keeps |v|, and the position moves with the turned velocity (semi-implicit).
+TEST(Integrator, RotationalNoiseTurnsVAndKeepsItsSizeAndXMovesWithTheTurnedV) {
+  Params p;
+  p.noise_rot = 4;
+  const Model m = derive(p);
+  State s = moving_boids(100);
+  Forces f;
+  f.reset(100, 1);
+  integrate(m, f, s, 1);
+  double turned = 0;
+  for (int i = 0; i < 100; ++i) {
+    EXPECT_NEAR(std::hypot(s.vx[i], s.vy[i]), 1.0, 1e-15);
+    EXPECT_DOUBLE_EQ(s.x[i], i + m.dt * s.vx[i]);
+    EXPECT_DOUBLE_EQ(s.y[i], m.dt * s.vy[i]);
+    const double angle = std::atan2(s.vy[i], s.vx[i]) - std::atan2(0.8, 0.6);
+    turned += angle * angle;
+  }
+  // The angle has variance 2 D_r dt = 0.04; 100 draws: within 40% (about 3 standard errors).
+  EXPECT_NEAR(turned / 100, 2 * p.noise_rot * p.dt, 0.4 * 2 * p.noise_rot * p.dt);
+}
+
+// Explicit Euler: x moves with the old v; the new v, turned, moves the boid in the next step.
+TEST(Integrator, ExplicitEulerTurnsTheNewVelocityAfterTheMove) {
+  Params p;
+  p.noise_rot = 4;
+  p.integrator = Integrator::explicit_euler;
+  const Model m = derive(p);
+  State s = moving_boids(10);
+  Forces f;
+  f.reset(10, 1);
+  integrate(m, f, s, 1);
+  for (int i = 0; i < 10; ++i) {
+    EXPECT_DOUBLE_EQ(s.x[i], i + m.dt * 0.6);
+    EXPECT_DOUBLE_EQ(s.y[i], m.dt * 0.8);
+    EXPECT_NE(s.vx[i], 0.6);
+    EXPECT_NEAR(std::hypot(s.vx[i], s.vy[i]), 1.0, 1e-15);
+  }
+}
+
+// A reversal rate far above 1/dt reverses every boid every step (probability 1 - e^{-1000}).
+TEST(Integrator, AReversalFlipsTheVelocityBeforeTheMove) {
+  Params p;
+  p.reverse_rate = 1e6;
+  const Model m = derive(p);
+  State s = moving_boids(20);
+  Forces f;
+  f.reset(20, 1);
+  integrate(m, f, s, 1);
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_EQ(s.vx[i], -0.6);
+    EXPECT_EQ(s.vy[i], -0.8);
+    EXPECT_DOUBLE_EQ(s.x[i], i - m.dt * 0.6);
+  }
+}
+
+// The draws follow the boid's id, not where it is stored: the boids stored backwards with their
+// ids get the same velocities.
+TEST(Integrator, TheNoiseOfABoidFollowsItsIdNotItsStorage) {
+  Params p;
+  p.noise_rot = 2;
+  p.reverse_rate = 50;
+  const Model m = derive(p);
+  const int n = 50;
+  State a = moving_boids(n), b = moving_boids(n);
+  std::vector<int> ids(n);
+  for (int k = 0; k < n; ++k) {
+    const int i = n - 1 - k;
+    ids[k] = i;
+    b.x[k] = a.x[i], b.vx[k] = a.vx[i], b.vy[k] = a.vy[i];
+  }
+  Forces f;
+  f.reset(n, 1);
+  for (int step = 0; step < 20; ++step) integrate(m, f, a, 1), integrate(m, f, b, 1, ids.data());
+  for (int k = 0; k < n; ++k) {
+    EXPECT_EQ(b.vx[k], a.vx[ids[k]]);
+    EXPECT_EQ(b.vy[k], a.vy[ids[k]]);
+    EXPECT_EQ(b.x[k], a.x[ids[k]]);
+  }
+}
+
+// A different seed or step draws different noise.
+TEST(Integrator, TheNoiseDependsOnSeedAndStep) {
+  Params p;
+  p.noise_rot = 2;
+  State a = moving_boids(5), b = moving_boids(5), c = moving_boids(5);
+  c.step = 7;
+  Forces f;
+  f.reset(5, 1);
+  integrate(derive(p), f, a, 1);
+  integrate(derive(p), f, c, 1);
+  p.seed = 2;
+  integrate(derive(p), f, b, 1);
+  EXPECT_NE(a.vx[0], b.vx[0]);
+  EXPECT_NE(a.vx[0], c.vx[0]);
 }
 
 }  // namespace

@@ -111,5 +111,28 @@ TEST(Model, LargeDtBreaksAHardLimit) {
   EXPECT_EQ(c.at("stab-springs").severity, Severity::hard);
 }
 
+// Cohesion relaxes v towards v0 c_hat like alignment: stiff at alpha_cohere dt >= 2.
+TEST(Model, CohesionAddsItsRelaxationLimit) {
+  Params p;
+  EXPECT_TRUE(by_id(p).at("stab-cohere").ok);  // off: no limit
+  p.alpha_cohere = 500;
+  const auto c = by_id(p);
+  EXPECT_FALSE(c.at("stab-cohere").ok);
+  EXPECT_EQ(c.at("stab-cohere").severity, Severity::hard);
+  EXPECT_DOUBLE_EQ(c.at("stab-cohere").limit, 2.0 / 500);
+  EXPECT_LE(max_stable_dt(p), 2.0 / 500);
+}
+
+// The grid's reach covers d_cohere only where cohesion is on.
+TEST(Model, TheGridCutoffCoversCohesionOnlyWhenItIsOn) {
+  Params p;
+  p.d_cohere = 0.5;
+  EXPECT_EQ(derive(p).cut_grid(), derive(p).cut_boid());
+  p.alpha_cohere = 1;
+  EXPECT_EQ(derive(p).cut_grid(), 0.5);
+  p.d_cohere = 0.05;
+  EXPECT_EQ(derive(p).cut_grid(), derive(p).cut_boid());
+}
+
 }  // namespace
 }  // namespace boidloop

@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
 #include <numbers>
+#include <vector>
 
 #include "analysis/observables.hpp"
 #include "core/checks.hpp"
@@ -205,6 +208,157 @@ TEST(Simulation, SetParamsAppliesWithoutRestart) {
   EXPECT_EQ(sim.state().step, 10);
   q.n_boids = 3;
   EXPECT_THROW(sim.set_params(q), std::invalid_argument);
+}
+
+// Extensions (docs/model.md, Extensions). Boids that feel nothing but their own propulsion: on a
+// lattice of spacing 6, outside the loop, with no repulsion and no node-boid force; within
+// t = 2.5 no two come closer than 6 - 2 * 2.5 = 1, beyond every cutoff. Alignment with w = v_i
+// only holds the speed at v0.
+Params lone_boid_params(int n) {
+  Params p;
+  p.n_boids = n;
+  p.u_repel = 0;
+  p.f_interact = 0;
+  return p;
+}
+
+State lone_boids(const Params& p) {
+  State s = initial_state(p);
+  const int side = static_cast<int>(std::ceil(std::sqrt(p.n_boids)));
+  for (int i = 0; i < p.n_boids; ++i) {
+    s.x[i] = 3 + 6.0 * (i % side);
+    s.y[i] = 6.0 * (i / side);
+    const double theta = 2 * std::numbers::pi * i / p.n_boids;
+    s.vx[i] = std::cos(theta), s.vy[i] = std::sin(theta);
+  }
+  return s;
+}
+
+// Rotational diffusion: <cos(theta(t) - theta(0))> = e^{-D_r t}, within 3 standard errors of the
+// mean over 2000 boids (Var cos = (1 + e^{-4 D_r t})/2 - e^{-2 D_r t}) at several t for two D_r,
+// and the speed stays v0.
+TEST(Simulation, RotationalNoiseDecorrelatesTheHeadingAsExpMinusDrT) {
+  const int n = 2000;
+  for (const double d_r : {0.5, 2.0}) {
+    Params p = lone_boid_params(n);
+    p.noise_rot = d_r;
+    const State s0 = lone_boids(p);
+    Simulation sim(p, s0);
+    double worst_speed = 0;
+    for (const double t : {0.25, 0.5, 1.0, 2.0}) {
+      sim.advance(steps_for(t, p.dt) - sim.step_count());
+      const State& s = sim.state();
+      double sum = 0;
+      for (int i = 0; i < n; ++i) {
+        const double speed = std::hypot(s.vx[i], s.vy[i]);
+        worst_speed = std::max(worst_speed, std::fabs(speed - 1));
+        sum += (s.vx[i] * s0.vx[i] + s.vy[i] * s0.vy[i]) / speed;
+      }
+      const double mean = sum / n, expected = std::exp(-d_r * t);
+      const double var = (1 + std::exp(-4 * d_r * t)) / 2 - std::exp(-2 * d_r * t);
+      const double se = std::sqrt(var / n);
+      std::printf("D_r = %g, t = %g: <cos> = %.4f, e^{-D_r t} = %.4f, standard error %.4f\n", d_r,
+                  t, mean, expected, se);
+      EXPECT_NEAR(mean, expected, 3 * se) << "D_r " << d_r << ", t " << t;
+      EXPECT_GT(std::fabs(mean - 1), 0.05 * (1 - expected)) << "the heading did not move";
+    }
+    EXPECT_LT(worst_speed, 1e-12) << "D_r " << d_r;
+  }
+}
+
+// Reversals: over 2000 boids and 500 steps (t = 2.5), the number of steps in which a boid's
+// velocity flips is binomial with p = 1 - e^{-rate dt}; the count lies within 3 standard
+// deviations.
+TEST(Simulation, ReversalsHappenAtTheirRate) {
+  const int n = 2000, steps = 500;
+  for (const double rate : {1.0, 10.0}) {
+    Params p = lone_boid_params(n);
+    p.reverse_rate = rate;
+    Simulation sim(p, lone_boids(p));
+    std::vector<double> vx = sim.state().vx, vy = sim.state().vy;
+    long flips = 0;
+    for (int k = 0; k < steps; ++k) {
+      sim.step();
+      const State& s = sim.state();
+      for (int i = 0; i < n; ++i) {
+        flips += s.vx[i] * vx[i] + s.vy[i] * vy[i] < 0;
+        vx[i] = s.vx[i], vy[i] = s.vy[i];
+      }
+    }
+    const double q = 1 - std::exp(-rate * p.dt), trials = static_cast<double>(n) * steps;
+    const double expected = trials * q, sd = std::sqrt(trials * q * (1 - q));
+    std::printf("rate %g: %ld reversals, expected %.1f +- %.1f\n", rate, flips, expected, sd);
+    EXPECT_NEAR(static_cast<double>(flips), expected, 3 * sd) << "rate " << rate;
+  }
+}
+
+// The noise is drawn by initial index, so the bits do not depend on the thread count (9000 boids:
+// the integrator runs on threads from 8192) or on where the Simulation stores each boid.
+TEST(Simulation, NoiseGivesTheSameBitsForOneTwoAndFourThreads) {
+  Params p = lone_boid_params(9000);
+  p.noise_rot = 1;
+  p.reverse_rate = 2;
+  const State s0 = lone_boids(p);
+  std::uint64_t first = 0;
+  for (const int threads : {1, 2, 4}) {
+    Simulation sim(p, s0);
+    sim.set_threads(threads);
+    sim.advance(60);
+    if (threads == 1) first = hash(sim.state());
+    EXPECT_EQ(hash(sim.state()), first) << threads << " threads";
+  }
+}
+
+// Every extension on at once in the default system (interacting boids, stored in cell order):
+// one, two and four threads give the same bits.
+TEST(Simulation, AllExtensionsGiveTheSameBitsForAnyThreadCount) {
+  Params p;
+  p.noise_rot = 0.5;
+  p.reverse_rate = 0.2;
+  p.align_mode = AlignMode::nematic;
+  p.alpha_cohere = 1;
+  p.d_cohere = 0.3;
+  Simulation one{p}, two{p}, four{p};
+  two.set_threads(2), four.set_threads(4);
+  one.advance(300), two.advance(300), four.advance(300);
+  EXPECT_EQ(one.state(), two.state());
+  EXPECT_EQ(one.state(), four.state());
+  Simulation off{Params{}};
+  off.advance(300);
+  EXPECT_NE(hash(one.state()), hash(off.state()));
+}
+
+// A restart from the state at step k (a new Simulation with the same params, boids in initial
+// order, step count k) continues with the bits of the uninterrupted run: the draws depend on
+// (seed, step, initial index) only.
+TEST(Simulation, ARestartWithNoiseGivesTheBitsOfTheUninterruptedRun) {
+  Params p;
+  p.noise_rot = 1;
+  p.reverse_rate = 0.5;
+  Simulation whole{p};
+  whole.advance(400);
+  Simulation first{p};
+  first.advance(150);
+  Simulation rest(p, first.state());
+  EXPECT_EQ(rest.step_count(), 150);
+  rest.advance(250);
+  EXPECT_EQ(rest.state(), whole.state());
+  EXPECT_EQ(hash(rest.state()), hash(whole.state()));
+}
+
+// Golden hash with rotational noise on (the default config with noise_rot = 0.5, 1000 steps):
+// the draws, the portable normal and the rotation on every platform (the browser test checks the
+// same value).
+TEST(Simulation, RotationalNoiseHasItsOwnGoldenHashForAnyThreadCount) {
+  Params p;
+  p.noise_rot = 0.5;
+  Simulation one{p}, two{p};
+  two.set_threads(2);
+  one.advance(1000);
+  two.advance(1000);
+  EXPECT_EQ(one.state(), two.state());
+  EXPECT_NE(hash(one.state()), 0x68b36bb830aa5087ULL);
+  EXPECT_EQ(hash(one.state()), 0xe934f6f004072111ULL) << std::hex << hash(one.state());
 }
 
 }  // namespace

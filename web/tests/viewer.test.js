@@ -189,6 +189,12 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
   await page.click('#param-panel summary');  // the run keys
   await page.selectOption('select[name="pair_precision"]', 'mixed');
   assert.equal(await hashAfterReset(), '6df75c60a504c4a2');
+  // Rotational noise (docs/model.md, Extensions): the portable normal draws, keyed by step and
+  // initial index, give the native golden hash (Simulation.RotationalNoiseHasItsOwnGoldenHash...).
+  await page.selectOption('select[name="pair_precision"]', 'double');
+  await page.fill('input[name="noise_rot"]', '0.5');
+  await page.press('input[name="noise_rot"]', 'Enter');
+  assert.equal(await hashAfterReset(), 'e934f6f004072111');
   await page.context().close();
 });
 
