@@ -2,6 +2,8 @@
 // and at fixed density (R = sqrt(N/400) R_0, Params::similar_at_fixed_density) up to 1e6.
 // Rates are per second of wall time, which is what more threads shorten.
 // Each twice: pair_precision = double (BM_Step...) and mixed (BM_Step...Mixed).
+// BM_StepExtensions: Table I with every extension off, then with one on (docs/model.md,
+// Extensions): what each term costs a step.
 // Run: build/release/bench/step_bench [--benchmark_filter=...] [--benchmark_repetitions=5]
 
 #include <benchmark/benchmark.h>
@@ -79,11 +81,39 @@ void register_tables(const std::string& suffix) {
       ->Unit(benchmark::kMicrosecond);
 }
 
+// Table I (400 boids), one thread, with the extension `which` on: 0 none, 1 noise_rot = 0.5,
+// 2 reverse_rate = 0.5, 3 align_mode = nematic, 4 alpha_cohere = 1.
+void BM_StepExtensions(benchmark::State& st) {
+  Params p;
+  switch (st.range(0)) {
+    case 1:
+      p.noise_rot = 0.5;
+      break;
+    case 2:
+      p.reverse_rate = 0.5;
+      break;
+    case 3:
+      p.align_mode = boidloop::AlignMode::nematic;
+      break;
+    case 4:
+      p.alpha_cohere = 1;
+      break;
+    default:
+      break;
+  }
+  run(st, p, 1000);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   register_tables<boidloop::PairPrecision::double_precision>("");  // the reference arithmetic
   register_tables<boidloop::PairPrecision::mixed>("Mixed");        // single-precision repel law
+  benchmark::RegisterBenchmark("BM_StepExtensions", BM_StepExtensions)
+      ->ArgsProduct({{0, 1, 2, 3, 4}, {1}})
+      ->ArgNames({"which", "threads"})
+      ->UseRealTime()
+      ->Unit(benchmark::kMicrosecond);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();
