@@ -558,6 +558,32 @@ TEST_F(RunCommand, RestartFromCheckpointContinuesBitForBit) {
             testing::read_file(whole / "timeseries.csv"));
 }
 
+// The same with every extension on (docs/model.md, Extensions): the noise of a step is drawn by
+// (seed, step, initial index), and the checkpoint keeps the step count, so the continuation draws
+// what the uninterrupted run drew.
+TEST_F(RunCommand, RestartWithTheExtensionsOnContinuesBitForBit) {
+  const std::vector<std::string> extensions{
+      "--set", "noise_rot=0.5",  "--set", "reverse_rate=0.2", "--set",  "align_mode=nematic",
+      "--set", "alpha_cohere=1", "--set", "d_cohere=0.3",     "--quiet"};
+  const auto with = [&](std::vector<std::string> args) {
+    args.insert(args.end(), extensions.begin(), extensions.end());
+    return args;
+  };
+  const fs::path whole = path("whole"), half = path("half"), rest = path("rest");
+  expect_completed_run(run(with({"run", "--set", "t_max=4", "--out", whole.string()})), whole);
+  expect_completed_run(run(with({"run", "--set", "t_max=2", "--out", half.string()})), half);
+  const auto r = run({"run", "--restart", (half / "checkpoint.bin").string(), "--t-max", "4",
+                      "--quiet", "--out", rest.string()});
+  expect_completed_run(r, rest);
+  EXPECT_EQ(testing::read_file(rest / "final_state.csv"),
+            testing::read_file(whole / "final_state.csv"));
+  EXPECT_EQ(testing::read_file(rest / "timeseries.csv"),
+            testing::read_file(whole / "timeseries.csv"));
+  const auto summary = nlohmann::json::parse(testing::read_file(rest / "summary.json"));
+  EXPECT_EQ(summary.at("params").at("align_mode"), "nematic");
+  EXPECT_EQ(summary.at("params").at("noise_rot"), 0.5);
+}
+
 // Stopped at a step on neither the sampling nor the frame grid (once an extra row of
 // timeseries.csv), and continued twice: the files are those of the run that did not stop.
 TEST_F(RunCommand, RestartGivesTheFilesOfTheRunThatDidNotStop) {
