@@ -59,5 +59,18 @@ TEST(MemoryEstimate, BytesAreWrittenInBinaryUnits) {
   EXPECT_EQ(format_bytes(1.5 * 1024 * 1024 * 1024), "1.5 GiB");
 }
 
+// Cohesion lists the pairs within d_cohere once more; off (the default) it counts nothing, whatever
+// d_cohere is.
+TEST(MemoryEstimate, CohesionAddsItsPairsOnlyWhenOn) {
+  Params p;
+  const double base = estimate_memory(p).pairs;
+  p.d_cohere = 0.8;
+  EXPECT_EQ(estimate_memory(p).pairs, base);
+  p.alpha_cohere = 1;
+  // Within 0.8 of a boid, crowded: every other boid (the estimate's cap), against some 10 within
+  // the default cutoffs.
+  EXPECT_GT(estimate_memory(p).pairs, 4 * base);
+}
+
 }  // namespace
 }  // namespace boidloop

@@ -361,5 +361,30 @@ TEST(Simulation, RotationalNoiseHasItsOwnGoldenHashForAnyThreadCount) {
   EXPECT_EQ(hash(one.state()), 0xe934f6f004072111ULL) << std::hex << hash(one.state());
 }
 
+// Nematic alignment in motion: two boids meeting head on in parallel lanes 0.1 apart (inside
+// d_align, no repulsion, far from the loop). Polar: each steers towards the other's velocity, so
+// both turn away from their headings. Nematic: each counts the other with -v_j = its own
+// velocity, so w_hat = v_hat and they pass each other untouched.
+TEST(Simulation, NematicBoidsMeetingHeadOnPassWherePolarOnesTurn) {
+  for (const AlignMode mode : {AlignMode::polar, AlignMode::nematic}) {
+    Params p = lone_boid_params(2);
+    p.align_mode = mode;
+    State s = initial_state(p);
+    s.x = {3.0, 3.4}, s.y = {0.0, 0.1}, s.vx = {1.0, -1.0}, s.vy = {0.0, 0.0};
+    Simulation sim(p, s);
+    sim.advance(160);  // t = 0.8: they meet at t = 0.2 and stay within d_align until t = 0.37
+    const State& e = sim.state();
+    if (mode == AlignMode::nematic) {
+      EXPECT_EQ(e.vx[0], 1.0);
+      EXPECT_EQ(e.vy[0], 0.0);
+      EXPECT_EQ(e.vx[1], -1.0);
+      EXPECT_EQ(e.vy[1], 0.0);
+    } else {
+      EXPECT_LT(e.vx[0], 0.9);
+      EXPECT_GT(e.vx[1], -0.9);
+    }
+  }
+}
+
 }  // namespace
 }  // namespace boidloop
