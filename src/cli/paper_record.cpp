@@ -1,14 +1,14 @@
 #include "cli/paper_record.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
+#include <system_error>
 
 #include "cli/paper_table.hpp"
 #include "core/errors.hpp"
 #include "io/run_files.hpp"
 #include "io/state_csv.hpp"
+#include "io/text_file.hpp"
 
 namespace boidloop::cli {
 
@@ -17,9 +17,10 @@ namespace fs = std::filesystem;
 namespace {
 
 nlohmann::json read_json(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open (is the run finished?)");
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::error_code ec;
+  if (!fs::exists(path, ec))
+    throw InputError(path.string() + ": cannot open (is the run finished?)");
+  const std::string text = io::read_text(path.string(), "summary file", io::kTextLimit);
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw InputError(path.string() + ": not a JSON object");
   return j;

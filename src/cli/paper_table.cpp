@@ -4,11 +4,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <fstream>
+#include <filesystem>
+#include <sstream>
 #include <stdexcept>
+#include <system_error>
 
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/input_limits.hpp"
+#include "io/text_file.hpp"
 
 namespace boidloop::cli {
 
@@ -70,8 +74,9 @@ std::vector<std::string> split_commas(const std::string& line) {
 
 std::vector<std::vector<double>> read_csv_columns(const std::filesystem::path& path,
                                                   const std::vector<std::string>& names) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path.string() + ": cannot open");
+  std::istringstream in(io::read_text(path.string(), "time series", io::kTableLimit));
   std::string line;
   if (!std::getline(in, line)) throw InputError(path.string() + ": empty, no header");
   const std::vector<std::string> header = split_commas(line);
@@ -92,7 +97,7 @@ std::vector<std::vector<double>> read_csv_columns(const std::filesystem::path& p
       char* end = nullptr;
       const double v = std::strtod(cells[index[c]].c_str(), &end);
       if (end == cells[index[c]].c_str() || *end != '\0')
-        throw InputError(where + " = '" + cells[index[c]] + "' is not a number");
+        throw InputError(where + " = " + io::quote_value(cells[index[c]]) + " is not a number");
       cols[c].push_back(v);
     }
   }

@@ -1,7 +1,5 @@
 #include "cli/render_input.hpp"
 
-#include <fstream>
-#include <iterator>
 #include <stdexcept>
 #include <system_error>
 #include <utility>
@@ -11,6 +9,7 @@
 #include "io/gsd.hpp"
 #include "io/run_files.hpp"
 #include "io/state_csv.hpp"
+#include "io/text_file.hpp"
 
 namespace boidloop::cli {
 
@@ -53,8 +52,7 @@ std::optional<nlohmann::json> read_summary(const fs::path& run_dir) {
   std::error_code ec;
   const fs::path p = io::RunFiles(run_dir).summary();
   if (!fs::is_regular_file(p, ec)) return std::nullopt;
-  std::ifstream in(p, std::ios::binary);
-  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  const std::string text = io::read_text(p.string(), "summary file", io::kTextLimit);
   auto j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return std::nullopt;
   return j;

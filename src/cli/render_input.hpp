@@ -28,7 +28,8 @@ struct RenderInput {
 /// malformed ":K".
 RenderInput find_render_input(const std::string& arg);
 
-/// The run directory's summary.json as a JSON object, or nothing when it has none that parses.
+/// The run directory's summary.json as a JSON object, or nothing when it has none that parses;
+/// InputError when the file is there but cannot be read (too large, unreadable).
 std::optional<nlohmann::json> read_summary(const std::filesystem::path& run_dir);
 
 /// One picture: the state, its time (NaN when unknown) and the frame it came from (-1 for a CSV).

@@ -18,6 +18,8 @@
 
 #include "io/checkpoint.hpp"
 #include "io/fd.hpp"
+#include "io/input_limits.hpp"
+#include "io/text_file.hpp"
 
 namespace boidloop::io {
 
@@ -104,18 +106,32 @@ std::string hex_bytes(std::string_view bytes) {
 
 }  // namespace
 
-std::string describe_file_start(std::string_view head) {
+std::string_view binary_format(std::string_view head) {
   const auto starts = [&](std::string_view sig) { return head.substr(0, sig.size()) == sig; };
+  if (starts("\x89PNG\r\n\x1a\n")) return "a PNG image";
+  if (starts(kCheckpointMagic)) return "a boidloop checkpoint";
+  if (head.size() >= 8 && get_le<std::uint64_t>(head.data()) == kMagic) return "a GSD file";
+  if (starts("%PDF")) return "a PDF document";
+  if (starts("\x1f\x8b")) return "gzip-compressed data";
+  if (starts("PK\x03\x04")) return "a zip archive";
+  if (starts("GIF8")) return "a GIF image";
+  if (starts("\xff\xd8\xff")) return "a JPEG image";
+  if (starts("\x89HDF")) return "an HDF5 file";
+  if (starts("\x7f"
+             "ELF"))
+    return "an executable (ELF)";
+  return {};
+}
+
+std::string describe_file_start(std::string_view head) {
   if (head.empty()) return "it is empty";
-  if (starts("\x89PNG\r\n\x1a\n")) return "it is a PNG image";
-  if (starts(kCheckpointMagic)) return "it is a boidloop checkpoint, not a trajectory";
-  if (head.size() >= 8 && get_le<std::uint64_t>(head.data()) == kMagic) return "it is a GSD file";
-  if (starts("%PDF")) return "it is a PDF document";
-  if (starts("\x1f\x8b")) return "it is gzip-compressed data";
-  if (starts("PK\x03\x04")) return "it is a zip archive";
-  if (starts("GIF8")) return "it is a GIF image";
-  if (starts("\xff\xd8\xff")) return "it is a JPEG image";
-  if (starts("\x89HDF")) return "it is an HDF5 file";
+  if (head.substr(0, kCheckpointMagic.size()) == kCheckpointMagic)
+    return "it is a boidloop checkpoint, not a trajectory";
+  if (const std::string_view format = binary_format(head); !format.empty()) {
+    std::string out = "it is ";
+    out += format;
+    return out;
+  }
   const std::string_view probe = head.substr(0, 64);
   const bool text = std::all_of(probe.begin(), probe.end(), [](char c) {
     const auto b = static_cast<unsigned char>(c);

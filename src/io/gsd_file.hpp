@@ -43,6 +43,10 @@ enum class GsdType : std::uint8_t {
 /// "it is a PNG image", "it is text starting '...'", "it is empty", ...
 std::string describe_file_start(std::string_view head);
 
+/// The binary format that `head` (a file's first bytes) starts like, as "a GSD file", "a PNG
+/// image", "a boidloop checkpoint", ...; "" for none known (text, or bytes of no known kind).
+std::string_view binary_format(std::string_view head);
+
 /// Bytes per element of `type`, or 0 for an id that is not a GSD type.
 std::size_t gsd_type_size(std::uint8_t type);
 

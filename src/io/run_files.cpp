@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "io/config.hpp"
+#include "io/input_limits.hpp"
 #include "io/state_csv.hpp"
 #include "io/text_file.hpp"
 
@@ -79,7 +80,7 @@ bool RunFiles::has_final_state() const {
 
 nlohmann::json RunFiles::read_summary() const {
   const std::string path = summary().string();
-  const std::string text = read_text(path, "summary file");
+  const std::string text = read_text(path, "summary file", kTextLimit);
   nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object())
     throw InputError(path + ": not a JSON object (a summary.json of boidloop run)");

@@ -175,7 +175,7 @@ State parse_state_csv(std::string_view text, const std::string& source) {
 }
 
 State read_state_csv(const std::string& path) {
-  return parse_state_csv(read_text<FormatError>(path, "state file"), path);
+  return parse_state_csv(read_text<FormatError>(path, "state file", kStateCsvLimit), path);
 }
 
 }  // namespace boidloop::io

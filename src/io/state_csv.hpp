@@ -27,7 +27,8 @@ std::string state_to_csv(const State& s);
 /// State has step 0. Throws FormatError naming `source`:line.
 State parse_state_csv(std::string_view text, const std::string& source);
 
-/// Reads and parses a file; a file that cannot be read throws FormatError too.
+/// Reads and parses a file, a regular one of at most kStateCsvLimit bytes (io/input_limits.hpp); a
+/// file that cannot be read throws FormatError too.
 State read_state_csv(const std::string& path);
 
 }  // namespace boidloop::io

@@ -6,8 +6,6 @@
 #include <algorithm>
 #include <cerrno>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <stdexcept>
 
@@ -15,6 +13,8 @@
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "io/fd.hpp"
+#include "io/input_limits.hpp"
+#include "io/text_file.hpp"
 
 namespace boidloop::sweep {
 
@@ -22,9 +22,11 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The file's text, "" when there is none yet.
 std::string read_all(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::error_code ec;
+  if (!fs::exists(fs::symlink_status(path, ec))) return {};
+  return io::read_text(path.string(), "results table", io::kTableLimit);
 }
 
 [[noreturn]] void system_error(const fs::path& path, const char* what) {

@@ -7,9 +7,7 @@
 #include <cstdio>
 #include <deque>
 #include <filesystem>
-#include <fstream>
 #include <functional>
-#include <iterator>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -18,8 +16,10 @@
 #include "core/params_toml.hpp"
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
+#include "io/input_limits.hpp"
 #include "io/run_files.hpp"
 #include "io/staged_dir.hpp"
+#include "io/text_file.hpp"
 #include "sweep/comm.hpp"
 #include "sweep/points.hpp"
 #include "sweep/results.hpp"
@@ -39,9 +39,9 @@ constexpr int kTagDone = 2;     // to rank 0: this rank has sent its last row
 constexpr int kTagRequest = 3;  // to rank 0: a worker here is free
 constexpr int kTagWork = 4;     // from rank 0: the index of a run to do, or -1 for none left
 
-std::string read_all(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+// A file the sweep wrote (sweep.json, a run's summary.json), at most `limit` bytes.
+std::string read_all(const fs::path& path, std::uint64_t limit) {
+  return io::read_text(path.string(), "sweep file", limit);
 }
 
 // FNV-1a: a fingerprint of each run's config, so that --resume can tell a changed sweep.
@@ -124,7 +124,7 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
 
   const std::string plan = plan_text(spec, runs);
   const fs::path plan_path = io::SweepFiles(out).plan();
-  if (fs::exists(plan_path, ec) && read_all(plan_path) != plan)
+  if (fs::exists(plan_path, ec) && read_all(plan_path, io::kTableLimit) != plan)
     throw io::ConfigError("--out " + o.out +
                           ": it holds a different sweep (its sweep.json "
                           "differs from the runs of " +
@@ -143,8 +143,8 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
     const RunPoint& r = runs[i];
     const fs::path dir = out / r.dir_name;
     if (run_dir_complete(dir)) {
-      const auto summary =
-          nlohmann::json::parse(read_all(io::RunFiles(dir).summary()), nullptr, false);
+      const auto summary = nlohmann::json::parse(
+          read_all(io::RunFiles(dir).summary(), io::kTextLimit), nullptr, false);
       if (!summary.is_discarded()) {
         const RunKey key{r.index, r.replica};
         const ResultRow row = result_row(spec, r, summary);

@@ -4,17 +4,22 @@
 #include "cli/run_command.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "cli/cli_test_support.hpp"
+#include "io/checkpoint.hpp"
 #include "io/dir_lock.hpp"
 #include "io/gsd.hpp"
 #include "io/run_files.hpp"
@@ -637,6 +642,14 @@ TEST_F(RunCommand, RejectsTruncatedAndWrongKindTrajectories) {
     const auto r = run({"run", "--init", f, "--out", "bad"});
     expect_bad_input(r, {std::string(f).substr(0, std::string(f).find(':'))}, path("bad"));
   }
+}
+
+// A config (sparse, so no disk) over the 16 MiB of a text file is refused by its size alone.
+TEST_F(RunCommand, RefusesAConfigOverItsLimit) {
+  write("huge.toml", "[model]\nn_boids = 10\n");
+  fs::resize_file(path("huge.toml"), std::uintmax_t{20} << 30);
+  const auto r = run_short({"huge.toml"});
+  expect_bad_input(r, {"huge.toml", "21474836480 bytes (20.0 GiB)", "more than the 16 MiB"}, out());
 }
 
 TEST_F(RunCommand, InitFileSetsTheParticleCounts) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -10,11 +11,17 @@
 #include <vector>
 
 #include "core/errors.hpp"
+#include "core/params_toml.hpp"
+#include "io/atomic_file.hpp"
+#include "io/input_limits.hpp"
+#include "io/state_csv.hpp"
+#include "io_test_support.hpp"
 
 namespace boidloop::io {
 namespace {
 
 namespace fs = std::filesystem;
+using testing::Contains;
 
 TEST(RunStatus, SpellsAndParsesBothStatuses) {
   EXPECT_EQ(to_string(RunStatus::completed), "completed");
@@ -82,6 +89,19 @@ TEST_F(RunFilesDir, IsCompleteOnlyWithASummaryAndReadsIt) {
   std::ofstream(f.summary()) << R"({"status": "completed"})";
   EXPECT_EQ(f.read_summary()["status"], "completed");
   EXPECT_FALSE(f.has_trajectory());
+}
+
+// summary.json is read only up to the limit of a text file, and only when it is a regular file.
+TEST_F(RunFilesDir, ASummaryIsReadWithinItsLimit) {
+  const RunFiles f(dir_);
+  std::ofstream(f.summary()) << R"({"status": "completed"})";
+  fs::resize_file(f.summary(), kTextLimit + 1);
+  try {
+    f.read_summary();
+    ADD_FAILURE() << "no error";
+  } catch (const InputError& e) {
+    EXPECT_TRUE(Contains(e.what(), "more than the 16 MiB a summary file may have")) << e.what();
+  }
 }
 
 // Every command finds a run's files through RunFiles: no other source spells one of their names
