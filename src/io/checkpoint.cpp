@@ -4,6 +4,7 @@
 #include <bit>
 #include <cerrno>
 #include <climits>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -16,6 +17,8 @@
 #include "io/atomic_file.hpp"
 #include "io/config.hpp"
 #include "io/gsd_file.hpp"
+#include "io/input_limits.hpp"
+#include "io/text_file.hpp"
 
 namespace boidloop::io {
 
@@ -93,6 +96,28 @@ class Cursor {
   const std::string& source_;
   std::size_t pos_ = 0;
 };
+
+// A checkpoint's step is below this: runs take at most 10^12 steps (core/params.cpp), and a step
+// read as an int64 stays far from overflow.
+constexpr std::uint64_t kMaxCheckpointStep = std::uint64_t{1} << 62;
+
+// A checkpoint holds the state of a run that had not failed: every value finite.
+void check_finite(const State& s, const std::string& source) {
+  const auto check = [&](const std::vector<double>& v, const char* kind, const char* what) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i]))
+        throw FormatError(source + ": corrupt checkpoint: " + kind + " " + std::to_string(i) +
+                          " has a non-finite " + what + " (" + std::to_string(v[i]) + ")");
+  };
+  check(s.x, "boid", "x");
+  check(s.y, "boid", "y");
+  check(s.vx, "boid", "vx");
+  check(s.vy, "boid", "vy");
+  check(s.nx, "node", "x");
+  check(s.ny, "node", "y");
+  check(s.ux, "node", "vx");
+  check(s.uy, "node", "vy");
+}
 
 // The Observables in declaration order: the reals, then the two integers.
 constexpr int kObservableReals = 12;
@@ -207,7 +232,10 @@ std::string checkpoint_bytes(const Params& p, const State& s,
   return out;
 }
 
-Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
+namespace {
+
+// The checks of a checkpoint's first 32 bytes against `file_size`, the size of the whole file.
+void check_header(std::string_view bytes, std::uint64_t file_size, const std::string& source) {
   const auto fail = [&](const std::string& what) { throw FormatError(source + ": " + what); };
   const std::string_view magic_part = bytes.substr(0, kCheckpointMagic.size());
   if (magic_part != kCheckpointMagic.substr(0, magic_part.size()) || bytes.empty())
@@ -224,14 +252,26 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
   if (reserved != 0)
     fail("corrupt checkpoint: reserved header field is " + std::to_string(reserved) + ", not 0");
   const std::uint64_t payload_size = get_u64(bytes.data() + 16);
-  const std::uint64_t stored_hash = get_u64(bytes.data() + 24);
-  const std::uint64_t have = bytes.size() - kHeaderSize;
+  const std::uint64_t have = file_size - kHeaderSize;
+  if (payload_size > kCheckpointLimit - kHeaderSize)
+    fail("corrupt checkpoint: the header announces " + describe_size(payload_size) +
+         " of payload, more than the " + describe_size(kCheckpointLimit) +
+         " a checkpoint may have");
   if (have < payload_size)
     fail("truncated checkpoint: the header announces " + std::to_string(payload_size) +
          " payload bytes, the file holds " + std::to_string(have));
   if (have > payload_size)
     fail("corrupt checkpoint: " + std::to_string(have - payload_size) +
          " unexpected bytes after the payload");
+}
+
+}  // namespace
+
+Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
+  const auto fail = [&](const std::string& what) { throw FormatError(source + ": " + what); };
+  check_header(bytes, bytes.size(), source);
+  const std::uint64_t stored_hash = get_u64(bytes.data() + 24);
+  const std::uint32_t version = get_u32(bytes.data() + 8);
   const std::string_view payload = bytes.substr(kHeaderSize);
   const std::uint64_t hash = fnv1a64(payload);
   if (hash != stored_hash)
@@ -248,12 +288,21 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
   } catch (const ConfigError& e) {
     fail(std::string("the checkpoint's parameters cannot be used: ") + e.what());
   }
-  c.state.step = static_cast<std::int64_t>(in.u64("step"));
+  const std::uint64_t step = in.u64("step");
+  if (step >= kMaxCheckpointStep)
+    fail("corrupt checkpoint: step " + std::to_string(step) + " is beyond 2^62");
+  c.state.step = static_cast<std::int64_t>(step);
   const std::uint64_t n_boids = in.u64("boid count");
   const std::uint64_t n_nodes = in.u64("node count");
-  if (n_boids > INT_MAX || n_nodes > INT_MAX)
+  const KeySpec& boids_key = *find_key("n_boids");
+  const KeySpec& nodes_key = *find_key("n_nodes");
+  const auto outside = [](std::uint64_t n, const KeySpec& key) {
+    return static_cast<double>(n) < key.min || static_cast<double>(n) > key.max;
+  };
+  if (outside(n_boids, boids_key) || outside(n_nodes, nodes_key))
     fail("corrupt checkpoint: implausible particle counts " + std::to_string(n_boids) + " and " +
-         std::to_string(n_nodes));
+         std::to_string(n_nodes) + " (n_boids is " + describe_range(boids_key) + ", n_nodes " +
+         describe_range(nodes_key) + ")");
   // Version 2 goes on with at least the two counts of its samples.
   const std::uint64_t expected = 8 * 4 * (n_boids + n_nodes);
   const std::uint64_t after = version == 1 ? 0 : 16;
@@ -265,7 +314,24 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
   const auto nn = static_cast<std::size_t>(n_nodes);
   for (auto* v : {&c.state.x, &c.state.y, &c.state.vx, &c.state.vy}) in.doubles(*v, nb);
   for (auto* v : {&c.state.nx, &c.state.ny, &c.state.ux, &c.state.uy}) in.doubles(*v, nn);
+  if (n_boids != static_cast<std::uint64_t>(c.params.n_boids) ||
+      n_nodes != static_cast<std::uint64_t>(c.params.n_nodes))
+    fail("corrupt checkpoint: it holds " + std::to_string(n_boids) + " boids and " +
+         std::to_string(n_nodes) + " nodes, but its parameters have n_boids = " +
+         std::to_string(c.params.n_boids) + " and n_nodes = " + std::to_string(c.params.n_nodes));
+  check_finite(c.state, source);
   if (version >= 2) c.samples = read_samples(in, source);
+  std::int64_t last = 0;
+  for (std::size_t k = 0; k < c.samples.size(); ++k) {
+    const std::int64_t at = c.samples[k].step;
+    if (at < last || at > c.state.step)
+      fail("corrupt checkpoint: sample " + std::to_string(k) + " is at step " + std::to_string(at) +
+           ", " +
+           (at > c.state.step ? "after the checkpoint's own step " + std::to_string(c.state.step)
+            : k == 0          ? std::string("before step 0")
+                     : "before the sample ahead of it (step " + std::to_string(last) + ")"));
+    last = at;
+  }
   return c;
 }
 
@@ -275,18 +341,21 @@ void write_checkpoint(const std::string& path, const Params& p, const State& s,
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec))
-    throw FormatError(path + ": it is a directory, not a checkpoint");
-  errno = 0;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw FormatError(path +
-                      ": cannot read: " + (err != 0 ? std::strerror(err) : "cannot open the file"));
+  const auto fail = [&](const std::string& what) { throw FormatError(path + ": " + what); };
+  InputFile in(path, "checkpoint", kCheckpointLimit);  // never waits on a FIFO
+  if (!in.error().empty()) fail((in.refused() ? "" : "cannot read: ") + in.error());
+  // The header first: what it announces is checked against the file before the payload is read.
+  std::string bytes(static_cast<std::size_t>(std::min<std::uint64_t>(in.size(), kHeaderSize)),
+                    '\0');
+  if (!read_exactly(in.fd(), bytes.data(), bytes.size(), 0))
+    fail("cannot read: " + std::string(errno != 0 ? std::strerror(errno) : "the file got shorter"));
+  if (bytes.size() == kHeaderSize) {
+    check_header(bytes, in.size(), path);
+    bytes.resize(static_cast<std::size_t>(in.size()));
+    if (!read_exactly(in.fd(), bytes.data() + kHeaderSize, bytes.size() - kHeaderSize, kHeaderSize))
+      fail("cannot read: " +
+           std::string(errno != 0 ? std::strerror(errno) : "the file got shorter"));
   }
-  const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-  if (in.bad()) throw FormatError(path + ": cannot read: read failed");
   return parse_checkpoint(bytes, path);
 }
 

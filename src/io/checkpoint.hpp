@@ -51,7 +51,10 @@ std::string checkpoint_bytes(const Params& p, const State& s,
                              std::span<const ClassifySample> samples = {});
 
 /// Parses checkpoint bytes; `source` names the file in messages. Throws FormatError when the bytes
-/// are cut short, corrupt (checksum), of another kind or of an unknown version.
+/// are cut short, corrupt (checksum), of another kind or of an unknown version, and when their
+/// contents are not a checkpoint's: a step outside [0, 2^62), particle counts outside the key
+/// table's ranges or other than the parameters' n_boids and n_nodes, a non-finite position or
+/// velocity, samples whose steps go back or pass the checkpoint's.
 Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source);
 
 /// Writes a checkpoint through a temporary name and a rename (write_file_atomic): the file at
@@ -59,7 +62,9 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source);
 void write_checkpoint(const std::string& path, const Params& p, const State& s,
                       std::span<const ClassifySample> samples = {});
 
-/// Reads a checkpoint; a file that cannot be read throws FormatError too.
+/// Reads a checkpoint: a regular file of at most kCheckpointLimit bytes (io/input_limits.hpp),
+/// whose header is checked against the file's size before the payload is read. A file that cannot
+/// be read throws FormatError too.
 Checkpoint read_checkpoint(const std::string& path);
 
 /// The 64-bit FNV-1a hash of `bytes`.

@@ -652,6 +652,19 @@ TEST_F(RunCommand, RefusesAConfigOverItsLimit) {
   expect_bad_input(r, {"huge.toml", "21474836480 bytes (20.0 GiB)", "more than the 16 MiB"}, out());
 }
 
+// A crafted checkpoint (its checksum made to match) at step 2^63 was refused only by the GSD
+// writer, as "GSD frame: negative step"; its fields are checked as a checkpoint's.
+TEST_F(RunCommand, RefusesACheckpointWithAStepOutOfRange) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  const io::Checkpoint c = io::read_checkpoint((out() / "checkpoint.bin").string());
+  State s = c.state;
+  s.step = std::numeric_limits<std::int64_t>::min();  // 2^63 as written
+  write("crafted.bin", io::checkpoint_bytes(c.params, s, c.samples));
+  const auto r = run({"run", "--restart", "crafted.bin", "--t-max", "1e9", "--out", "o"});
+  expect_bad_input(r, {"crafted.bin", "corrupt checkpoint: step 9223372036854775808"}, path("o"));
+  EXPECT_FALSE(contains(r.err, "GSD")) << r;
+}
+
 TEST_F(RunCommand, InitFileSetsTheParticleCounts) {
   write("small.csv", state_csv(3, 7));
   const auto r = run_short({"--init", "small.csv", "--set", "n_boids=50", "--quiet"});

@@ -5,7 +5,10 @@
 #include <unistd.h>
 #include "io_test_support.hpp"
 
+#include <sys/stat.h>
+
 #include <bit>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -17,6 +20,7 @@
 
 #include "io/atomic_file.hpp"
 #include "io/gsd.hpp"
+#include "io/input_limits.hpp"
 
 namespace boidloop::io {
 namespace {
@@ -32,14 +36,19 @@ void spit(const fs::path& p, std::string_view bytes) {
   out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
 }
 
-// Every bit pattern, NaNs, infinities, subnormals and -0 included.
+// Every finite bit pattern, subnormals and -0 included (a checkpoint holds no NaN nor infinity),
+// at a step below 2^62.
 State random_state(int n_boids, int n_nodes, std::uint64_t seed) {
   std::mt19937_64 rng(seed);
   State s;
   s.resize(n_boids, n_nodes);
   for (auto* v : {&s.x, &s.y, &s.vx, &s.vy, &s.nx, &s.ny, &s.ux, &s.uy})
-    for (double& d : *v) d = std::bit_cast<double>(rng());
-  s.step = static_cast<std::int64_t>(rng() >> 1);
+    for (double& d : *v) {
+      do {
+        d = std::bit_cast<double>(rng());
+      } while (!std::isfinite(d));
+    }
+  s.step = static_cast<std::int64_t>(rng() >> 2);
   return s;
 }
 
@@ -62,6 +71,13 @@ Params unusual_params() {
   p.pair_precision = PairPrecision::mixed;
   p.seed = 9007199254740991ull;
   p.sample_every = 7;
+  return p;
+}
+
+// `p` with the particle counts of `s`, as a run's checkpoint has them.
+Params params_for(const State& s, Params p = unusual_params()) {
+  p.n_boids = s.n_boids();
+  p.n_nodes = s.n_nodes();
   return p;
 }
 
@@ -93,9 +109,9 @@ class CheckpointFile : public ::testing::Test {
 
 TEST_F(CheckpointFile, RoundTripsBitForBit) {
   ASSERT_FALSE(validate(unusual_params()).has_value());
-  for (const auto& [nb, nn] : std::vector<std::pair<int, int>>{{37, 23}, {0, 5}, {1, 0}, {0, 0}}) {
-    const Params p = unusual_params();
+  for (const auto& [nb, nn] : std::vector<std::pair<int, int>>{{37, 23}, {1, 5}, {2, 60}}) {
     const State s = random_state(nb, nn, static_cast<std::uint64_t>(nb * 100 + nn));
+    const Params p = params_for(s);
     write_checkpoint(path("c.ckpt"), p, s);
     EXPECT_FALSE(fs::exists(temporary_name(path("c.ckpt"))));
     const Checkpoint c = read_checkpoint(path("c.ckpt"));
@@ -105,9 +121,11 @@ TEST_F(CheckpointFile, RoundTripsBitForBit) {
     EXPECT_TRUE(bits_equal(c.state.x, s.x) && bits_equal(c.state.vy, s.vy) &&
                 bits_equal(c.state.nx, s.nx) && bits_equal(c.state.uy, s.uy));
   }
-  const Checkpoint d = parse_checkpoint(checkpoint_bytes(Params{}, State{}), "x");
+  State defaults;
+  defaults.resize(Params{}.n_boids, Params{}.n_nodes);
+  const Checkpoint d = parse_checkpoint(checkpoint_bytes(Params{}, defaults), "x");
   EXPECT_EQ(d.params, Params{});
-  EXPECT_EQ(d.state, State{});
+  EXPECT_EQ(d.state, defaults);
 }
 
 TEST_F(CheckpointFile, LayoutIsAsDocumented) {
@@ -154,7 +172,7 @@ TEST_F(CheckpointFile, SamplesRoundTripExactly) {
   }
   samples[1].obs.escaped = 3;
   samples[2].obs.rotation = -1;
-  const Checkpoint c = parse_checkpoint(checkpoint_bytes(unusual_params(), s, samples), "c");
+  const Checkpoint c = parse_checkpoint(checkpoint_bytes(params_for(s), s, samples), "c");
   ASSERT_EQ(c.samples.size(), samples.size());
   for (std::size_t k = 0; k < samples.size(); ++k) {
     const ClassifySample &a = samples[k], &b = c.samples[k];
@@ -175,7 +193,7 @@ TEST_F(CheckpointFile, SamplesRoundTripExactly) {
 // Checkpoints of version 1 (no samples) still restart.
 TEST_F(CheckpointFile, VersionOneIsRead) {
   const State s = random_state(3, 5, 4);
-  std::string b = checkpoint_bytes(Params{}, s);
+  std::string b = checkpoint_bytes(params_for(s), s);
   b.resize(b.size() - 16);  // no sample counts
   b[8] = 1;
   const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
@@ -195,15 +213,17 @@ TEST_F(CheckpointFile, Fnv1a64KnownValues) {
 }
 
 TEST_F(CheckpointFile, ReplacesAnOldCheckpoint) {
-  write_checkpoint(path("c.ckpt"), Params{}, random_state(3, 5, 1));
+  const State old = random_state(3, 5, 1);
+  write_checkpoint(path("c.ckpt"), params_for(old, Params{}), old);
   const State s = random_state(4, 6, 2);
-  write_checkpoint(path("c.ckpt"), unusual_params(), s);
+  write_checkpoint(path("c.ckpt"), params_for(s), s);
   EXPECT_EQ(hash(read_checkpoint(path("c.ckpt")).state), hash(s));
   EXPECT_THROW(write_checkpoint(path("no/such/dir/c.ckpt"), Params{}, s), std::runtime_error);
 }
 
 TEST_F(CheckpointFile, EveryCutIsReported) {
-  const std::string full = checkpoint_bytes(unusual_params(), random_state(5, 7, 3));
+  const State s = random_state(5, 7, 3);
+  const std::string full = checkpoint_bytes(params_for(s), s);
   for (std::size_t size = 0; size < full.size(); ++size) {
     try {
       parse_checkpoint(std::string_view(full).substr(0, size), "c.ckpt");
@@ -220,7 +240,9 @@ TEST_F(CheckpointFile, EveryCutIsReported) {
 }
 
 TEST_F(CheckpointFile, EveryCorruptByteIsReported) {
-  const std::string full = checkpoint_bytes(unusual_params(), random_state(5, 7, 4));
+  const State s = random_state(5, 7, 4);
+  const std::string full = checkpoint_bytes(params_for(s), s);
+  ASSERT_NO_THROW(parse_checkpoint(full, "c.ckpt"));
   std::mt19937 rng(5);
   for (std::size_t at = 0; at < full.size(); ++at) {
     std::string bytes = full;
@@ -276,7 +298,8 @@ TEST_F(CheckpointFile, InconsistentPayloadsAreReported) {
     }
     return b;
   };
-  const std::string good = checkpoint_bytes(Params{}, random_state(2, 5, 9));
+  const State two = random_state(2, 5, 9);
+  const std::string good = checkpoint_bytes(params_for(two, Params{}), two);
   std::string more_boids = good;
   const std::size_t toml_size = static_cast<unsigned char>(good[32]) |
                                 static_cast<std::size_t>(static_cast<unsigned char>(good[33])) << 8;
@@ -305,6 +328,131 @@ TEST_F(CheckpointFile, InconsistentPayloadsAreReported) {
   } catch (const FormatError& e) {
     EXPECT_TRUE(Contains(e.what(), "runs past the end"));
   }
+}
+
+// The header's size and checksum made to match `b`'s payload again.
+std::string rehashed(std::string b) {
+  const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
+  for (int i = 0; i < 8; ++i) {
+    b[16 + i] = static_cast<char>(size >> (8 * i));
+    b[24 + i] = static_cast<char>(sum >> (8 * i));
+  }
+  return b;
+}
+
+void put_u64_at(std::string& b, std::size_t at, std::uint64_t v) {
+  for (int i = 0; i < 8; ++i) b[at + i] = static_cast<char>(v >> (8 * i));
+}
+
+std::string parse_error(const std::string& bytes) {
+  try {
+    parse_checkpoint(bytes, "c.ckpt");
+  } catch (const FormatError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "no error";
+  return "";
+}
+
+// A crafted checkpoint (a checksum that matches) is checked as a checkpoint: its step, its
+// counts against the key table and its own parameters, its values and its samples. A step of 2^63
+// was read as a negative one and only the GSD writer refused it, as "GSD frame: negative step".
+TEST_F(CheckpointFile, ItsContentsAreThoseOfACheckpoint) {
+  const State s = random_state(2, 5, 9);
+  const std::string good = checkpoint_bytes(params_for(s, Params{}), s);
+  ASSERT_NO_THROW(parse_checkpoint(good, "c.ckpt"));
+  const std::size_t toml_size = static_cast<unsigned char>(good[32]) |
+                                static_cast<std::size_t>(static_cast<unsigned char>(good[33])) << 8;
+  const std::size_t step_at = 32 + 8 + toml_size, boids_at = step_at + 8, nodes_at = step_at + 16;
+
+  for (const std::uint64_t step :
+       {std::uint64_t{1} << 63, ~std::uint64_t{0}, std::uint64_t{1} << 62}) {
+    std::string b = good;
+    put_u64_at(b, step_at, step);
+    const std::string e = parse_error(rehashed(b));
+    EXPECT_TRUE(Contains(e, "c.ckpt: corrupt checkpoint: step " + std::to_string(step)));
+    EXPECT_FALSE(Contains(e, "GSD"));
+  }
+  {
+    std::string b = good;
+    put_u64_at(b, boids_at, 10'000'001);
+    EXPECT_TRUE(Contains(parse_error(rehashed(b)), "implausible particle counts 10000001 and 5"));
+    put_u64_at(b, boids_at, 0);
+    EXPECT_TRUE(Contains(parse_error(rehashed(b)), "implausible particle counts 0 and 5"));
+    b = good;
+    put_u64_at(b, nodes_at, std::uint64_t{1} << 61);  // 8 * 4 * n overflows
+    EXPECT_TRUE(Contains(parse_error(rehashed(b)), "implausible particle counts 2 and"));
+  }
+  // Counts other than the parameters' (which --restart runs with).
+  EXPECT_TRUE(Contains(parse_error(checkpoint_bytes(Params{}, s)),
+                       "corrupt checkpoint: it holds 2 boids and 5 nodes, but its parameters "
+                       "have n_boids = 400 and n_nodes = 150"));
+  // Values a run that had not failed cannot have.
+  for (const double bad : {std::nan(""), HUGE_VAL, -HUGE_VAL}) {
+    State t = s;
+    t.uy[4] = bad;
+    EXPECT_TRUE(Contains(parse_error(checkpoint_bytes(params_for(t), t)),
+                         "corrupt checkpoint: node 4 has a non-finite vy"));
+    t = s;
+    t.x[1] = bad;
+    EXPECT_TRUE(Contains(parse_error(checkpoint_bytes(params_for(t), t)),
+                         "corrupt checkpoint: boid 1 has a non-finite x"));
+  }
+  // Samples in order, none after the checkpoint's step.
+  State at = s;
+  at.step = 100;
+  std::vector<ClassifySample> samples;
+  for (const std::int64_t k : {0, 50, 50, 100}) {
+    State here = at;
+    here.step = k;
+    samples.push_back(make_sample(here, 0.01 * static_cast<double>(k), 3));
+  }
+  EXPECT_EQ(parse_checkpoint(checkpoint_bytes(params_for(at), at, samples), "c").samples.size(),
+            4u);
+  samples[2].step = 40;
+  EXPECT_TRUE(Contains(parse_error(checkpoint_bytes(params_for(at), at, samples)),
+                       "sample 2 is at step 40, before the sample ahead of it (step 50)"));
+  samples[2].step = 50;
+  samples[3].step = 101;
+  EXPECT_TRUE(Contains(parse_error(checkpoint_bytes(params_for(at), at, samples)),
+                       "sample 3 is at step 101, after the checkpoint's own step 100"));
+  samples[3].step = 100;
+  samples[0].step = -1;
+  EXPECT_TRUE(Contains(parse_error(checkpoint_bytes(params_for(at), at, samples)),
+                       "sample 0 is at step -1, before step 0"));
+}
+
+// Only a regular file is read, never waited on, and never more of it than a checkpoint may have:
+// the header's payload size is checked against the file and the limit before the payload is read.
+TEST_F(CheckpointFile, ReadsOnlyARegularFileWithinItsLimit) {
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const char* dev : {"/dev/zero", "/dev/null"}) {
+    const std::string e = error_of(dev);
+    EXPECT_TRUE(Contains(e, std::string(dev) + ": it is a character device, not a checkpoint"));
+  }
+  ASSERT_EQ(::mkfifo(path("fifo.bin").c_str(), 0600), 0);
+  EXPECT_TRUE(Contains(error_of(path("fifo.bin")), "it is a FIFO (named pipe), not a checkpoint"));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+
+  const State s = random_state(3, 5, 1);
+  write_checkpoint(path("big.ckpt"), params_for(s), s);
+  fs::resize_file(path("big.ckpt"), kCheckpointLimit + 1);  // sparse: no disk
+  EXPECT_TRUE(Contains(error_of(path("big.ckpt")),
+                       "big.ckpt: 4294967297 bytes (4.0 GiB), more than the 4 GiB a checkpoint "
+                       "may have"));
+  fs::remove(path("big.ckpt"));
+
+  std::string b = checkpoint_bytes(params_for(s), s);
+  put_u64_at(b, 16, std::uint64_t{1} << 40);
+  spit(path("announces.ckpt"), b);
+  EXPECT_TRUE(Contains(error_of(path("announces.ckpt")),
+                       "the header announces 1 TiB of payload, more than the 4 GiB a checkpoint "
+                       "may have"));
+  put_u64_at(b, 16, b.size());
+  spit(path("announces.ckpt"), b);
+  EXPECT_TRUE(Contains(error_of(path("announces.ckpt")),
+                       "truncated checkpoint: the header announces " + std::to_string(b.size()) +
+                           " payload bytes, the file holds " + std::to_string(b.size() - 32)));
 }
 
 }  // namespace
