@@ -50,6 +50,7 @@ int analyze_command(const AnalyzeOptions& o) {
   if (auto err = validate(p)) throw io::ConfigError(*err);
 
   const io::GsdReader reader(files.trajectory().string());
+  reader.check_complete();  // a cut trajectory would be analysed without its end
   TimeSeries ts(ObserveOptions{p.border_band});
   for (std::int64_t k = 0; k < reader.n_frames(); ++k) ts.record(reader.read_state(k), p.dt);
   const RunAnalysis a = analyze_run(p, ts.samples());

@@ -35,6 +35,7 @@ int render_movie(const RenderOptions& o) {
   if (src.spec_frame)
     throw std::invalid_argument(o.inputs[0] + ": a movie uses every frame; leave out \":K\"");
   const io::GsdReader reader(src.file.string());
+  reader.check_complete();  // a movie of a cut trajectory would end early
   const std::int64_t n = reader.n_frames();
   if (n == 0) throw std::invalid_argument(o.inputs[0] + ": the trajectory is empty");
   const std::int64_t total = (n - 1) / o.every + 1;

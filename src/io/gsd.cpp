@@ -10,6 +10,10 @@
 #include <stdexcept>
 #include <unordered_set>
 
+#include "io/file_name.hpp"
+#include "io/input_limits.hpp"
+#include "io/text_file.hpp"
+
 namespace boidloop::io {
 
 namespace {
@@ -256,7 +260,9 @@ constexpr std::array<ChunkSpec, 18> kChunks{{
      .read =
          [](FrameIn& f, const GsdChunkInfo& c) {
            const auto v = f.one_integer(c);
-           if (v < 0 || v > INT_MAX) f.file.fail_chunk(c, "implausible particle count");
+           if (v < 0 || static_cast<std::uint64_t>(v) > kMaxParticles)
+             f.file.fail_chunk(c, "implausible particle count " + std::to_string(v) + " (at most " +
+                                      std::to_string(kMaxParticles) + ")");
            f.n = static_cast<std::uint64_t>(v);
          }},
     {.name = "particles/types",
@@ -453,12 +459,32 @@ void GsdWriter::write_frame(const State& s, double t, const GsdLog& log) {
 
 GsdReader::GsdReader(const std::string& path) : file_(path) {
   if (file_.schema() != kGsdSchema)
-    throw FormatError(path + ": a GSD file of schema '" + file_.schema() + "', not '" +
+    throw FormatError(path + ": a GSD file of schema " + quote_value(file_.schema()) + ", not '" +
                       std::string(kGsdSchema) + "'");
+}
+
+namespace {
+
+std::string cut_short(const GsdFileReader& f) {
+  const std::int64_t lost = f.incomplete_frames();
+  return f.path() + ": the file is cut short: " + std::to_string(lost) +
+         (lost == 1 ? " frame" : " frames") + " at the end " + (lost == 1 ? "is" : "are") +
+         " incomplete, after " + std::to_string(f.n_frames()) + " whole";
+}
+
+}  // namespace
+
+void GsdReader::check_complete() const {
+  if (file_.incomplete_frames() > 0) throw FormatError(cut_short(file_));
 }
 
 std::int64_t GsdReader::resolve_frame(std::int64_t frame) const {
   const std::int64_t n = file_.n_frames();
+  // Counted from the end, the last frame of a cut file is not the one written last.
+  if (frame < 0 && file_.incomplete_frames() > 0 && n + frame >= 0)
+    throw FormatError(cut_short(file_) + "; frame " + std::to_string(frame) +
+                      " counts from the lost end (give a frame from 0 to " + std::to_string(n - 1) +
+                      ")");
   const std::int64_t index = frame < 0 ? n + frame : frame;
   if (index < 0 || index >= n) {
     std::string what = path() + ": frame " + std::to_string(frame) + " is out of range: ";
@@ -495,6 +521,10 @@ GsdFrame GsdReader::read_frame(std::int64_t frame_spec) const {
     if (spec.per == Rows::fixed && c->n * c->m != spec.rows * spec.cols)
       file_.fail_chunk(*c, "has " + std::to_string(c->n * c->m) + " values, not " +
                                std::to_string(spec.rows * spec.cols));
+    if (spec.per == Rows::names && c->bytes() > kGsdTypeTableLimit)
+      file_.fail_chunk(
+          *c, "a table of " + std::to_string(c->n) + " names of " + std::to_string(c->m) +
+                  " bytes: " + too_large(c->bytes(), kGsdTypeTableLimit, "table of names"));
     if (spec.per == Rows::particles && (c->n != in.n || c->m != spec.cols))
       file_.fail_chunk(*c, "is " + std::to_string(c->n) + "x" + std::to_string(c->m) + ", not " +
                                std::to_string(in.n) + "x" + std::to_string(spec.cols));
@@ -519,8 +549,8 @@ GsdFrame GsdReader::read_frame(std::int64_t frame_spec) const {
     } else if (type == kParticleTypes[1]) {
       ++nn;
     } else {
-      throw FormatError(in.where() + "particle " + std::to_string(i) + " has type '" + type +
-                        "', neither 'boid' nor 'node'");
+      throw FormatError(in.where() + "particle " + std::to_string(i) + " has type " +
+                        quote_value(type) + ", neither 'boid' nor 'node'");
     }
   }
   State& s = in.out.state;
@@ -540,6 +570,21 @@ GsdFrame GsdReader::read_frame(std::int64_t frame_spec) const {
   };
   place(in.position, true, s.x, s.y, s.nx, s.ny);
   place(in.velocity, false, s.vx, s.vy, s.ux, s.uy);
+  // A trajectory holds finite states only (a run that turns non-finite writes no such frame).
+  const auto check_finite = [&](const std::vector<double>& v, const char* kind, const char* what) {
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i]))
+        throw FormatError(in.where() + kind + " " + std::to_string(i) + " has a non-finite " +
+                          what + " (" + std::to_string(v[i]) + ")");
+  };
+  check_finite(s.x, "boid", "x");
+  check_finite(s.y, "boid", "y");
+  check_finite(s.vx, "boid", "vx");
+  check_finite(s.vy, "boid", "vy");
+  check_finite(s.nx, "node", "x");
+  check_finite(s.ny, "node", "y");
+  check_finite(s.ux, "node", "vx");
+  check_finite(s.uy, "node", "vy");
   in.out.exact = in.n == 0 || (in.position.exact && in.velocity.exact);
 
   for (const GsdChunkInfo* c : file_.chunks(in.frame)) {

@@ -98,8 +98,9 @@ struct GsdFrame {
 /// Reads trajectories written by GsdWriter, and HOOMD files whose particle types are "boid" and
 /// "node" with the boids first. Chunks missing from a frame after the first take frame 0's value
 /// (the HOOMD convention), except log/ chunks. A frame must say it is 2-dimensional
-/// (configuration/dimensions; the HOOMD default is 3). Every problem throws FormatError naming the
-/// file.
+/// (configuration/dimensions; the HOOMD default is 3), hold at most kMaxParticles particles
+/// (io/input_limits.hpp) and only finite positions and velocities. Every problem throws
+/// FormatError naming the file.
 class GsdReader {
  public:
   explicit GsdReader(const std::string& path);
@@ -113,8 +114,13 @@ class GsdReader {
   const std::vector<std::string>& chunk_names() const { return file_.chunk_names(); }
 
   /// `frame` as an index in [0, n_frames()): negative counts from the end (-1 is the last).
-  /// FormatError naming the file and the range when out of range.
+  /// FormatError naming the file and the range when out of range, and for a negative frame of a
+  /// file that is cut short (incomplete_frames() > 0): its end is lost, so "the last" is not.
   std::int64_t resolve_frame(std::int64_t frame) const;
+
+  /// FormatError naming the file when it is cut short (incomplete_frames() > 0): for readers of
+  /// every frame, such as analyze and movies.
+  void check_complete() const;
 
   /// Frame `frame` (negative counts from the end). Positions and velocities are exact where the
   /// frame holds the float64 chunks, else the float ones (plus the origin).

@@ -172,7 +172,9 @@ Layout load(int fd, const std::string& path) {
   struct stat st {};
   if (::fstat(fd, &st) != 0) fail("cannot read: " + system_reason());
   if (S_ISDIR(st.st_mode)) fail("it is a directory, not a GSD file");
+  if (!S_ISREG(st.st_mode)) fail("it is not a regular file (only regular files are read)");
   L.file_size = static_cast<std::uint64_t>(st.st_size);
+  if (L.file_size > kGsdLimit) fail(too_large(L.file_size, kGsdLimit, "GSD file"));
 
   std::string header(static_cast<std::size_t>(std::min(L.file_size, kHeaderSize)), '\0');
   if (!read_fully(fd, header.data(), header.size(), 0))
@@ -214,31 +216,63 @@ Layout load(int fd, const std::string& path) {
   };
   const std::uint64_t namelist_bytes =
       check_block("name list", L.namelist_location, L.namelist_allocated, kNameSegment);
-  const std::uint64_t index_bytes =
-      check_block("index", L.index_location, L.index_allocated, kEntrySize);
+  check_block("index", L.index_location, L.index_allocated, kEntrySize);
 
-  std::string namelist(static_cast<std::size_t>(namelist_bytes), '\0');
-  if (!read_fully(fd, namelist.data(), namelist.size(), L.namelist_location))
-    fail("cannot read the name list: " + (errno ? system_reason() : std::string("file changed")));
-  std::size_t pos = 0;
-  while (pos < namelist.size() && namelist[pos] != '\0') {
-    std::size_t end = namelist.find('\0', pos);
-    if (end == std::string::npos) end = namelist.size();
-    L.names.push_back(namelist.substr(pos, end - pos));
-    pos = std::min(end + 1, namelist.size());
+  // The name list, piece by piece up to the empty name that ends it: a header may announce a
+  // block as large as the file, most of it unused.
+  constexpr std::uint64_t kPiece = 64 * kKiB;
+  {
+    std::string bytes;      // read so far
+    std::size_t start = 0;  // of the next name
+    bool ended = false;
+    for (std::uint64_t offset = 0; offset < namelist_bytes;) {
+      const std::uint64_t n = std::min(kPiece, namelist_bytes - offset);
+      const std::size_t old_size = bytes.size();
+      bytes.resize(old_size + static_cast<std::size_t>(n));
+      if (!read_fully(fd, bytes.data() + old_size, static_cast<std::size_t>(n),
+                      L.namelist_location + offset))
+        fail("cannot read the name list: " +
+             (errno ? system_reason() : std::string("file changed")));
+      offset += n;
+      while (start < bytes.size()) {
+        if (bytes[start] == '\0') {
+          ended = true;
+          break;
+        }
+        const std::size_t end = bytes.find('\0', start);
+        if (end == std::string::npos && offset < namelist_bytes) break;  // the rest comes next
+        const std::size_t stop = end == std::string::npos ? bytes.size() : end;
+        if (stop - start > kGsdNameLimit)
+          fail("corrupt name list: name " + std::to_string(L.names.size()) + " has " +
+               std::to_string(stop - start) + " bytes, more than the " +
+               describe_size(kGsdNameLimit) + " of a name");
+        L.names.push_back(bytes.substr(start, stop - start));
+        if (L.names.size() > 0xffff) fail("corrupt name list: more than 65535 names");
+        start = std::min(stop + 1, bytes.size());
+      }
+      if (ended) break;
+      if (bytes.size() - start > kGsdNameLimit)
+        fail("corrupt name list: name " + std::to_string(L.names.size()) +
+             " runs on for more than the " + describe_size(kGsdNameLimit) + " of a name");
+      if (bytes.size() > kGsdNameListLimit)
+        fail("corrupt name list: its names run on past " + describe_size(kGsdNameListLimit));
+    }
+    L.namelist_used = start;
   }
-  L.namelist_used = pos;
-  if (L.names.size() > 0xffff)
-    fail("corrupt name list: " + std::to_string(L.names.size()) + " names, more than 65535");
 
-  std::string index(static_cast<std::size_t>(index_bytes), '\0');
-  if (!read_fully(fd, index.data(), index.size(), L.index_location))
-    fail("cannot read the index: " + (errno ? system_reason() : std::string("file changed")));
-
+  // The index, piece by piece up to its first empty entry, for the same reason.
+  constexpr std::uint64_t kPieceEntries = kPiece / kEntrySize;
+  std::string index;
   std::vector<GsdChunkInfo> all;
   std::vector<bool> inside;
   for (std::uint64_t i = 0; i < L.index_allocated; ++i) {
-    const char* e = index.data() + i * kEntrySize;
+    if (i % kPieceEntries == 0) {
+      const std::uint64_t n = std::min(kPieceEntries, L.index_allocated - i);
+      index.resize(static_cast<std::size_t>(n * kEntrySize));
+      if (!read_fully(fd, index.data(), index.size(), L.index_location + i * kEntrySize))
+        fail("cannot read the index: " + (errno ? system_reason() : std::string("file changed")));
+    }
+    const char* e = index.data() + (i % kPieceEntries) * kEntrySize;
     GsdChunkInfo c;
     c.frame = get_le<std::uint64_t>(e);
     c.n = get_le<std::uint64_t>(e + 8);
@@ -288,9 +322,9 @@ Layout load(int fd, const std::string& path) {
       if (inside[i] && all[i].frame > first_outside) {
         const GsdChunkInfo& bad = all[first_outside_entry];
         fail("corrupt index entry " + std::to_string(first_outside_entry) + " (frame " +
-             std::to_string(bad.frame) + ", chunk '" + L.names[bad.id] + "'): its data (" +
-             range_text(bad.location, bad.location + bad.bytes()) + ") lies outside the file (" +
-             std::to_string(L.file_size) + " bytes)");
+             std::to_string(bad.frame) + ", chunk " + quote_value(L.names[bad.id]) +
+             "): its data (" + range_text(bad.location, bad.location + bad.bytes()) +
+             ") lies outside the file (" + std::to_string(L.file_size) + " bytes)");
       }
     }
     L.n_frames = first_outside;
@@ -380,8 +414,8 @@ void GsdFileWriter::open_for_append(std::string_view schema) {
   try {
     Layout L = load(fd_, path_);
     if (L.schema != schema)
-      throw FormatError(path_ + ": cannot append: its schema is '" + L.schema + "', not '" +
-                        std::string(schema) + "'");
+      throw FormatError(path_ + ": cannot append: its schema is " + quote_value(L.schema) +
+                        ", not '" + std::string(schema) + "'");
     if (L.incomplete_frames > 0)
       throw FormatError(path_ + ": cannot append: the file is cut short (its last " +
                         std::to_string(L.incomplete_frames) + " frame(s) are incomplete)");
@@ -575,8 +609,12 @@ void GsdFileWriter::close() {
 // Reader
 
 GsdFileReader::GsdFileReader(const std::string& path) : path_(path) {
-  fd_ = open_file(path, O_RDONLY);
-  if (fd_ < 0) throw FormatError(path + ": cannot read: " + system_reason());
+  {
+    InputFile in(path, "GSD file", kGsdLimit);  // never waits on a FIFO
+    if (!in.error().empty())
+      throw FormatError(path + ": " + (in.refused() ? "" : "cannot read: ") + in.error());
+    fd_ = in.release();
+  }
   try {
     Layout L = load(fd_, path);
     application_ = std::move(L.application);
@@ -594,7 +632,7 @@ GsdFileReader::GsdFileReader(const std::string& path) : path_(path) {
     for (std::size_t i = 1; i < entries_.size(); ++i)
       if (entries_[i].frame == entries_[i - 1].frame && entries_[i].id == entries_[i - 1].id)
         throw FormatError(path + ": corrupt index: frame " + std::to_string(entries_[i].frame) +
-                          " has chunk '" + names_[entries_[i].id] + "' twice");
+                          " has chunk " + quote_value(names_[entries_[i].id]) + " twice");
     n_frames_ = static_cast<std::int64_t>(L.n_frames);
     incomplete_frames_ = static_cast<std::int64_t>(L.incomplete_frames);
   } catch (...) {
@@ -675,11 +713,14 @@ std::vector<const GsdChunkInfo*> GsdFileReader::chunks(std::int64_t frame) const
 }
 
 void GsdFileReader::fail_chunk(const GsdChunkInfo& chunk, const std::string& what) const {
-  throw FormatError(path_ + ": frame " + std::to_string(chunk.frame) + ", chunk '" +
-                    name_of(chunk) + "': " + what);
+  throw FormatError(path_ + ": frame " + std::to_string(chunk.frame) + ", chunk " +
+                    quote_value(name_of(chunk)) + ": " + what);
 }
 
 std::string GsdFileReader::read_raw(const GsdChunkInfo& chunk) const {
+  if (chunk.bytes() > kGsdChunkLimit)
+    fail_chunk(chunk, std::to_string(chunk.n) + " x " + std::to_string(chunk.m) + " values: " +
+                          too_large(chunk.bytes(), kGsdChunkLimit, "chunk read into memory"));
   std::string out(static_cast<std::size_t>(chunk.bytes()), '\0');
   if (!read_fully(fd_, out.data(), out.size(), chunk.location))
     fail_chunk(chunk, "cannot read its data: " +

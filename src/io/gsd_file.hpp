@@ -8,10 +8,13 @@
 // new header pointing at the grown block) become visible. A writer killed at any point leaves a
 // file that holds every frame whose end_frame() returned, and nothing of the frame in progress.
 //
-// Reading checks every header field and index entry against the file before any data is read.
-// Frames must count up from 0 without gaps (every frame has a chunk). Frames at the end whose data
-// lies past the end of the file (the file was cut short) are not counted and are reported by
-// incomplete_frames(); any other inconsistency throws FormatError.
+// Reading checks every header field and index entry against the file before any data is read, and
+// reads only a regular file of at most kGsdLimit bytes (io/input_limits.hpp); the index and the
+// name list are read piece by piece up to their end markers, and a chunk of more than
+// kGsdChunkLimit bytes is never read into memory. Frames must count up from 0 without gaps (every
+// frame has a chunk). Frames at the end whose data lies past the end of the file (the file was cut
+// short) are not counted and are reported by incomplete_frames(); any other inconsistency throws
+// FormatError.
 
 #include <cstddef>
 #include <cstdint>

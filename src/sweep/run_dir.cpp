@@ -47,7 +47,7 @@ bool copy_prior_frames(const std::string& from, const State& start, const Params
   std::error_code ec;
   if (from.empty() || !fs::is_regular_file(from, ec)) return false;
   const io::GsdReader in(from);
-  if (in.n_frames() == 0) return false;
+  if (in.n_frames() == 0 || in.incomplete_frames() > 0) return false;  // a cut file is not it
   const State end = in.read_state(-1);
   if (end.step != start.step || end.x != start.x || end.y != start.y || end.vx != start.vx ||
       end.vy != start.vy || end.nx != start.nx || end.ny != start.ny || end.ux != start.ux ||

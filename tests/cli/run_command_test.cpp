@@ -644,6 +644,25 @@ TEST_F(RunCommand, RejectsTruncatedAndWrongKindTrajectories) {
   }
 }
 
+// /dev/zero, a FIFO or a device as a config, --init or --restart was read until memory ran out
+// (or blocked on the FIFO): each is refused at once as bad input, naming it.
+TEST_F(RunCommand, RefusesFilesThatAreNotRegularAtOnce) {
+  ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
+  fs::create_directories(path("dir.toml"));
+  for (const std::string file : {"/dev/zero", "/dev/null", "fifo", "dir.toml"}) {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{file}, {"--init", file}, {"--restart", file}}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const CliResult r = args.front() == "--restart"
+                              ? run({"run", args[0], args[1], "--out", out().string()})
+                              : run_short(args);
+      expect_bad_input(r, {file}, out());
+      EXPECT_TRUE(contains(r.err, "it is a ")) << r;
+      EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5)) << file;
+    }
+  }
+}
+
 // A config (sparse, so no disk) over the 16 MiB of a text file is refused by its size alone.
 TEST_F(RunCommand, RefusesAConfigOverItsLimit) {
   write("huge.toml", "[model]\nn_boids = 10\n");

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <signal.h>
+#include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
 #include "io_test_support.hpp"
@@ -21,6 +22,7 @@
 #include <vector>
 
 #include "io/checkpoint.hpp"
+#include "io/input_limits.hpp"
 
 namespace boidloop::io {
 namespace {
@@ -507,6 +509,121 @@ TEST_F(Gsd, KilledWriterLeavesEveryReturnedFrame) {
     const GsdReader again(p);
     ASSERT_EQ(again.n_frames(), next + 1);
     for (std::int64_t f = 0; f < again.n_frames(); ++f) expect_frame(again, f);
+  }
+}
+
+// Frames counted from the end of a cut file: "the last" is not the last one written.
+TEST_F(Gsd, TheLastFrameOfACutFileIsRefused) {
+  const std::string full = slurp(make("t.gsd", 4));
+  int refused = 0;
+  for (std::size_t size = full.size() / 2; size < full.size(); size += 97) {
+    spit(path("cut.gsd"), std::string_view(full).substr(0, size));
+    try {
+      const GsdReader r(path("cut.gsd"));
+      if (r.incomplete_frames() == 0) continue;
+      ++refused;
+      for (std::int64_t f = 0; f < r.n_frames(); ++f) expect_frame(r, f);
+      const std::string e = error_of(path("cut.gsd"), -1);
+      EXPECT_TRUE(Contains(e, path("cut.gsd") + ": the file is cut short: "));
+      EXPECT_TRUE(Contains(e, "frame -1 counts from the lost end"));
+      EXPECT_THROW(r.check_complete(), FormatError);
+    } catch (const FormatError& e) {
+      EXPECT_TRUE(Contains(e.what(), "truncated")) << e.what();
+    }
+  }
+  EXPECT_GT(refused, 3);
+  EXPECT_NO_THROW(GsdReader(path("t.gsd")).check_complete());
+}
+
+// A FIFO, a device or a directory is refused at once, without waiting on it or reading it.
+TEST_F(Gsd, ReadsOnlyARegularFileWithinItsLimit) {
+  const auto t0 = std::chrono::steady_clock::now();
+  EXPECT_TRUE(
+      Contains(error_of("/dev/zero"), "/dev/zero: it is a character device, not a GSD file"));
+  EXPECT_TRUE(Contains(error_of("/dev/null"), "/dev/null: it is a character device"));
+  ASSERT_EQ(::mkfifo(path("fifo.gsd").c_str(), 0600), 0);
+  EXPECT_TRUE(Contains(error_of(path("fifo.gsd")), "it is a FIFO (named pipe), not a GSD file"));
+  EXPECT_TRUE(Contains(error_of(dir_.string()), "it is a directory, not a GSD file"));
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+
+  make("big.gsd", 1);
+  fs::resize_file(path("big.gsd"), kGsdLimit + 1);  // sparse: no disk
+  EXPECT_TRUE(Contains(error_of(path("big.gsd")),
+                       "big.gsd: 1099511627777 bytes (1.0 TiB), more than the 1 TiB a GSD file "
+                       "may have"));
+}
+
+// A header may announce an index and a name list as large as the file: they are read piece by
+// piece up to their end markers (a 256 GiB index was one allocation of 256 GiB).
+TEST_F(Gsd, AnIndexAsLargeAsTheFileIsReadUpToItsEnd) {
+  std::string bytes = slurp(make("t.gsd", 1));
+  const auto field = [&](std::size_t at) {
+    std::uint64_t v = 0;
+    for (int i = 7; i >= 0; --i) v = v << 8 | static_cast<unsigned char>(bytes[at + i]);
+    return v;
+  };
+  const auto set = [&](std::size_t at, std::uint64_t v) {
+    for (int i = 0; i < 8; ++i) bytes[at + i] = static_cast<char>(v >> (8 * i));
+  };
+  const std::uint64_t size = std::uint64_t{256} << 30;
+  set(16, (size - field(8)) / 32);   // index entries up to the end of the file
+  set(32, (size - field(24)) / 64);  // name segments likewise
+  spit(path("wide.gsd"), bytes);
+  std::error_code ec;
+  fs::resize_file(path("wide.gsd"), size, ec);
+  if (ec) GTEST_SKIP() << "no sparse file of 256 GiB here: " << ec.message();
+  const auto t0 = std::chrono::steady_clock::now();
+  const GsdReader r(path("wide.gsd"));
+  EXPECT_EQ(r.n_frames(), 1);
+  expect_frame(r, 0);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5));
+}
+
+// A frame's particle count and its tables are bounded before their chunks are read, and a
+// position or velocity that is not finite is refused (a run writes no such frame).
+TEST_F(Gsd, ImplausibleFramesAreRefused) {
+  const auto one_frame = [&](const std::string& name, auto&& chunks) {
+    GsdFileWriter w(path(name), false, "app", "hoomd", kGsdSchemaVersion);
+    chunks(w);
+    w.end_frame();
+    return path(name);
+  };
+  const auto u32 = [](std::uint32_t v) {
+    std::string b(4, '\0');
+    for (int i = 0; i < 4; ++i) b[i] = static_cast<char>(v >> (8 * i));
+    return b;
+  };
+  const std::string many = one_frame("many.gsd", [&](GsdFileWriter& w) {
+    w.write_chunk("configuration/dimensions", GsdType::uint8, 1, 1, std::string(1, '\2'));
+    w.write_chunk("particles/N", GsdType::uint32, 1, 1, u32(20'000'001));
+  });
+  EXPECT_TRUE(Contains(error_of(many), "implausible particle count 20000001 (at most 20000000)"));
+
+  const std::string types = one_frame("types.gsd", [&](GsdFileWriter& w) {
+    w.write_chunk("configuration/dimensions", GsdType::uint8, 1, 1, std::string(1, '\2'));
+    w.write_chunk("particles/N", GsdType::uint32, 1, 1, u32(1));
+    w.write_chunk("particles/types", GsdType::int8, 1000, 100, std::string(100000, 'b'));
+  });
+  EXPECT_TRUE(Contains(error_of(types), "a table of 1000 names of 100 bytes"));
+
+  const std::string long_type = one_frame("long_type.gsd", [&](GsdFileWriter& w) {
+    w.write_chunk("configuration/dimensions", GsdType::uint8, 1, 1, std::string(1, '\2'));
+    w.write_chunk("particles/N", GsdType::uint32, 1, 1, u32(1));
+    w.write_chunk("particles/types", GsdType::int8, 1, 20000, std::string(20000, 'q'));
+  });
+  const std::string e = error_of(long_type);
+  EXPECT_TRUE(Contains(e, "has type 'qqqq"));
+  EXPECT_TRUE(Contains(e, "...' (20000 bytes)"));
+  EXPECT_LT(e.size(), 400u);
+
+  for (const double bad : {std::nan(""), HUGE_VAL}) {
+    State s = make_state(0);
+    s.ny[3] = bad;
+    {
+      GsdWriter w(path("nan.gsd"));
+      w.write_frame(s, 0.0);
+    }
+    EXPECT_TRUE(Contains(error_of(path("nan.gsd"), 0), "frame 0: node 3 has a non-finite y"));
   }
 }
 
