@@ -75,7 +75,7 @@ Picture read_picture(const RenderInput& s, std::optional<std::int64_t> frame) {
   if (frame && *frame != 0 && *frame != -1)
     throw std::invalid_argument(s.arg + ": --frame " + std::to_string(*frame) +
                                 ": a state CSV holds one state (frame 0)");
-  p.state = io::read_state_csv(s.file.string());
+  p.state = io::read_state_file(s.file.string());
   if (s.file.filename() == io::RunFiles::kFinalState) {
     if (auto j = read_summary(s.run_dir); j && j->contains("t") && (*j)["t"].is_number())
       p.time = (*j)["t"].get<double>();

@@ -99,7 +99,7 @@ bool check_constraints(const Params& p, const RunOptions& o) {
 State read_init(const std::string& spec) {
   const std::string path = io::split_frame_spec(spec).first;
   const bool gsd = path.size() >= 4 && path.compare(path.size() - 4, 4, ".gsd") == 0;
-  State s = gsd ? io::read_gsd_state(spec) : io::read_state_csv(spec);
+  State s = gsd ? io::read_gsd_state(spec) : io::read_state_file(spec);
   s.step = 0;  // a new run from this state
   return s;
 }

@@ -92,7 +92,35 @@ Params RunFiles::read_config() const {
 }
 
 State RunFiles::read_final_state() const {
-  return read_state_csv(final_state().string());
+  const std::string path = final_state().string();
+  const std::string text = read_text<FormatError>(path, "state file", kStateCsvLimit);
+  // A run writes the file whole, every line ended.
+  if (!text.empty() && text.back() != '\n')
+    throw FormatError(path + ": cut short: its last line has no end (" +
+                      std::to_string(text.size()) +
+                      " bytes); a run writes final_state.csv whole, ending in a newline");
+  State s = parse_state_csv(text, path);
+  if (!is_file(config())) return s;
+  const Params p = read_config();
+  if (s.n_boids() != p.n_boids || s.n_nodes() != p.n_nodes)
+    throw FormatError(path + ": " + std::to_string(s.n_boids()) + " boids and " +
+                      std::to_string(s.n_nodes()) + " nodes, but the run's " +
+                      std::string(kConfig) + " has n_boids = " + std::to_string(p.n_boids) +
+                      " and n_nodes = " + std::to_string(p.n_nodes) +
+                      ": the file is cut short or is not this run's");
+  return s;
+}
+
+std::optional<RunFiles> RunFiles::of_final_state(const fs::path& csv) {
+  if (csv.filename() != kFinalState) return std::nullopt;
+  RunFiles run(csv.parent_path().empty() ? fs::path(".") : csv.parent_path());
+  if (!is_file(run.config())) return std::nullopt;
+  return run;
+}
+
+State read_state_file(const std::string& path) {
+  if (const auto run = RunFiles::of_final_state(path)) return run->read_final_state();
+  return read_state_csv(path);
 }
 
 }  // namespace boidloop::io

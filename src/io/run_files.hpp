@@ -69,16 +69,26 @@ class RunFiles {
   bool has_trajectory() const;
   bool has_final_state() const;
 
-  /// summary.json, parsed; InputError naming the file when it is missing or not JSON.
+  /// summary.json (at most kTextLimit bytes, io/input_limits.hpp), parsed; InputError naming the
+  /// file when it is missing or not JSON.
   nlohmann::json read_summary() const;
   /// config.toml (ConfigError naming the file and line).
   Params read_config() const;
-  /// final_state.csv (FormatError naming the file and line).
+  /// final_state.csv (FormatError naming the file and line). The file must end in a newline, as a
+  /// run writes it, and when config.toml is there, hold its n_boids boids and n_nodes nodes: else
+  /// FormatError naming the file and both counts (it is cut short or not this run's).
   State read_final_state() const;
+
+  /// The run directory of `csv` when it is a final_state.csv beside a config.toml, else nothing.
+  static std::optional<RunFiles> of_final_state(const std::filesystem::path& csv);
 
  private:
   std::filesystem::path dir_;
 };
+
+/// A state CSV: read as RunFiles::read_final_state reads it when it is a run's final_state.csv
+/// beside the run's config.toml, else as any state CSV (io::read_state_csv).
+State read_state_file(const std::string& path);
 
 /// A sweep directory: its plan, its tables, and one run directory per run.
 class SweepFiles {

@@ -671,6 +671,24 @@ TEST_F(RunCommand, RefusesAConfigOverItsLimit) {
   expect_bad_input(r, {"huge.toml", "21474836480 bytes (20.0 GiB)", "more than the 16 MiB"}, out());
 }
 
+// A run's final_state.csv cut at a line end started a run with fewer nodes: beside its
+// config.toml it must hold that config's counts.
+TEST_F(RunCommand, RefusesARunsFinalStateCutShort) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  const std::string whole = read("out/final_state.csv");
+  write("out/final_state.csv", whole.substr(0, whole.rfind('\n', whole.size() - 2) + 1));
+  const auto r = run({"run", "--init", "out/final_state.csv", "--set", "t_max=0.05", "--quiet",
+                      "--out", path("next").string()});
+  expect_bad_input(r,
+                   {"out/final_state.csv: 400 boids and 149 nodes", "n_boids = 400",
+                    "n_nodes = 150", "cut short or is not this run's"},
+                   path("next"));
+  write("out/final_state.csv", whole.substr(0, whole.size() - 4));
+  const auto mid = run({"run", "--init", "out/final_state.csv", "--set", "t_max=0.05", "--quiet",
+                        "--out", path("next").string()});
+  expect_bad_input(mid, {"out/final_state.csv", "cut short"}, path("next"));
+}
+
 // A crafted checkpoint (its checksum made to match) at step 2^63 was refused only by the GSD
 // writer, as "GSD frame: negative step"; its fields are checked as a checkpoint's.
 TEST_F(RunCommand, RefusesACheckpointWithAStepOutOfRange) {

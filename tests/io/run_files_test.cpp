@@ -91,6 +91,61 @@ TEST_F(RunFilesDir, IsCompleteOnlyWithASummaryAndReadsIt) {
   EXPECT_FALSE(f.has_trajectory());
 }
 
+// A run's final_state.csv holds its config's particle counts: cut at a line end, it held fewer
+// nodes and started a smaller run instead of failing.
+TEST_F(RunFilesDir, AFinalStateMustBeTheRunsWhole) {
+  const RunFiles f(dir_);
+  Params p;
+  p.n_boids = 2;
+  p.n_nodes = 6;
+  write_file_atomic(f.config(), params_toml(p));
+  State s;
+  s.resize(2, 6);
+  for (int i = 0; i < 6; ++i) {
+    s.nx[i] = std::cos(i);
+    s.ny[i] = std::sin(i);
+  }
+  const std::string whole = state_to_csv(s);
+  write_file_atomic(f.final_state(), whole);
+  EXPECT_EQ(f.read_final_state(), s);
+  EXPECT_EQ(read_state_file(f.final_state().string()), s);
+
+  const auto error_of = [&](std::string_view text) {
+    write_file_atomic(f.final_state(), text);
+    for (const bool through_path : {false, true}) {
+      try {
+        if (through_path)
+          read_state_file(f.final_state().string());
+        else
+          f.read_final_state();
+        ADD_FAILURE() << "no error for " << text;
+      } catch (const FormatError& e) {
+        if (through_path) return std::string(e.what());
+      }
+    }
+    return std::string();
+  };
+  // Cut at the end of a line: one node fewer.
+  const std::string cut = whole.substr(0, whole.rfind('\n', whole.size() - 2) + 1);
+  EXPECT_EQ(error_of(cut), f.final_state().string() +
+                               ": 2 boids and 5 nodes, but the run's config.toml has n_boids = 2 "
+                               "and n_nodes = 6: the file is cut short or is not this run's");
+  // Cut inside the last line: the numbers still parse, but the line has no end.
+  EXPECT_TRUE(Contains(error_of(whole.substr(0, whole.size() - 3)), "cut short: its last line"));
+  EXPECT_TRUE(Contains(error_of(whole.substr(0, whole.size() - 1)), "cut short: its last line"));
+  // Another run's state (more boids).
+  State other;
+  other.resize(3, 6);
+  EXPECT_TRUE(Contains(error_of(state_to_csv(other)), "3 boids and 6 nodes"));
+
+  // A state CSV elsewhere, or without a config beside it, is any state CSV.
+  write_file_atomic(dir_ / "mine.csv", cut);
+  EXPECT_EQ(read_state_file((dir_ / "mine.csv").string()).n_nodes(), 5);
+  fs::remove(f.config());
+  write_file_atomic(f.final_state(), cut);
+  EXPECT_EQ(f.read_final_state().n_nodes(), 5);
+}
+
 // summary.json is read only up to the limit of a text file, and only when it is a regular file.
 TEST_F(RunFilesDir, ASummaryIsReadWithinItsLimit) {
   const RunFiles f(dir_);
