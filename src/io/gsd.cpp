@@ -603,8 +603,15 @@ std::pair<std::string, std::int64_t> split_frame_spec(std::string_view spec) {
   if (suffix.empty()) throw FormatError("'" + std::string(spec) + "': no frame number after ':'");
   const std::string_view digits = suffix[0] == '-' ? suffix.substr(1) : suffix;
   if (digits.empty() ||
-      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      !std::all_of(digits.begin(), digits.end(), [](char c) { return c >= '0' && c <= '9'; })) {
+    // "traj.gsd:abc" names a trajectory and a frame that is not a number, not a file of that name.
+    const std::string path(spec.substr(0, colon));
+    if (colon > 0 && lower_extension(path) == ".gsd")
+      throw FormatError(path + ": frame " + quote_value(suffix) +
+                        " is not a frame number (FILE.gsd:FRAME takes an integer; negative "
+                        "counts from the end)");
     return {std::string(spec), -1};
+  }
   std::int64_t frame = 0;
   const auto r = std::from_chars(suffix.data(), suffix.data() + suffix.size(), frame);
   if (r.ec != std::errc() || r.ptr != suffix.data() + suffix.size())

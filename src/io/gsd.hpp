@@ -137,7 +137,8 @@ class GsdReader {
 
 /// Splits "traj.gsd:12" into {"traj.gsd", 12}; "traj.gsd:-2" gives -2 (second to last); a spec
 /// without a ":<integer>" suffix is all path, with frame -1 (the last). FormatError for a spec
-/// ending in ':', one with no path before the ':', or a frame number that does not fit.
+/// ending in ':', one with no path before the ':', a frame number that does not fit, or a path
+/// ending in .gsd before a ':' suffix that is not an integer ("traj.gsd:abc").
 std::pair<std::string, std::int64_t> split_frame_spec(std::string_view spec);
 
 /// The State of the frame named by "path[:FRAME]".

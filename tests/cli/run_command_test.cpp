@@ -689,6 +689,18 @@ TEST_F(RunCommand, RefusesARunsFinalStateCutShort) {
   expect_bad_input(mid, {"out/final_state.csv", "cut short"}, path("next"));
 }
 
+// "x.gsd:abc" was read as a CSV file of that name.
+TEST_F(RunCommand, RefusesAFrameThatIsNotANumber) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  for (const std::string frame : {"abc", "1.5", "+1", "x1"}) {
+    const auto r = run_short({"--init", "out/trajectory.gsd:" + frame});
+    expect_bad_input(r, {"out/trajectory.gsd: frame '" + frame + "' is not a frame number"},
+                     out() / "none");
+  }
+  const auto far = run({"run", "--init", "out/trajectory.gsd:7", "--out", "o2"});
+  expect_bad_input(far, {"out/trajectory.gsd: frame 7 is out of range"}, path("o2"));
+}
+
 // A crafted checkpoint (its checksum made to match) at step 2^63 was refused only by the GSD
 // writer, as "GSD frame: negative step"; its fields are checked as a checkpoint's.
 TEST_F(RunCommand, RefusesACheckpointWithAStepOutOfRange) {

@@ -445,7 +445,8 @@ TEST(GsdFrameSpec, Splits) {
   EXPECT_EQ(split_frame_spec("traj.gsd"), (R{"traj.gsd", -1}));
   EXPECT_EQ(split_frame_spec("a:b/traj.gsd"), (R{"a:b/traj.gsd", -1}));
   EXPECT_EQ(split_frame_spec("a:b/traj.gsd:3"), (R{"a:b/traj.gsd", 3}));
-  EXPECT_EQ(split_frame_spec("traj.gsd:x1"), (R{"traj.gsd:x1", -1}));
+  EXPECT_EQ(split_frame_spec("notes.csv:x1"), (R{"notes.csv:x1", -1}));
+  EXPECT_EQ(split_frame_spec("traj.gsd.csv:x1"), (R{"traj.gsd.csv:x1", -1}));
   EXPECT_THROW(split_frame_spec("traj.gsd:"), FormatError);
   EXPECT_THROW(split_frame_spec(":3"), FormatError);
   EXPECT_THROW(split_frame_spec("traj.gsd:99999999999999999999"), FormatError);
@@ -509,6 +510,29 @@ TEST_F(Gsd, KilledWriterLeavesEveryReturnedFrame) {
     const GsdReader again(p);
     ASSERT_EQ(again.n_frames(), next + 1);
     for (std::int64_t f = 0; f < again.n_frames(); ++f) expect_frame(again, f);
+  }
+}
+
+// "traj.gsd:abc" was taken for a file of that name (a CSV, for run --init): a path ending in .gsd
+// before the ':' names a trajectory, and what follows must be a frame number.
+TEST(GsdFrameSpec, AFrameThatIsNotANumberIsAnErrorNamingTheFileAndTheFrame) {
+  for (const std::string spec : {"traj.gsd:abc", "traj.gsd:x1", "run/T.GSD:1.5", "traj.gsd:+3",
+                                 "traj.gsd:-", "traj.gsd:3 "}) {
+    try {
+      split_frame_spec(spec);
+      ADD_FAILURE() << spec << ": no error";
+    } catch (const FormatError& e) {
+      const std::string path = spec.substr(0, spec.rfind(':'));
+      EXPECT_TRUE(Contains(e.what(), path + ": frame '" + spec.substr(spec.rfind(':') + 1) +
+                                         "' is not a frame number"));
+    }
+  }
+  try {
+    split_frame_spec("traj.gsd:" + std::string(100000, 'x'));
+    ADD_FAILURE() << "no error";
+  } catch (const FormatError& e) {
+    EXPECT_LT(std::string(e.what()).size(), 300u);
+    EXPECT_TRUE(Contains(e.what(), "...' (100000 bytes)"));
   }
 }
 
