@@ -61,9 +61,7 @@ double parse_number(std::string_view field, const std::string& source, std::size
   double v = 0;
   const char* end = digits.data() + digits.size();
   const auto r = std::from_chars(digits.data(), end, v, std::chars_format::general);
-  std::string shown(1, '\'');
-  shown.append(text);
-  shown += '\'';
+  const std::string shown = quote_value(text);
   if (text.empty()) fail(source, line, "column " + std::string(column) + " is empty");
   if (r.ec == std::errc::result_out_of_range && r.ptr == end)
     fail(source, line, "column " + std::string(column) + ": " + shown + " is out of range");
@@ -115,8 +113,7 @@ State parse_state_csv(std::string_view text, const std::string& source) {
     if (!seen_header) {
       if (trim(line) != kHeader)
         fail(source, line_no,
-             "expected the header '" + std::string(kHeader) + "', found '" + std::string(line) +
-                 "'");
+             "expected the header '" + std::string(kHeader) + "', found " + quote_value(line));
       seen_header = true;
       continue;
     }
@@ -141,7 +138,7 @@ State parse_state_csv(std::string_view text, const std::string& source) {
     const std::string_view kind = trim(fields[0]);
     const bool is_boid = kind == "boid";
     if (!is_boid && kind != "node")
-      fail(source, line_no, "unknown kind '" + std::string(kind) + "' (expected boid or node)");
+      fail(source, line_no, "unknown kind " + quote_value(kind) + " (expected boid or node)");
     if (is_boid && seen_node)
       fail(source, line_no, "boid after the first node; the boids must come first");
     seen_node = seen_node || !is_boid;

@@ -1,6 +1,7 @@
 #pragma once
 // "Did you mean": the nearest of a list of names, for unknown keys, tables and options.
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 
@@ -21,6 +22,11 @@ std::string closest_name(std::string_view name, const Range& candidates, NameOf 
   std::size_t best_distance = kMaxSuggestionDistance + 1;
   for (const auto& c : candidates) {
     const std::string_view candidate = name_of(c);
+    // The distance is at least the difference in length: a long name (a megabyte key from a
+    // file) is not compared character by character with every candidate.
+    const std::size_t longer = std::max(name.size(), candidate.size());
+    const std::size_t shorter = std::min(name.size(), candidate.size());
+    if (longer - shorter > kMaxSuggestionDistance) continue;
     const std::size_t d = edit_distance(name, candidate);
     if (d < best_distance) {
       best_distance = d;

@@ -230,6 +230,22 @@ TEST(StateCsv, BadNumbersNameTheColumn) {
   EXPECT_EQ(csv_error(with_line(2, "boid,,0,0,0")), "state.csv:2: column x is empty");
 }
 
+// A 10 MB value is not echoed whole: a message quotes at most kQuoteLimit bytes of it, with its
+// length.
+TEST(StateCsv, LongValuesAreQuotedCutShort) {
+  const std::string huge(10'000'000, '9');
+  const std::string number = csv_error(with_line(3, "boid,0,0,0," + huge + "x"));
+  EXPECT_EQ(number, "state.csv:3: column vy: '" + std::string(80, '9') +
+                        "...' (10000001 bytes) is not a number");
+  EXPECT_LT(csv_error(with_line(3, "boid,0," + huge + ",0,0")).size(), 200u);  // out of range
+  EXPECT_EQ(csv_error(with_line(2, huge + ",0,0,0,0")),
+            "state.csv:2: unknown kind '" + std::string(80, '9') +
+                "...' (10000000 bytes) (expected boid or node)");
+  EXPECT_EQ(csv_error(with_line(1, huge)),
+            "state.csv:1: expected the header 'kind,x,y,vx,vy', found '" + std::string(80, '9') +
+                "...' (10000000 bytes)");
+}
+
 TEST(StateCsv, EmptyLineInsideTheFile) {
   EXPECT_EQ(csv_error(with_line(4, "")), "state.csv:4: empty line");
 }
