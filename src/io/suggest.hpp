@@ -1,6 +1,7 @@
 #pragma once
 // "Did you mean": the nearest of a list of names, for unknown keys, tables and options.
 
+#include <algorithm>
 #include <string>
 #include <string_view>
 

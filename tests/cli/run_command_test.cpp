@@ -4,17 +4,22 @@
 #include "cli/run_command.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
 #include <iterator>
+#include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
 
 #include "cli/cli_test_support.hpp"
+#include "io/checkpoint.hpp"
 #include "io/dir_lock.hpp"
 #include "io/gsd.hpp"
 #include "io/run_files.hpp"
@@ -679,6 +684,76 @@ TEST_F(RunCommand, RejectsTruncatedAndWrongKindTrajectories) {
     const auto r = run({"run", "--init", f, "--out", "bad"});
     expect_bad_input(r, {std::string(f).substr(0, std::string(f).find(':'))}, path("bad"));
   }
+}
+
+// /dev/zero, a FIFO or a device as a config, --init or --restart was read until memory ran out
+// (or blocked on the FIFO): each is refused at once as bad input, naming it.
+TEST_F(RunCommand, RefusesFilesThatAreNotRegularAtOnce) {
+  ASSERT_EQ(::mkfifo(path("fifo").c_str(), 0600), 0);
+  fs::create_directories(path("dir.toml"));
+  for (const std::string file : {"/dev/zero", "/dev/null", "fifo", "dir.toml"}) {
+    for (const std::vector<std::string>& args :
+         {std::vector<std::string>{file}, {"--init", file}, {"--restart", file}}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const CliResult r = args.front() == "--restart"
+                              ? run({"run", args[0], args[1], "--out", out().string()})
+                              : run_short(args);
+      expect_bad_input(r, {file}, out());
+      EXPECT_TRUE(contains(r.err, "it is a ")) << r;
+      EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(5)) << file;
+    }
+  }
+}
+
+// A config (sparse, so no disk) over the 16 MiB of a text file is refused by its size alone.
+TEST_F(RunCommand, RefusesAConfigOverItsLimit) {
+  write("huge.toml", "[model]\nn_boids = 10\n");
+  fs::resize_file(path("huge.toml"), std::uintmax_t{20} << 30);
+  const auto r = run_short({"huge.toml"});
+  expect_bad_input(r, {"huge.toml", "21474836480 bytes (20.0 GiB)", "more than the 16 MiB"}, out());
+}
+
+// A run's final_state.csv cut at a line end started a run with fewer nodes: beside its
+// config.toml it must hold that config's counts.
+TEST_F(RunCommand, RefusesARunsFinalStateCutShort) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  const std::string whole = read("out/final_state.csv");
+  write("out/final_state.csv", whole.substr(0, whole.rfind('\n', whole.size() - 2) + 1));
+  const auto r = run({"run", "--init", "out/final_state.csv", "--set", "t_max=0.05", "--quiet",
+                      "--out", path("next").string()});
+  expect_bad_input(r,
+                   {"out/final_state.csv: 400 boids and 149 nodes", "n_boids = 400",
+                    "n_nodes = 150", "cut short or is not this run's"},
+                   path("next"));
+  write("out/final_state.csv", whole.substr(0, whole.size() - 4));
+  const auto mid = run({"run", "--init", "out/final_state.csv", "--set", "t_max=0.05", "--quiet",
+                        "--out", path("next").string()});
+  expect_bad_input(mid, {"out/final_state.csv", "cut short"}, path("next"));
+}
+
+// "x.gsd:abc" was read as a CSV file of that name.
+TEST_F(RunCommand, RefusesAFrameThatIsNotANumber) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  for (const std::string frame : {"abc", "1.5", "+1", "x1"}) {
+    const auto r = run_short({"--init", "out/trajectory.gsd:" + frame});
+    expect_bad_input(r, {"out/trajectory.gsd: frame '" + frame + "' is not a frame number"},
+                     out() / "none");
+  }
+  const auto far = run({"run", "--init", "out/trajectory.gsd:7", "--out", "o2"});
+  expect_bad_input(far, {"out/trajectory.gsd: frame 7 is out of range"}, path("o2"));
+}
+
+// A crafted checkpoint (its checksum made to match) at step 2^63 was refused only by the GSD
+// writer, as "GSD frame: negative step"; its fields are checked as a checkpoint's.
+TEST_F(RunCommand, RefusesACheckpointWithAStepOutOfRange) {
+  expect_completed_run(run_short({"--quiet"}), out());
+  const io::Checkpoint c = io::read_checkpoint((out() / "checkpoint.bin").string());
+  State s = c.state;
+  s.step = std::numeric_limits<std::int64_t>::min();  // 2^63 as written
+  write("crafted.bin", io::checkpoint_bytes(c.params, s, c.samples));
+  const auto r = run({"run", "--restart", "crafted.bin", "--t-max", "1e9", "--out", "o"});
+  expect_bad_input(r, {"crafted.bin", "corrupt checkpoint: step 9223372036854775808"}, path("o"));
+  EXPECT_FALSE(contains(r.err, "GSD")) << r;
 }
 
 TEST_F(RunCommand, InitFileSetsTheParticleCounts) {
