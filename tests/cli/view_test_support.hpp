@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "cli/cli_test_support.hpp"
+#include "cli/view_server.hpp"
 
 namespace boidloop::cli::testing {
 
@@ -264,5 +265,31 @@ class ViewProcess {
   int port_ = -1;
   int exit_code_ = -1;
 };
+
+// A server of `root` on a free port, listening on its own thread until the test ends.
+class Serving {
+ public:
+  explicit Serving(const fs::path& root) : server_(root.string()) {
+    port_ = server_.bind(0);
+    if (port_ > 0) thread_ = std::thread([this] { server_.listen(); });
+  }
+  ~Serving() {
+    server_.stop();
+    if (thread_.joinable()) thread_.join();
+  }
+  int port() const { return port_; }
+
+ private:
+  ViewServer server_;
+  int port_ = -1;
+  std::thread thread_;
+};
+
+// `n` bytes that differ from one offset to the next, so that a body cut or repeated shows.
+inline std::string pattern_bytes(size_t n) {
+  std::string s(n, '\0');
+  for (size_t i = 0; i < n; ++i) s[i] = static_cast<char>((i * 131 + i / 251) & 0xff);
+  return s;
+}
 
 }  // namespace boidloop::cli::testing
