@@ -73,25 +73,6 @@ std::string system_reason() {
   return std::strerror(errno);
 }
 
-// Reads exactly `size` bytes at `offset`; false at an early end of file (errno 0) or on an error.
-bool read_fully(int fd, char* buf, std::size_t size, std::uint64_t offset) {
-  while (size > 0) {
-    const ssize_t r = ::pread(fd, buf, size, static_cast<off_t>(offset));
-    if (r < 0) {
-      if (errno == EINTR) continue;
-      return false;
-    }
-    if (r == 0) {
-      errno = 0;
-      return false;
-    }
-    buf += r;
-    size -= static_cast<std::size_t>(r);
-    offset += static_cast<std::uint64_t>(r);
-  }
-  return true;
-}
-
 std::string hex_bytes(std::string_view bytes) {
   static constexpr char kDigits[] = "0123456789abcdef";
   std::string out;
@@ -177,7 +158,7 @@ Layout load(int fd, const std::string& path) {
   if (L.file_size > kGsdLimit) fail(too_large(L.file_size, kGsdLimit, "GSD file"));
 
   std::string header(static_cast<std::size_t>(std::min(L.file_size, kHeaderSize)), '\0');
-  if (!read_fully(fd, header.data(), header.size(), 0))
+  if (!read_exactly(fd, header.data(), header.size(), 0))
     fail("cannot read the header: " + (errno ? system_reason() : std::string("file changed")));
   if (header.size() < 8 || get_le<std::uint64_t>(header.data()) != kMagic)
     fail("not a GSD file (no GSD magic number at the start; " + describe_file_start(header) + ")");
@@ -229,8 +210,8 @@ Layout load(int fd, const std::string& path) {
       const std::uint64_t n = std::min(kPiece, namelist_bytes - offset);
       const std::size_t old_size = bytes.size();
       bytes.resize(old_size + static_cast<std::size_t>(n));
-      if (!read_fully(fd, bytes.data() + old_size, static_cast<std::size_t>(n),
-                      L.namelist_location + offset))
+      if (!read_exactly(fd, bytes.data() + old_size, static_cast<std::size_t>(n),
+                        L.namelist_location + offset))
         fail("cannot read the name list: " +
              (errno ? system_reason() : std::string("file changed")));
       offset += n;
@@ -269,7 +250,7 @@ Layout load(int fd, const std::string& path) {
     if (i % kPieceEntries == 0) {
       const std::uint64_t n = std::min(kPieceEntries, L.index_allocated - i);
       index.resize(static_cast<std::size_t>(n * kEntrySize));
-      if (!read_fully(fd, index.data(), index.size(), L.index_location + i * kEntrySize))
+      if (!read_exactly(fd, index.data(), index.size(), L.index_location + i * kEntrySize))
         fail("cannot read the index: " + (errno ? system_reason() : std::string("file changed")));
     }
     const char* e = index.data() + (i % kPieceEntries) * kEntrySize;
@@ -472,7 +453,7 @@ void GsdFileWriter::write_at(std::uint64_t offset, std::string_view bytes) {
 
 std::string GsdFileWriter::read_at(std::uint64_t offset, std::size_t size) const {
   std::string out(size, '\0');
-  if (!read_fully(fd_, out.data(), size, offset))
+  if (!read_exactly(fd_, out.data(), size, offset))
     throw EnvironmentError("cannot read back " + path_ + ": " +
                            (errno ? system_reason() : std::string("file changed")));
   return out;
@@ -722,7 +703,7 @@ std::string GsdFileReader::read_raw(const GsdChunkInfo& chunk) const {
     fail_chunk(chunk, std::to_string(chunk.n) + " x " + std::to_string(chunk.m) + " values: " +
                           too_large(chunk.bytes(), kGsdChunkLimit, "chunk read into memory"));
   std::string out(static_cast<std::size_t>(chunk.bytes()), '\0');
-  if (!read_fully(fd_, out.data(), out.size(), chunk.location))
+  if (!read_exactly(fd_, out.data(), out.size(), chunk.location))
     fail_chunk(chunk, "cannot read its data: " +
                           (errno ? system_reason() : std::string("the file got shorter")));
   return out;
