@@ -6,9 +6,7 @@
 
 namespace boidloop::cli {
 
-namespace {
-
-std::vector<std::string> option_names(const CLI::App& cmd) {
+std::vector<std::string> option_flags(const CLI::App& cmd) {
   std::vector<std::string> names;
   for (const CLI::Option* o : cmd.get_options()) {
     for (const std::string& l : o->get_lnames()) names.push_back("--" + l);
@@ -16,6 +14,8 @@ std::vector<std::string> option_names(const CLI::App& cmd) {
   }
   return names;
 }
+
+namespace {
 
 std::string unknown_command(const std::string& word, const std::vector<CLI::App*>& commands) {
   std::vector<std::string> names;
@@ -43,7 +43,7 @@ std::string command_line_hint(CLI::App& app, const std::vector<std::string>& arg
   });
   if (command == commands.end()) return unknown_command(*first_word, commands);
 
-  const std::vector<std::string> known = option_names(**command);
+  const std::vector<std::string> known = option_flags(**command);
   std::string out;
   for (auto it = first_word + 1; it != args.end(); ++it) {
     if (it->size() < 2 || (*it)[0] != '-' || *it == "--") continue;

@@ -8,6 +8,9 @@
 
 namespace boidloop::cli {
 
+/// Every flag of `cmd`: "--name" for each long name, "-n" for each short one.
+std::vector<std::string> option_flags(const CLI::App& cmd);
+
 /// The lines to print after the parser's own message (each ending in a newline), or "" when the
 /// command line names no unknown command or option with a near neighbour. `args` are the
 /// arguments after the program's name.

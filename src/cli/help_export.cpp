@@ -1,5 +1,7 @@
 #include "cli/help_export.hpp"
 
+#include "cli/command_line_hint.hpp"
+
 #include <sstream>
 #include <vector>
 
@@ -33,15 +35,6 @@ std::string option_label(const CLI::Option& o) {
   const std::string type = o.get_type_name();
   if (o.get_type_size() != 0 && !type.empty() && !o.get_positional()) label += " " + type;
   return label;
-}
-
-std::vector<std::string> option_words(const CLI::App& cmd) {
-  std::vector<std::string> words;
-  for (const CLI::Option* o : cmd.get_options()) {
-    for (const std::string& l : o->get_lnames()) words.push_back("--" + l);
-    for (const std::string& s : o->get_snames()) words.push_back("-" + s);
-  }
-  return words;
 }
 
 }  // namespace
@@ -80,7 +73,7 @@ std::string bash_completion(CLI::App& app) {
     << "    \"\") words=\"" << names << " --help --version\" ;;\n";
   for (CLI::App* cmd : commands_of(app)) {
     std::string words;
-    for (const std::string& w : option_words(*cmd)) words += (words.empty() ? "" : " ") + w;
+    for (const std::string& w : option_flags(*cmd)) words += (words.empty() ? "" : " ") + w;
     b << "    " << cmd->get_name() << ") words=\"" << words << "\" ;;\n";
   }
   b << "  esac\n"

@@ -248,6 +248,20 @@ void all_blocks(const NeighbourGrid& g, const RepelLaw& law, const RepelLawSingl
   }
 }
 
+// Calls f.operator()<a, b>() with the two run-time flags as compile-time ones, so that each of the
+// four kernels is compiled without the tests it does not need.
+template <class F>
+void with_flags(bool a, bool b, F&& f) {
+  if (a && b)
+    f.template operator()<true, true>();
+  else if (a)
+    f.template operator()<true, false>();
+  else if (b)
+    f.template operator()<false, true>();
+  else
+    f.template operator()<false, false>();
+}
+
 }  // namespace
 
 void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Forces& f,
@@ -261,29 +275,13 @@ void add_boid_forces(const Model& m, const NeighbourGrid& g, ForceScratch& s, Fo
   const RepelLawSingle single(m);
   const bool all_near = law.cut2 >= cut2, all_align = align2 >= cut2;
   const bool nematic = m.align_mode == AlignMode::nematic;
-  const auto run = [&]<bool kAllNear, bool kAllAlign>() {
-    const auto with = [&]<bool kSingle, bool kNematic>() {
+  const bool mixed = m.pair_precision == PairPrecision::mixed;
+  with_flags(all_near, all_align, [&]<bool kAllNear, bool kAllAlign>() {
+    with_flags(mixed, nematic, [&]<bool kSingle, bool kNematic>() {
       all_blocks<kAllNear, kAllAlign, kSingle, kNematic>(g, law, single, cut2, align2, s, threads,
                                                          block_cut);
-    };
-    const bool mixed = m.pair_precision == PairPrecision::mixed;
-    if (mixed && nematic)
-      with.template operator()<true, true>();
-    else if (mixed)
-      with.template operator()<true, false>();
-    else if (nematic)
-      with.template operator()<false, true>();
-    else
-      with.template operator()<false, false>();
-  };
-  if (all_near && all_align)
-    run.template operator()<true, true>();
-  else if (all_near)
-    run.template operator()<true, false>();
-  else if (all_align)
-    run.template operator()<false, true>();
-  else
-    run.template operator()<false, false>();
+    });
+  });
 
   const BoidSums* sums = s.sums.data();
   const unsigned char* aligns = s.aligns.data();

@@ -102,23 +102,6 @@ class Cursor {
 constexpr std::uint64_t kMaxCheckpointStep = std::uint64_t{1} << 62;
 
 // A checkpoint holds the state of a run that had not failed: every value finite.
-void check_finite(const State& s, const std::string& source) {
-  const auto check = [&](const std::vector<double>& v, const char* kind, const char* what) {
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (!std::isfinite(v[i]))
-        throw FormatError(source + ": corrupt checkpoint: " + kind + " " + std::to_string(i) +
-                          " has a non-finite " + what + " (" + std::to_string(v[i]) + ")");
-  };
-  check(s.x, "boid", "x");
-  check(s.y, "boid", "y");
-  check(s.vx, "boid", "vx");
-  check(s.vy, "boid", "vy");
-  check(s.nx, "node", "x");
-  check(s.ny, "node", "y");
-  check(s.ux, "node", "vx");
-  check(s.uy, "node", "vy");
-}
-
 // The Observables in declaration order: the reals, then the two integers.
 constexpr int kObservableReals = 12;
 
@@ -319,7 +302,8 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
     fail("corrupt checkpoint: it holds " + std::to_string(n_boids) + " boids and " +
          std::to_string(n_nodes) + " nodes, but its parameters have n_boids = " +
          std::to_string(c.params.n_boids) + " and n_nodes = " + std::to_string(c.params.n_nodes));
-  check_finite(c.state, source);
+  if (const auto bad = first_non_finite(c.state))
+    throw FormatError(source + ": corrupt checkpoint: " + *bad);
   if (version >= 2) c.samples = read_samples(in, source);
   std::int64_t last = 0;
   for (std::size_t k = 0; k < c.samples.size(); ++k) {

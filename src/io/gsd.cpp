@@ -12,6 +12,7 @@
 
 #include "io/file_name.hpp"
 #include "io/input_limits.hpp"
+#include "io/state_csv.hpp"
 #include "io/text_file.hpp"
 
 namespace boidloop::io {
@@ -571,20 +572,7 @@ GsdFrame GsdReader::read_frame(std::int64_t frame_spec) const {
   place(in.position, true, s.x, s.y, s.nx, s.ny);
   place(in.velocity, false, s.vx, s.vy, s.ux, s.uy);
   // A trajectory holds finite states only (a run that turns non-finite writes no such frame).
-  const auto check_finite = [&](const std::vector<double>& v, const char* kind, const char* what) {
-    for (std::size_t i = 0; i < v.size(); ++i)
-      if (!std::isfinite(v[i]))
-        throw FormatError(in.where() + kind + " " + std::to_string(i) + " has a non-finite " +
-                          what + " (" + std::to_string(v[i]) + ")");
-  };
-  check_finite(s.x, "boid", "x");
-  check_finite(s.y, "boid", "y");
-  check_finite(s.vx, "boid", "vx");
-  check_finite(s.vy, "boid", "vy");
-  check_finite(s.nx, "node", "x");
-  check_finite(s.ny, "node", "y");
-  check_finite(s.ux, "node", "vx");
-  check_finite(s.uy, "node", "vy");
+  if (const auto bad = first_non_finite(s)) throw FormatError(in.where() + *bad);
   in.out.exact = in.n == 0 || (in.position.exact && in.velocity.exact);
 
   for (const GsdChunkInfo* c : file_.chunks(in.frame)) {

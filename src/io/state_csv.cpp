@@ -175,4 +175,28 @@ State read_state_csv(const std::string& path) {
   return parse_state_csv(read_text<FormatError>(path, "state file", kStateCsvLimit), path);
 }
 
+std::optional<std::string> first_non_finite(const State& s) {
+  const struct {
+    const std::vector<double>& v;
+    const char* kind;
+    const char* what;
+  } arrays[] = {{s.x, "boid", "x"},   {s.y, "boid", "y"},  {s.vx, "boid", "vx"},
+                {s.vy, "boid", "vy"}, {s.nx, "node", "x"}, {s.ny, "node", "y"},
+                {s.ux, "node", "vx"}, {s.uy, "node", "vy"}};
+  for (const auto& a : arrays)
+    for (std::size_t i = 0; i < a.v.size(); ++i)
+      if (!std::isfinite(a.v[i])) {
+        std::string m = a.kind;
+        m += ' ';
+        m += std::to_string(i);
+        m += " has a non-finite ";
+        m += a.what;
+        m += " (";
+        m += std::to_string(a.v[i]);
+        m += ')';
+        return m;
+      }
+  return std::nullopt;
+}
+
 }  // namespace boidloop::io

@@ -3,6 +3,7 @@
 // boundary nodes in loop order. Numbers have 17 significant digits, so every double reads back
 // bit for bit.
 
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -26,6 +27,10 @@ std::string state_to_csv(const State& s);
 /// 5 nodes with finite numbers. Accepts LF or CRLF line endings and a final newline. The returned
 /// State has step 0. Throws FormatError naming `source`:line.
 State parse_state_csv(std::string_view text, const std::string& source);
+
+/// "node 4 has a non-finite vy (nan)" for the first non-finite value of a state read from a file
+/// (a checkpoint, a trajectory frame: files that hold finite states only), or nothing.
+std::optional<std::string> first_non_finite(const State& s);
 
 /// Reads and parses a file, a regular one of at most kStateCsvLimit bytes (io/input_limits.hpp); a
 /// file that cannot be read throws FormatError too.
