@@ -111,6 +111,9 @@ std::string args_text(const std::vector<std::string>& args) {
   return out;
 }
 
+// The boundaries of every chunk and of the header of the good trajectory (defined below).
+std::vector<std::size_t> gsd_boundaries(const std::string& file);
+
 class BadFiles : public CliTest {
  protected:
   void SetUp() override {
@@ -184,6 +187,17 @@ class BadFiles : public CliTest {
     std::function<bool(const std::string& dir, const std::string& file)> valid;  // absolute paths
     bool cuts_refused = false, flips_refused = false;
   };
+
+  // The good run's trajectory, cut at its chunk and frame boundaries and flipped.
+  FileKind trajectory_kind() {
+    FileKind k;
+    k.good_bytes = good("trajectory.gsd");
+    k.boundaries = gsd_boundaries(path("good/trajectory.gsd").string());
+    k.n_flips = 70;
+    k.limit = io::kGsdLimit;
+    k.target_name = "trajectory.gsd";
+    return k;
+  }
 
   void add_cases(std::vector<Case>& cases, const FileKind& k) {
     const auto add = [&](std::string what, Damage damage, auto&& write_target) {
@@ -456,12 +470,7 @@ TEST_F(BadFiles, StateCsvs) {
 
 TEST_F(BadFiles, TrajectoriesForRunInit) {
   std::vector<Case> cases;
-  FileKind k;
-  k.good_bytes = good("trajectory.gsd");
-  k.boundaries = gsd_boundaries(path("good/trajectory.gsd").string());
-  k.n_flips = 70;
-  k.limit = io::kGsdLimit;
-  k.target_name = "trajectory.gsd";
+  FileKind k = trajectory_kind();
   k.args = [](const std::string& d, const std::string& file) {
     return with({"run", "--init", file}, with(kShortRun, {"--out", out_of(d)}));
   };
@@ -474,12 +483,7 @@ TEST_F(BadFiles, TrajectoriesForRunInit) {
 
 TEST_F(BadFiles, TrajectoriesForRender) {
   std::vector<Case> cases;
-  FileKind k;
-  k.good_bytes = good("trajectory.gsd");
-  k.boundaries = gsd_boundaries(path("good/trajectory.gsd").string());
-  k.n_flips = 70;
-  k.limit = io::kGsdLimit;
-  k.target_name = "trajectory.gsd";
+  FileKind k = trajectory_kind();
   k.args = [](const std::string& d, const std::string& file) {
     return std::vector<std::string>{"render", file, "--out", d + "/picture.png"};
   };
@@ -536,12 +540,8 @@ TEST_F(BadFiles, RunDirectoriesForAnalyze) {
   c.args = args;
   c.valid = valid;
   add_cases(cases, c);
-  FileKind g;  // its trajectory.gsd damaged
-  g.good_bytes = trajectory;
-  g.boundaries = gsd_boundaries(path("good/trajectory.gsd").string());
+  FileKind g = trajectory_kind();  // its trajectory.gsd damaged
   g.n_flips = 60;
-  g.limit = io::kGsdLimit;
-  g.target_name = "trajectory.gsd";
   g.make_dir = [this, config](const std::string& d) {
     testing::write_file(path(d) / "config.toml", config);
   };
