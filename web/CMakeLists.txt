@@ -17,6 +17,8 @@ add_compile_options(-O2 -Wall -Wextra -Werror -ffp-contract=off -fno-fast-math -
                     -fno-trapping-math -fwasm-exceptions)
 
 file(GLOB sources CONFIGURE_DEPENDS ${BOIDLOOP_ROOT}/src/core/*.cpp ${BOIDLOOP_ROOT}/src/analysis/*.cpp)
+# The profile keys' arithmetic, which does no I/O: the page evaluates them as the command line does.
+list(APPEND sources ${BOIDLOOP_ROOT}/src/io/expression.cpp ${BOIDLOOP_ROOT}/src/io/loop_profile.cpp)
 add_executable(boidloop_wasm ${sources} src/bindings.cpp)
 target_include_directories(boidloop_wasm PRIVATE ${BOIDLOOP_ROOT}/src)
 target_compile_definitions(boidloop_wasm PRIVATE BOIDLOOP_VERSION="web")

@@ -11,6 +11,7 @@
 #include "core/model.hpp"
 #include "core/params_toml.hpp"
 #include "io/config.hpp"
+#include "io/loop_profile.hpp"
 
 namespace boidloop::python {
 
@@ -36,7 +37,7 @@ PyObject* params_type_error = nullptr;
 
 // The key's value as the Python type a config file would give it.
 py::object get_key(const Params& p, const KeySpec& spec) {
-  if (spec.type == KeyType::choice) return py::str(get_text(p, spec));
+  if (spec.type == KeyType::choice || spec.type == KeyType::text) return py::str(get_text(p, spec));
   // Every integer range ends below 2^53, so the double holds the integer exactly.
   if (spec.type == KeyType::integer) return py::int_(static_cast<long long>(spec.get(p)));
   return py::float_(spec.get(p));
@@ -73,7 +74,9 @@ std::string repr(const Params& p) {
     if (!first) out += ", ";
     first = false;
     out += std::string(s.name) + "=";
-    out += s.type == KeyType::choice ? "'" + get_text(p, s.name) + "'" : get_text(p, s.name);
+    out += s.type == KeyType::choice || s.type == KeyType::text
+               ? py::repr(py::str(get_text(p, s.name))).cast<std::string>()
+               : get_text(p, s.name);
   }
   return out + ")";
 }
@@ -94,6 +97,8 @@ py::dict key_table() {
       py::list choices;
       for (const std::string_view c : choice_list(s)) choices.append(std::string(c));
       row["choices"] = choices;
+    } else if (s.type == KeyType::text) {
+      row["max_length"] = kMaxTextValue;
     } else {
       row["min"] = s.min;
       row["max"] = s.max;
@@ -109,7 +114,7 @@ py::dict key_table() {
 // Every constraint of core/model.hpp's check(), as `boidloop info` lists them.
 py::list constraints(const Params& p) {
   py::list out;
-  for (const Constraint& c : check(p)) {
+  for (const Constraint& c : check(p, io::loop_profile(p))) {
     py::dict row;
     row["id"] = c.id;
     row["description"] = c.description;
@@ -136,6 +141,18 @@ void set_key(Params& p, const std::string& name, const py::handle& value) {
       throw_type_error(name + " = " + describe_value(value) + ": must be " + describe_range(*spec) +
                        " (a str)");
     err = set_choice(p, name, value.cast<std::string>());
+  } else if (spec->type == KeyType::text) {
+    // A profile: an expression in s as a str, or one factor per node as a sequence of numbers.
+    if (py::isinstance<py::str>(value)) {
+      err = set_text(p, name, value.cast<std::string>());
+    } else if (!is_bool && py::isinstance<py::sequence>(value) && py::len(value) > 0) {
+      std::vector<double> factors;
+      for (const py::handle x : value) factors.push_back(to_double(name, *spec, x));
+      err = set_text(p, name, io::profile_list_text(factors));
+    } else {
+      throw_type_error(name + " = " + describe_value(value) + ": must be " + describe_range(*spec) +
+                       " (a str) or a sequence of numbers");
+    }
   } else if (spec->type == KeyType::integer) {
     // An int, or what has __index__ (numpy.int64 from numpy.arange); never 200.0.
     if (is_bool || !PyIndex_Check(value.ptr()))

@@ -18,6 +18,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/gsd.hpp"
+#include "io/loop_profile.hpp"
 
 namespace boidloop::python {
 
@@ -37,10 +38,10 @@ std::string shown(double v) {
 
 // The hard limits of core/model.hpp, as `boidloop run` checks them: a dt that makes the
 // integrator unstable is a ValueError unless allowed. (Soft constraints: Params.constraints().)
-const Params& stable(const Params& p, bool allow_unstable) {
+const Params& stable(const Params& p, const LoopProfile& f, bool allow_unstable) {
   if (allow_unstable) return p;
   std::string broken;
-  for (const Constraint& c : check(p)) {
+  for (const Constraint& c : check(p, f)) {
     if (c.ok || c.severity != Severity::hard) continue;
     broken += "; " + c.id + ": " + c.description + ": " + shown(c.value) + " should be " +
               (c.upper ? "< " : ">= ") + shown(c.limit);
@@ -48,15 +49,23 @@ const Params& stable(const Params& p, bool allow_unstable) {
   if (broken.empty()) return p;
   throw py::value_error("dt = " + shown(p.dt) + " breaks the stability limit of " +
                         std::string(to_string(p.integrator)) + broken + "; use dt < " +
-                        shown(max_stable_dt(p)) + ", or allow_unstable=True to run anyway");
+                        shown(max_stable_dt(p, f)) + ", or allow_unstable=True to run anyway");
+}
+
+// The simulation of `p` with its loop's factors (io/loop_profile.hpp), from `start` or from the
+// initial conditions.
+Simulation make_simulation(const Params& p, std::optional<State> start, bool allow_unstable) {
+  LoopProfile f = io::loop_profile(p);
+  stable(p, f, allow_unstable);
+  if (start) return Simulation(p, std::move(*start), std::move(f));
+  return Simulation(p, std::move(f));
 }
 
 class PySimulation {
  public:
   PySimulation(const Params& p, std::optional<State> start, std::optional<int> threads,
                bool allow_unstable)
-      : sim_(start ? Simulation(stable(p, allow_unstable), std::move(*start))
-                   : Simulation(stable(p, allow_unstable))),
+      : sim_(make_simulation(p, std::move(start), allow_unstable)),
         samples_(ObserveOptions{p.border_band}),
         allow_unstable_(allow_unstable) {
     set_threads(threads.value_or(max_threads()));
@@ -82,7 +91,8 @@ class PySimulation {
 
   void set_params(const Params& p) {
     check_idle();
-    sim_.set_params(stable(p, allow_unstable_));
+    LoopProfile f = io::loop_profile(p);
+    sim_.set_params(stable(p, f, allow_unstable_), std::move(f));
     samples_ = TimeSeries(ObserveOptions{p.border_band});
   }
 

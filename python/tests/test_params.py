@@ -135,6 +135,8 @@ def _shortest(v):
 def _inside_and_outside(key):
     """A value inside the key's range (not its default) and values just outside it, as the
     command line's test of every surface (tests/cli/param_surfaces_test.cpp) takes them."""
+    if key["type"] == "str" and "choices" not in key:  # a text key: a profile
+        return "2 - s", [("2 -\ts", '"2 -\\u0009s"')]  # a control character
     if key["type"] == "str":
         return key["choices"][1], [("no_such_choice", '"no_such_choice"')]
     lo, hi = key["min"], key["max"]
@@ -164,7 +166,7 @@ def test_every_key_of_the_table_takes_its_range_and_refuses_the_rest_with_one_me
         with pytest.raises(ValueError) as e:
             boidloop.Params(**{name: value})
         assert str(e.value) == message
-        toml_value = f'"{value}"' if key["type"] == "str" else shown
+        toml_value = f'"{value}"' if "choices" in key else shown
         with pytest.raises(boidloop.ConfigError) as e:
             boidloop.Params.from_toml(f"[{key['table']}]\n{name} = {toml_value}\n", "c.toml")
         assert str(e.value) == "c.toml:2: " + message

@@ -3,6 +3,7 @@
 #include <charconv>
 
 #include "io/config.hpp"
+#include "io/loop_profile.hpp"
 
 namespace boidloop::cli {
 
@@ -33,6 +34,13 @@ Params resolve_params(const ConfigOptions& o) {
       throw io::ConfigError("--seed " + text + ": must be " + describe_range(*find_key("seed")));
   }
   if (auto err = validate(p)) throw io::ConfigError(*err);
+  // The file's profiles were evaluated when it was read: one that fails now was set, or had its
+  // n_nodes changed, by --set.
+  try {
+    io::loop_profile(p);
+  } catch (const io::ConfigError& e) {
+    throw io::ConfigError(std::string("--set: ") + e.what());
+  }
   return p;
 }
 

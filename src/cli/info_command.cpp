@@ -7,6 +7,7 @@
 #include "analysis/linear_theory.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
+#include "io/loop_profile.hpp"
 #include "io/summary.hpp"
 
 namespace boidloop::cli {
@@ -40,25 +41,31 @@ std::string info_text(const Params& p) {
   os << "Parameters (units R = v0 = M_boids = 1)\n";
   for (const auto& s : key_specs()) {
     std::snprintf(buf, sizeof buf, "  [%-5s] %-13s = %-14s %-28s %s; %s\n",
-                  std::string(s.table).c_str(), std::string(s.name).c_str(), get_text(p, s).c_str(),
-                  symbol_with_unit(s).c_str(), meaning_with_equation(s).c_str(),
-                  describe_range(s).c_str());
+                  std::string(s.table).c_str(), std::string(s.name).c_str(),
+                  clip_text(get_text(p, s), 40).c_str(), symbol_with_unit(s).c_str(),
+                  meaning_with_equation(s).c_str(), describe_range(s).c_str());
     os << buf;
   }
-  const Model m = derive(p);
+  const LoopProfile loop = io::loop_profile(p);
+  const Model m = derive(p, loop);
   os << "\nDerived\n";
   row(os, "m_boid", m.m_boid, "M_boids / N_boids");
   row(os, "m_node", m.m_node, "M_nodes / N_nodes");
   row(os, "delta_s", m.delta_s, "2 pi R / N_nodes, spring rest length");
   row(os, "k_s", m.k_s, "k_spring m_node");
+  if (m.profiled()) {
+    row(os, "lightest node", m.m_node_min(), "min of m_node f_mass(s_i), mass_profile");
+    row(os, "stiffest spring", m.k_s_max(), "max of k_s f_spring, k_spring_profile");
+    row(os, "largest alpha_i", m.alpha_bend_max(), "max of alpha_bend f_bend, alpha_bend_profile");
+  }
   row(os, "tension T", tension(p), "M_boids v0^2 / (2 pi R), Eq. (A7)");
   row(os, "line density mu", line_density(p), "M_nodes / (2 pi R)");
   row(os, "compression speed v_c", compression_speed(p), "Eq. (A2)");
   row(os, "steps", static_cast<double>(steps_for(p.t_max, p.dt)), "round(t_max / dt)");
-  row(os, "max stable dt", max_stable_dt(p), to_string(p.integrator).data());
+  row(os, "max stable dt", max_stable_dt(p, loop), to_string(p.integrator).data());
 
   os << "\nConstraints\n";
-  for (const auto& c : check(p)) {
+  for (const auto& c : check(p, loop)) {
     const char* verdict = c.ok ? "ok" : (c.severity == Severity::hard ? "FAIL" : "warn");
     std::snprintf(buf, sizeof buf, "  %-4s %-14s %-11.4g %s %-11.4g %s\n", verdict, c.id.c_str(),
                   c.value, c.upper ? "< " : ">=", c.limit, c.description.c_str());
@@ -86,6 +93,10 @@ std::string cell(std::string_view text) {
   }
   return out;
 }
+// A default as the table shows it: a text key's in quotes, so that "" is seen.
+std::string shown(const KeySpec& s, const std::string& value) {
+  return s.type == KeyType::text ? "\"" + value + "\"" : value;
+}
 }  // namespace
 
 std::string keys_markdown() {
@@ -98,8 +109,9 @@ std::string keys_markdown() {
     const std::string value = get_text(defaults, s);
     out += "| " + std::string(s.table) + " | `" + std::string(s.name) + "` | " +
            (symbol.empty() ? "–" : symbol) + " | " + cell(meaning_with_equation(s)) + " | " +
-           (s.type == KeyType::choice ? "`" + value + "`" : value) + " | " +
-           cell(describe_range(s)) + (s.needs_reset ? "; fixes the start" : "") + " |\n";
+           (s.type == KeyType::choice || s.type == KeyType::text ? "`" + shown(s, value) + "`"
+                                                                 : value) +
+           " | " + cell(describe_range(s)) + (s.needs_reset ? "; fixes the start" : "") + " |\n";
   }
   return out;
 }

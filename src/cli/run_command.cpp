@@ -17,6 +17,7 @@
 #include "io/config.hpp"
 #include "io/dir_lock.hpp"
 #include "io/gsd.hpp"
+#include "io/loop_profile.hpp"
 #include "io/run_files.hpp"
 #include "io/state_csv.hpp"
 #include "io/suggest.hpp"
@@ -86,7 +87,7 @@ std::string default_out_dir() {
 // The soft constraints --no-warn names; InputError for a name that is none of them.
 std::vector<std::string> silenced(const Params& p, const RunOptions& o) {
   std::vector<std::string> soft;
-  for (const auto& c : check(p))
+  for (const auto& c : check(p, io::loop_profile(p)))
     if (c.severity == Severity::soft) soft.push_back(c.id);
   for (const std::string& id : o.no_warn) {
     if (std::find(soft.begin(), soft.end(), id) != soft.end()) continue;
@@ -104,8 +105,9 @@ std::vector<std::string> silenced(const Params& p, const RunOptions& o) {
 // that --no-warn does not name.
 bool check_constraints(const Params& p, const RunOptions& o) {
   const std::vector<std::string> quiet = silenced(p, o);
+  const LoopProfile loop = io::loop_profile(p);
   std::string hard, soft;
-  for (const auto& c : check(p)) {
+  for (const auto& c : check(p, loop)) {
     if (c.ok) continue;
     if (c.severity == Severity::soft && std::find(quiet.begin(), quiet.end(), c.id) != quiet.end())
       continue;
@@ -123,7 +125,8 @@ bool check_constraints(const Params& p, const RunOptions& o) {
   std::fprintf(stderr,
                "boidloop: error: dt = %g breaks the stability limit of %s:\n%s"
                "  use dt < %g, or --allow-unstable to run anyway\n",
-               p.dt, std::string(to_string(p.integrator)).c_str(), hard.c_str(), max_stable_dt(p));
+               p.dt, std::string(to_string(p.integrator)).c_str(), hard.c_str(),
+               max_stable_dt(p, loop));
   return false;
 }
 

@@ -31,13 +31,24 @@ double spring_energy(const Model& m, const State& s) {
   for (int i = 0; i < n; ++i) {
     const int j = (i + n - 1) % n;
     const double r = distance(s.nx[i] - s.nx[j], s.ny[i] - s.ny[j]);
-    e += 0.5 * m.k_s * (r - m.delta_s) * (r - m.delta_s);
+    const double k = m.profiled() ? m.k_s_spring[j] : m.k_s;  // spring j -> j+1 = i
+    e += 0.5 * k * (r - m.delta_s) * (r - m.delta_s);
   }
   return e;
 }
 
 double bend_energy(const Model& m, const State& s) {
   const int n = s.n_nodes();
+  if (m.profiled()) {  // sum_i alpha_i |D_i|^2 / (2 Ds^3)
+    double e = 0;
+    for (int i = 0; i < n; ++i) {
+      const int im1 = (i + n - 1) % n, ip1 = (i + 1) % n;
+      const double dx = s.nx[im1] - 2.0 * s.nx[i] + s.nx[ip1];
+      const double dy = s.ny[im1] - 2.0 * s.ny[i] + s.ny[ip1];
+      e += m.alpha_node[i] * (dx * dx + dy * dy);
+    }
+    return 0.5 * e / (m.delta_s * m.delta_s * m.delta_s);
+  }
   const double c = m.alpha_bend / (m.delta_s * m.delta_s * m.delta_s);
   double e = 0;
   for (int i = 0; i < n; ++i) {
@@ -63,8 +74,9 @@ double interact_energy(const Model& m, const State& s) {
 double kinetic_energy(const Model& m, const State& s) {
   double eb = 0, en = 0;
   for (int i = 0; i < s.n_boids(); ++i) eb += s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
-  for (int i = 0; i < s.n_nodes(); ++i) en += s.ux[i] * s.ux[i] + s.uy[i] * s.uy[i];
-  return 0.5 * (m.m_boid * eb + m.m_node * en);
+  for (int i = 0; i < s.n_nodes(); ++i)
+    en += (m.profiled() ? m.m_nodes[i] : 1.0) * (s.ux[i] * s.ux[i] + s.uy[i] * s.uy[i]);
+  return 0.5 * (m.m_boid * eb + (m.profiled() ? en : m.m_node * en));
 }
 
 }  // namespace boidloop

@@ -70,6 +70,7 @@ struct BendLaw {
 struct SpringLaw {
   double k_s, rest;
   explicit SpringLaw(const Model& m) : k_s(m.k_s), rest(m.delta_s) {}
+  SpringLaw(double k, double rest_length) : k_s(k), rest(rest_length) {}
   void add(double dx, double dy, double& fx, double& fy) const {
     const double r = std::sqrt(dx * dx + dy * dy);
     if (r == 0) return;

@@ -70,6 +70,19 @@ void advance_with_noise(const Model& m, const VelocityNoise& noise, const Forces
   });
 }
 
+// The nodes of a loop that varies (Model::profiled): each with dt / m_i.
+void advance_nodes(const Model& m, const Forces& f, State& s, int threads) {
+  const bool semi = m.integrator == Integrator::semi_implicit;
+  const double dt = m.dt;
+  parallel_for(threads, s.n_nodes(), [&](int i) {
+    const double dt_over_m = dt / m.m_nodes[i];
+    if (!semi) s.nx[i] += dt * s.ux[i], s.ny[i] += dt * s.uy[i];
+    s.ux[i] += dt_over_m * f.nx[i];
+    s.uy[i] += dt_over_m * f.ny[i];
+    if (semi) s.nx[i] += dt * s.ux[i], s.ny[i] += dt * s.uy[i];
+  });
+}
+
 }  // namespace
 
 void integrate(const Model& m, const Forces& f, State& s, int threads, const int* ids) {
@@ -81,7 +94,10 @@ void integrate(const Model& m, const Forces& f, State& s, int threads, const int
   } else {
     advance(m.integrator, m.dt, m.dt / m.m_boid, f.bx, f.by, s.x, s.y, s.vx, s.vy, threads);
   }
-  advance(m.integrator, m.dt, m.dt / m.m_node, f.nx, f.ny, s.nx, s.ny, s.ux, s.uy, threads);
+  if (m.profiled())
+    advance_nodes(m, f, s, threads);
+  else
+    advance(m.integrator, m.dt, m.dt / m.m_node, f.nx, f.ny, s.nx, s.ny, s.ux, s.uy, threads);
   ++s.step;
 }
 

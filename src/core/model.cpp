@@ -14,17 +14,19 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // The highest boundary frequencies: the zig-zag mode k = pi/Delta s, where a spring chain has
 // omega^2 = 4 k_s/m_node and the five-point stencil of Eq. (15) has eigenvalue 16/Delta s^4.
+// Along a varying loop, the same with the lightest node, the stiffest spring and the largest
+// alpha_i: bounds, since each row of the stiffness over the mass sums to at most these.
 double omega2_springs(const Model& m) {
-  return 4.0 * m.k_s / m.m_node;
+  return 4.0 * m.k_s_max() / m.m_node_min();
 }
 double omega2_bending(const Model& m) {
-  return 16.0 * m.alpha_bend / (m.m_node * m.delta_s * m.delta_s * m.delta_s);
+  return 16.0 * m.alpha_bend_max() / (m.m_node_min() * m.delta_s * m.delta_s * m.delta_s);
 }
 
 // Node-boid stiffness is largest at contact: d/dr of F e^{-r/d} is F/d at r = 0, acting on the
 // reduced mass of the pair.
 double omega2_interact(const Model& m) {
-  const double reduced = m.m_boid * m.m_node / (m.m_boid + m.m_node);
+  const double reduced = m.m_boid * m.m_node_min() / (m.m_boid + m.m_node_min());
   return m.f_interact / m.d_interact / reduced;
 }
 
@@ -54,9 +56,56 @@ Constraint make(std::string id, std::string description, double value, double li
   return {std::move(id), std::move(description), value, limit, upper, severity, ok};
 }
 
+// Whether every factor is the first (a uniform profile, which folds into the scalar).
+bool uniform(const std::vector<double>& f) {
+  for (double x : f)
+    if (x != f.front()) return false;
+  return true;
+}
+
+double largest(const std::vector<double>& v, double otherwise) {
+  return v.empty() ? otherwise : *std::max_element(v.begin(), v.end());
+}
+
+// The per-node arrays of a loop whose factors vary: alpha_i, m_i (the mass factors scaled to
+// mean 1), k_s,i. A uniform list becomes its scalar times the factor, so that a profile of ones
+// gives the bits of none.
+void apply_profile(const LoopProfile& f, Model& m) {
+  const std::size_t n = static_cast<std::size_t>(m.n_nodes);
+  const bool bend = !f.bend.empty() && !uniform(f.bend);
+  const bool mass = !f.mass.empty() && !uniform(f.mass);
+  const bool spring = !f.spring.empty() && !uniform(f.spring);
+  if (!f.bend.empty() && !bend) m.alpha_bend *= f.bend.front();
+  if (!f.spring.empty() && !spring) m.k_s *= f.spring.front();
+  if (!bend && !mass && !spring) return;
+  m.alpha_node.assign(n, m.alpha_bend);
+  m.m_nodes.assign(n, m.m_node);
+  m.k_s_spring.assign(n, m.k_s);
+  double mean = 0;
+  if (mass) {
+    for (double x : f.mass) mean += x;
+    mean /= static_cast<double>(n);
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (bend) m.alpha_node[i] = m.alpha_bend * f.bend[i];
+    if (mass) m.m_nodes[i] = m.m_node * (f.mass[i] / mean);
+    if (spring) m.k_s_spring[i] = m.k_s * f.spring[i];
+  }
+}
+
 }  // namespace
 
-Model derive(const Params& p) {
+double Model::m_node_min() const {
+  return m_nodes.empty() ? m_node : *std::min_element(m_nodes.begin(), m_nodes.end());
+}
+double Model::k_s_max() const {
+  return largest(k_s_spring, k_s);
+}
+double Model::alpha_bend_max() const {
+  return largest(alpha_node, alpha_bend);
+}
+
+Model derive(const Params& p, const LoopProfile& f) {
   Model m;
   m.n_boids = p.n_boids;
   m.n_nodes = p.n_nodes;
@@ -81,6 +130,7 @@ Model derive(const Params& p) {
   m.dt = p.dt;
   m.integrator = p.integrator;
   m.pair_precision = p.pair_precision;
+  apply_profile(f, m);
   return m;
 }
 
@@ -94,26 +144,29 @@ double compression_speed(const Params& p) {
   return std::sqrt(p.k_spring) * kTwoPi / p.n_nodes;
 }
 
-std::vector<Constraint> check(const Params& p) {
-  const Model m = derive(p);
+std::vector<Constraint> check(const Params& p, const LoopProfile& f) {
+  const Model m = derive(p, f);
   const double dt = p.dt;
   const Integrator integ = p.integrator;
   const std::string scheme =
       integ == Integrator::semi_implicit ? "semi-implicit Euler" : "explicit Euler";
   std::vector<Constraint> c;
 
+  const double m_min = m.m_node_min(), alpha_max = m.alpha_bend_max();
   c.push_back(make("A3", "dt < sqrt(m_node/k_s): compression wave crosses a spring", dt,
-                   std::sqrt(m.m_node / m.k_s), true, Severity::soft));
-  const double a5 = m.alpha_bend > 0
-                        ? std::sqrt(m.m_node / (m.alpha_bend * m.delta_s)) * m.delta_s * m.delta_s
-                        : kInf;
+                   std::sqrt(m_min / m.k_s_max()), true, Severity::soft));
+  const double a5 =
+      alpha_max > 0 ? std::sqrt(m_min / (alpha_max * m.delta_s)) * m.delta_s * m.delta_s : kInf;
   c.push_back(make("A5", "dt < sqrt(m_node/(alpha_bend Ds)) Ds^2: bending wave at k = 1/Ds", dt, a5,
                    true, Severity::soft));
   const double a6 = std::min(
       {m.delta_s, std::sqrt(std::numbers::pi / p.n_boids), m.d_repel, m.d_align, m.d_interact});
   c.push_back(make("A6", "dt v0 < min(Ds, sqrt(pi R^2/N_boids), d_repel, d_align, d_interact)", dt,
                    a6, true, Severity::soft));
-  const double eps_ks = p.n_nodes / (kTwoPi * kTwoPi * m.k_s);
+  // The weakest spring stretches most under the loop's one tension.
+  const double k_min =
+      m.k_s_spring.empty() ? m.k_s : *std::min_element(m.k_s_spring.begin(), m.k_s_spring.end());
+  const double eps_ks = p.n_nodes / (kTwoPi * kTwoPi * k_min);
   c.push_back(make("A8", "eps_ks = M_boids v0^2 N_nodes/((2 pi R)^2 k_s) < 1: springs near rest",
                    eps_ks, 1.0, true, Severity::soft));
   const double a9 = m.d_repel > 0 ? p.u_repel / m.d_repel : 0.0;
@@ -147,9 +200,9 @@ std::vector<Constraint> check(const Params& p) {
   return c;
 }
 
-double max_stable_dt(const Params& p) {
+double max_stable_dt(const Params& p, const LoopProfile& f) {
   double limit = kInf;
-  for (const auto& c : check(p))
+  for (const auto& c : check(p, f))
     if (c.severity == Severity::hard) limit = std::min(limit, c.limit);
   return limit;
 }

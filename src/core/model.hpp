@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/loop_profile.hpp"
 #include "core/params.hpp"
 
 namespace boidloop {
@@ -31,7 +32,12 @@ struct Model {
   AlignMode align_mode = AlignMode::polar;
   double alpha_cohere = 0;  // 0: no cohesion
   double d_cohere = 0;
-  std::uint64_t seed = 0;  // the noise draws of a step (integrator.hpp)
+  // The loop along its length (LoopProfile): all three filled, one entry per node, where any
+  // profile varies; all empty where none does (a uniform factor folds into alpha_bend, k_s).
+  std::vector<double> alpha_node;  // alpha_i = alpha_bend f_bend(s_i)
+  std::vector<double> m_nodes;     // m_i = m_node f_mass(s_i), mean m_node
+  std::vector<double> k_s_spring;  // k_s,i of spring i -> i+1
+  std::uint64_t seed = 0;          // the noise draws of a step (integrator.hpp)
   double dt = 0;
   Integrator integrator = Integrator::semi_implicit;
   PairPrecision pair_precision = PairPrecision::double_precision;
@@ -43,12 +49,20 @@ struct Model {
   bool cohesion() const { return alpha_cohere > 0; }
   /// What the grid's pair search must reach: cut_boid(), and d_cohere where cohesion is on.
   double cut_grid() const { return cohesion() && d_cohere > cut_boid() ? d_cohere : cut_boid(); }
+  /// Whether the loop varies along its length (the per-node arrays are filled).
+  bool profiled() const { return !m_nodes.empty(); }
+  /// The extremes the stability limits use: the lightest node, the stiffest spring, the largest
+  /// bending moment.
+  double m_node_min() const;
+  double k_s_max() const;
+  double alpha_bend_max() const;
   /// Whether the integrator turns or reverses velocities.
   bool velocity_noise() const { return noise_rot > 0 || reverse_rate > 0; }
 };
 
-/// The derived constants of `p`. `p` must be valid (validate(p) empty).
-Model derive(const Params& p);
+/// The derived constants of `p` with the loop's factors `f`. `p` must be valid (validate(p)
+/// empty) and `f` go with it (check_profile(p, f) empty).
+Model derive(const Params& p, const LoopProfile& f = {});
 
 enum class Severity {
   hard,  // breaking it makes the integrator unstable: `run` refuses
@@ -67,11 +81,12 @@ struct Constraint {
 };
 
 /// Every constraint of the Appendix (A3, A5, A6, A8, A9, A10) and the stability limits of the
-/// chosen integrator (boundary springs and bending, node-boid stiffness).
-std::vector<Constraint> check(const Params& p);
+/// chosen integrator (boundary springs and bending, node-boid stiffness), for the loop's factors
+/// `f` (the lightest node, the stiffest spring, the largest alpha_i).
+std::vector<Constraint> check(const Params& p, const LoopProfile& f = {});
 
 /// The largest stable dt of the chosen integrator (the minimum of its hard limits).
-double max_stable_dt(const Params& p);
+double max_stable_dt(const Params& p, const LoopProfile& f = {});
 
 /// Boundary quantities of Appendix A2, A4 and A7.
 double tension(const Params& p);            // T = M_boids v0^2 / (2 pi R), Eq. (A7)

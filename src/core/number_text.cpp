@@ -1,5 +1,6 @@
 #include "core/number_text.hpp"
 
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdint>
@@ -92,6 +93,30 @@ std::string shortest_text(double v) {
   return std::string(buf, res.ptr);
 #else
   return shortest_text_portable(v);
+#endif
+}
+
+}  // namespace boidloop
+
+namespace boidloop {
+
+std::size_t read_number(std::string_view text, double& value) {
+#if defined(__cpp_lib_to_chars)
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  return ec == std::errc() ? static_cast<std::size_t>(end - text.data()) : 0;
+#else
+  // strtod also takes leading spaces, '+' and hexadecimal, which from_chars refuses: the number
+  // is only the characters a decimal may hold, read from a terminated copy.
+  std::size_t n = 0;
+  while (n < text.size() && (std::isalnum(static_cast<unsigned char>(text[n])) || text[n] == '.' ||
+                             text[n] == '-' || text[n] == '+'))
+    ++n;
+  if (n == 0 || text[0] == '+' || text.substr(0, n).find_first_of("xX") != std::string_view::npos)
+    return 0;
+  const std::string copy(text.substr(0, n));
+  char* end = nullptr;
+  value = std::strtod(copy.c_str(), &end);
+  return static_cast<std::size_t>(end - copy.c_str());
 #endif
 }
 

@@ -47,6 +47,32 @@ constexpr KeySpec key(KeySpec s) {
   return s;
 }
 
+double no_number(const Params&) {
+  return std::nan("");
+}
+void ignore_number(Params&, double) {}
+
+template <auto Member>
+const std::string& read_string(const Params& p) {
+  return p.*Member;
+}
+
+template <auto Member>
+void write_string(Params& p, std::string_view v) {
+  p.*Member = std::string(v);
+}
+
+// A text key bound to its std::string member of Params.
+template <auto Member>
+constexpr KeySpec text_key(KeySpec s) {
+  s.type = KeyType::text;
+  s.get = &no_number;
+  s.set = &ignore_number;
+  s.get_string = &read_string<Member>;
+  s.set_string = &write_string<Member>;
+  return s;
+}
+
 constexpr KeySpec integer(KeySpec s, double min, double max) {
   s.type = KeyType::integer;
   s.min = min;
@@ -212,6 +238,26 @@ constexpr std::array kSpecs{
                                  .equation = "docs/model.md, Extensions",
                                  .slider = {0.003, 5, true}},
                                 1e-6, kClosed, 1e3)),
+    text_key<&Params::alpha_bend_profile>(
+        {.name = "alpha_bend_profile",
+         .table = "model",
+         .meaning = "bending moment along the loop: a factor on alpha_bend at node i, an "
+                    "expression in s = i/N_nodes (e.g. \"1 - 0.9*(s < 0.25)\") or a list of "
+                    "N_nodes factors >= 0; \"\": uniform",
+         .equation = "docs/model.md, Extensions"}),
+    text_key<&Params::mass_profile>(
+        {.name = "mass_profile",
+         .table = "model",
+         .meaning = "node mass along the loop: a factor on m_node at node i (expression in s = "
+                    "i/N_nodes or list), scaled to mean 1 so that mass_ratio keeps its meaning; "
+                    "\"\": uniform",
+         .equation = "docs/model.md, Extensions"}),
+    text_key<&Params::k_spring_profile>(
+        {.name = "k_spring_profile",
+         .table = "model",
+         .meaning = "spring constant along the loop: a factor on k_s of spring i -> i+1 "
+                    "(expression in s = (i + 1/2)/N_nodes or list); \"\": uniform",
+         .equation = "docs/model.md, Extensions"}),
     // [run]
     key<&Params::dt>(real({.name = "dt",
                            .table = "run",
@@ -341,6 +387,35 @@ bool in_range(const KeySpec& s, double v) {
   return lo && hi && (s.type == KeyType::real || v == std::floor(v));
 }
 
+// A text key's value: short enough, and printable ASCII (no control characters to corrupt a
+// config file or a terminal).
+bool valid_text(std::string_view v) {
+  if (v.size() > kMaxTextValue) return false;
+  return std::all_of(v.begin(), v.end(), [](char c) { return c >= 0x20 && c <= 0x7e; });
+}
+
+// `v` as a TOML basic string, as a message shows a text value (clip_text cuts it later): `"` and
+// `\` escaped, a control character as \u00XX, so that every surface shows the same text.
+std::string quote(std::string_view v) {
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out(1, '"');
+  for (const char c : v) {
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;
+    }
+  }
+  out += '"';
+  return out;
+}
+
 // The shortest text that reads back as the same double.
 std::string format_number(double v) {
   return shortest_text(v);
@@ -360,6 +435,8 @@ const KeySpec* find_key(std::string_view name) {
 
 std::string describe_range(const KeySpec& s) {
   if (s.type == KeyType::choice) return "one of " + std::string(s.choices);
+  if (s.type == KeyType::text)
+    return "a text of at most " + std::to_string(kMaxTextValue) + " printable ASCII characters";
   std::ostringstream os;
   if (s.type == KeyType::integer) {
     os << "an integer in [" << static_cast<long long>(s.min) << ", "
@@ -406,8 +483,9 @@ std::string range_error(const KeySpec& s, std::string_view shown_text) {
   // NaN and infinities are named as such.
   const bool infinite =
       shown.find("inf") != std::string_view::npos || shown.find("nan") != std::string_view::npos;
+  const bool numeric = s.type == KeyType::integer || s.type == KeyType::real;
   return std::string(s.name) + " = " + shown + ": must be " +
-         (infinite && s.type != KeyType::choice ? "finite and " : "") + describe_range(s);
+         (infinite && numeric ? "finite and " : "") + describe_range(s);
 }
 
 std::string_view choice_text(const KeySpec& spec, int index) {
@@ -450,6 +528,7 @@ double get_number(const Params& p, std::string_view name) {
 }
 
 std::string get_text(const Params& p, const KeySpec& s) {
+  if (s.type == KeyType::text) return s.get_string(p);
   const double v = s.get(p);
   switch (s.type) {
     case KeyType::integer:
@@ -457,6 +536,7 @@ std::string get_text(const Params& p, const KeySpec& s) {
     case KeyType::choice:
       return std::string(choice_text(s, static_cast<int>(v)));
     case KeyType::real:
+    case KeyType::text:
       break;
   }
   return format_number(v);
@@ -470,7 +550,7 @@ std::string get_text(const Params& p, std::string_view name) {
 std::optional<std::string> set_number(Params& p, std::string_view name, double value) {
   const KeySpec* s = find_key(name);
   if (s == nullptr) return "unknown key '" + std::string(name) + "'";
-  if (s->type == KeyType::choice)
+  if (s->type == KeyType::choice || s->type == KeyType::text)
     return std::string(name) + ": must be " + describe_range(*s) + ", not a number";
   if (!in_range(*s, value)) return range_error(*s, format_number(value));
   s->set(p, value);
@@ -480,9 +560,7 @@ std::optional<std::string> set_number(Params& p, std::string_view name, double v
 std::optional<std::string> set_choice(Params& p, std::string_view name, std::string_view value) {
   const KeySpec* s = find_key(name);
   if (s == nullptr) return "unknown key '" + std::string(name) + "'";
-  std::string quoted(1, '"');
-  quoted += value;
-  quoted += '"';
+  const std::string quoted = quote(value);
   if (s->type != KeyType::choice) return range_error(*s, quoted);
   const std::vector<std::string_view> choices = choice_list(*s);
   const auto it = std::find(choices.begin(), choices.end(), value);
@@ -491,9 +569,22 @@ std::optional<std::string> set_choice(Params& p, std::string_view name, std::str
   return std::nullopt;
 }
 
+std::optional<std::string> set_text(Params& p, std::string_view name, std::string_view value) {
+  const KeySpec* s = find_key(name);
+  if (s == nullptr) return "unknown key '" + std::string(name) + "'";
+  if (s->type != KeyType::text) return range_error(*s, quote(value));
+  if (!valid_text(value)) return range_error(*s, quote(value));
+  s->set_string(p, value);
+  return std::nullopt;
+}
+
 std::optional<std::string> validate(const Params& p) {
   for (const auto& s : kSpecs) {
     if (s.type == KeyType::choice) continue;  // an enum holds only its choices
+    if (s.type == KeyType::text) {
+      if (!valid_text(s.get_string(p))) return range_error(s, quote(s.get_string(p)));
+      continue;
+    }
     if (!in_range(s, s.get(p))) return range_error(s, get_text(p, s));
   }
   // Steps are counted in 64-bit integers; 1e12 steps is far beyond any run and far inside them.

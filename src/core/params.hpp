@@ -41,6 +41,12 @@ struct Params {
   AlignMode align_mode = AlignMode::polar;  // the sign of each neighbour's v in Eq. (7)
   double alpha_cohere = 0.0;                // alpha_cohere t_R: cohesion rate
   double d_cohere = 0.2;                    // d_cohere / R: cohesion distance
+  // Factors along the loop (docs/model.md, Extensions): "" is uniform; else an expression in the
+  // arc fraction s, or a list of one factor per node (per spring). Evaluated above core
+  // (io/loop_profile.hpp) into the LoopProfile that Simulation takes.
+  std::string alpha_bend_profile;  // factor on alpha_bend at node i, s = i/N_nodes
+  std::string mass_profile;        // factor on m_node at node i, normalised to mean 1
+  std::string k_spring_profile;    // factor on k_s of spring i -> i+1, s = (i + 1/2)/N_nodes
 
   // [run]
   double dt = 0.005;    // dt / t_R
@@ -70,7 +76,10 @@ struct Params {
 };
 
 /// How a config key is typed in a file.
-enum class KeyType { integer, real, choice };
+enum class KeyType { integer, real, choice, text };
+
+/// The longest value of a text key, in characters.
+inline constexpr std::size_t kMaxTextValue = 1000000;
 
 /// The tables of a config file, in file order.
 inline constexpr std::array<std::string_view, 3> kParamTables{"model", "run", "analysis"};
@@ -102,8 +111,11 @@ struct KeySpec {
   SliderRange slider{};
   // The member of Params: as a double (integers exactly, a choice as its index), and set from one
   // that is already in range.
+  // A text key reads NaN and ignores a number; its value goes through these.
   double (*get)(const Params&) = nullptr;
   void (*set)(Params&, double) = nullptr;
+  const std::string& (*get_string)(const Params&) = nullptr;  // text keys only
+  void (*set_string)(Params&, std::string_view) = nullptr;    // text keys only
 };
 
 /// The table of every key, in file order.
@@ -116,7 +128,8 @@ const KeySpec* find_key(std::string_view name);
 /// unknown key.
 double get_number(const Params& p, std::string_view name);
 
-/// The key's value in `p` as text, as a config file would spell it (a choice without quotes).
+/// The key's value in `p` as text, as a config file would spell it (a choice or a text key without
+/// quotes).
 std::string get_text(const Params& p, std::string_view name);
 std::string get_text(const Params& p, const KeySpec& spec);
 
@@ -125,6 +138,10 @@ std::optional<std::string> set_number(Params& p, std::string_view name, double v
 
 /// Sets a choice key from its spelling; error message or nothing.
 std::optional<std::string> set_choice(Params& p, std::string_view name, std::string_view value);
+
+/// Sets a text key; error message (too long, not printable, not a text key) or nothing. What the
+/// text means is checked where it is evaluated (io/loop_profile.hpp).
+std::optional<std::string> set_text(Params& p, std::string_view name, std::string_view value);
 
 /// The spelling of a choice key's value `index` ("" when out of range).
 std::string_view choice_text(const KeySpec& spec, int index);

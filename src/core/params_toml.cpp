@@ -15,6 +15,18 @@ std::string toml_real(double v) {
 
 namespace {
 
+// A TOML basic string: a text key holds printable ASCII only (validate), so `"` and `\` are the
+// only characters to escape.
+std::string toml_string(std::string_view text) {
+  std::string quoted(1, '"');
+  for (const char c : text) {
+    if (c == '"' || c == '\\') quoted += '\\';
+    quoted += c;
+  }
+  quoted += '"';
+  return quoted;
+}
+
 // The value of one key as TOML spells it. Choice spellings are plain words, so quoting them needs
 // no escapes.
 std::string toml_value(const Params& p, const KeySpec& spec) {
@@ -23,16 +35,14 @@ std::string toml_value(const Params& p, const KeySpec& spec) {
       return get_text(p, spec);
     case KeyType::real:
       return toml_real(spec.get(p));
-    case KeyType::choice: {
-      // Appended piece by piece: GCC 12 sees a false overlap in "\"" + std::string.
-      std::string quoted(1, '"');
-      quoted += get_text(p, spec);
-      quoted += '"';
-      return quoted;
-    }
+    case KeyType::choice:
+    case KeyType::text:
+      return toml_string(get_text(p, spec));
   }
   return {};
 }
+
+constexpr std::size_t kAlignedWidth = 48;
 
 std::string comment(const KeySpec& spec) {
   const std::string symbol = symbol_with_unit(spec);
@@ -47,7 +57,9 @@ std::string params_toml(const Params& p) {
   std::size_t width = 0;
   for (const KeySpec& spec : key_specs()) {
     assignments.push_back(std::string(spec.name) + " = " + toml_value(p, spec));
-    width = std::max(width, assignments.back().size());
+    // A long value (a profile's list) is not padded to: its comment follows it.
+    if (assignments.back().size() <= kAlignedWidth)
+      width = std::max(width, assignments.back().size());
   }
   std::string out =
       "# boidloop parameters in the paper's dimensionless units (R = v0 = M_boids = 1, t_R = 1)\n";
@@ -57,7 +69,7 @@ std::string params_toml(const Params& p) {
       const KeySpec& spec = key_specs()[i];
       if (spec.table != table) continue;
       out += assignments[i];
-      out.append(width + 2 - assignments[i].size(), ' ');
+      out.append(assignments[i].size() <= width ? width + 2 - assignments[i].size() : 2, ' ');
       out += "# " + comment(spec) + "\n";
     }
   }

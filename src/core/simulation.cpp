@@ -36,12 +36,21 @@ const Params& validated(const Params& p) {
   if (auto err = validate(p)) throw std::invalid_argument(*err);
   return p;
 }
+
+LoopProfile matched(const Params& p, LoopProfile f) {
+  if (auto err = check_profile(p, f)) throw std::invalid_argument(*err);
+  return f;
+}
 }  // namespace
 
-Simulation::Simulation(const Params& p) : Simulation(p, initial_state(validated(p))) {}
+Simulation::Simulation(const Params& p, LoopProfile f)
+    : Simulation(p, initial_state(validated(p)), std::move(f)) {}
 
-Simulation::Simulation(const Params& p, State initial)
-    : params_(validated(p)), model_(derive(p)), state_(std::move(initial)) {
+Simulation::Simulation(const Params& p, State initial, LoopProfile f)
+    : params_(validated(p)),
+      loop_profile_(matched(p, std::move(f))),
+      model_(derive(p, loop_profile_)),
+      state_(std::move(initial)) {
   if (state_.n_boids() != p.n_boids || state_.n_nodes() != p.n_nodes)
     throw std::invalid_argument("state has " + std::to_string(state_.n_boids()) + " boids and " +
                                 std::to_string(state_.n_nodes()) +
@@ -84,10 +93,19 @@ void Simulation::to_cell_order() {
 }
 
 void Simulation::set_params(const Params& p) {
+  if (p.alpha_bend_profile != params_.alpha_bend_profile ||
+      p.mass_profile != params_.mass_profile || p.k_spring_profile != params_.k_spring_profile)
+    throw std::invalid_argument("a new profile key needs its factors: set_params(p, f)");
+  set_params(p, loop_profile_);
+}
+
+void Simulation::set_params(const Params& p, LoopProfile f) {
   if (p.n_boids != params_.n_boids || p.n_nodes != params_.n_nodes)
     throw std::invalid_argument("n_boids and n_nodes cannot change without a restart");
-  params_ = validated(p);
-  model_ = derive(p);
+  validated(p);
+  loop_profile_ = matched(p, std::move(f));
+  params_ = p;
+  model_ = derive(p, loop_profile_);
 }
 
 void Simulation::step() {

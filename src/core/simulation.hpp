@@ -21,18 +21,22 @@ int max_threads();
 class Simulation {
  public:
   /// Starts from the initial conditions of Appendix A1 (initial_state). Throws
-  /// std::invalid_argument naming the key when `p` is out of range.
-  explicit Simulation(const Params& p);
+  /// std::invalid_argument naming the key when `p` is out of range, or when `f` does not go with
+  /// its profile keys (check_profile; io/loop_profile.hpp evaluates them).
+  explicit Simulation(const Params& p, LoopProfile f = {});
   /// Starts from `initial`, whose sizes must equal p.n_boids and p.n_nodes.
-  Simulation(const Params& p, State initial);
+  Simulation(const Params& p, State initial, LoopProfile f = {});
 
   /// One step: grid, boid forces, boundary forces, node-boid forces, integrate, check.
   /// Throws NonFiniteError, leaving the state of the failed step for inspection.
   void step();
   void advance(std::int64_t n_steps);
 
-  /// Replaces the parameters without restarting (n_boids and n_nodes must stay).
+  /// Replaces the parameters without restarting (n_boids and n_nodes must stay); the loop's
+  /// factors stay, so its profile keys must too.
   void set_params(const Params& p);
+  /// The same with new factors for the profile keys of `p`.
+  void set_params(const Params& p, LoopProfile f);
   /// Threads used inside a step; the results are the same bits for any count.
   void set_threads(int n) { threads_ = n < 1 ? 1 : n; }
   int threads() const { return threads_; }
@@ -44,6 +48,7 @@ class Simulation {
   std::int64_t step_count() const { return state_.step; }
   const Params& params() const { return params_; }
   const Model& model() const { return model_; }
+  const LoopProfile& loop_profile() const { return loop_profile_; }
   const Profile& profile() const { return profile_; }
   double time() const { return static_cast<double>(state_.step) * model_.dt; }
 
@@ -51,6 +56,7 @@ class Simulation {
   void to_cell_order();
 
   Params params_;
+  LoopProfile loop_profile_;
   Model model_;
   State state_;          // boids in the order of the last step's grid (cell order)
   std::vector<int> id_;  // the initial index of each boid of state_

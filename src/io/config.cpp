@@ -21,6 +21,7 @@
 #include <toml++/toml.h>
 
 #include "io/config_value.hpp"
+#include "io/loop_profile.hpp"
 #include "io/suggest.hpp"
 #include "io/text_file.hpp"
 #include "io/toml_text.hpp"
@@ -73,6 +74,8 @@ std::string expected(const KeySpec& spec) {
       return "a number " + describe_range(spec);
     case KeyType::choice:
       return "a string, " + describe_range(spec);
+    case KeyType::text:
+      return "a string (" + describe_range(spec) + ") or an array of numbers";
   }
   return describe_range(spec);
 }
@@ -162,6 +165,29 @@ std::optional<std::string> assign_value(Params& p, const KeySpec& spec, const to
       if (set_choice(p, spec.name, s->get())) return range_error(spec, shown);
       return std::nullopt;
     }
+    case KeyType::text: {
+      std::string text;
+      if (const auto* s = node.as_string()) {
+        text = s->get();
+      } else if (const auto* a = node.as_array()) {
+        // One factor per node: the list a profile key spells with commas.
+        std::vector<double> factors;
+        for (const toml::node& x : *a) {
+          if (const auto* f = x.as_floating_point())
+            factors.push_back(f->get());
+          else if (const auto* i = x.as_integer())
+            factors.push_back(static_cast<double>(i->get()));
+          else
+            return wrong_type;
+        }
+        if (factors.empty()) return range_error(spec, shown);
+        text = profile_list_text(factors);
+      } else {
+        return wrong_type;
+      }
+      if (set_text(p, spec.name, text)) return range_error(spec, shown);
+      return std::nullopt;
+    }
   }
   return wrong_type;
 }
@@ -213,11 +239,17 @@ Params parse_config(std::string_view text, const std::string& source) {
     line_of[key] = line;
   }
 
-  if (auto err = validate(p)) {
-    // validate() names the offending key first.
-    const std::string_view key = std::string_view(*err).substr(0, err->find(' '));
+  const auto fail_at_key = [&](const std::string& err) {
+    // Both messages name the offending key first.
+    const std::string_view key = std::string_view(err).substr(0, err.find(' '));
     const auto it = line_of.find(key);
-    throw ConfigError(where(source, it != line_of.end() ? it->second : 0) + ": " + *err);
+    throw ConfigError(where(source, it != line_of.end() ? it->second : 0) + ": " + err);
+  };
+  if (auto err = validate(p)) fail_at_key(*err);
+  try {
+    loop_profile(p);  // a profile's factors depend on n_nodes: checked once all keys are read
+  } catch (const ConfigError& e) {
+    fail_at_key(e.what());
   }
   return p;
 }
@@ -254,7 +286,11 @@ void apply_override(Params& p, std::string_view assignment) {
                       "], not [" + str(table) + "]");
 
   std::optional<std::string> err;
+  const bool toml_text = text.front() == '"' || text.front() == '\'' || text.front() == '[';
   if (spec->type == KeyType::choice && is_bare_word(text)) {
+    err = assign_value(p, *spec, toml::value<std::string>(str(text)));
+  } else if (spec->type == KeyType::text && !toml_text) {
+    // An expression as it stands: --set 'alpha_bend_profile=1 - 0.9*(s < 0.25)'.
     err = assign_value(p, *spec, toml::value<std::string>(str(text)));
   } else {
     toml::table doc;

@@ -16,6 +16,8 @@ std::string_view type_name(KeyType t) {
       return "real";
     case KeyType::choice:
       return "choice";
+    case KeyType::text:
+      return "text";
   }
   return "";
 }
@@ -44,6 +46,11 @@ nlohmann::json key_schema(const KeySpec& spec) {
     k["enum"] = choices_json(spec);
     return k;
   }
+  if (spec.type == KeyType::text) {  // a string, or one number per node
+    k["oneOf"] = {{{"type", "string"}, {"maxLength", kMaxTextValue}},
+                  {{"type", "array"}, {"items", {{"type", "number"}}}, {"minItems", 1}}};
+    return k;
+  }
   k["type"] = spec.type == KeyType::integer ? "integer" : "number";
   k[spec.min_inclusive ? "minimum" : "exclusiveMinimum"] = bound_json(spec, spec.min);
   if (std::isfinite(spec.max))
@@ -58,6 +65,7 @@ nlohmann::json key_value_json(const Params& p, const KeySpec& spec) {
     case KeyType::integer:
       return static_cast<long long>(spec.get(p));
     case KeyType::choice:
+    case KeyType::text:
       return get_text(p, spec);
     case KeyType::real:
       break;
@@ -86,6 +94,8 @@ nlohmann::json keys_json() {
     k["range"] = describe_range(spec);
     if (spec.type == KeyType::choice) {
       k["choices"] = choices_json(spec);
+    } else if (spec.type == KeyType::text) {
+      k["max_length"] = kMaxTextValue;
     } else {
       k["min"] = bound_json(spec, spec.min);
       k["max"] = bound_json(spec, spec.max);

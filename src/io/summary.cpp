@@ -5,6 +5,7 @@
 
 #include "analysis/linear_theory.hpp"
 #include "core/simulation.hpp"
+#include "io/loop_profile.hpp"
 #include "io/params_json.hpp"
 
 namespace boidloop::io {
@@ -17,18 +18,22 @@ nlohmann::json number(double v) {
 }  // namespace
 
 nlohmann::json derived_json(const Params& p) {
-  const Model m = derive(p);
+  const LoopProfile loop = loop_profile(p);
+  const Model m = derive(p, loop);
   const double k = theory::k_crit(p);
   return {
       {"m_boid", m.m_boid},
       {"m_node", m.m_node},
       {"delta_s", m.delta_s},
       {"k_s", m.k_s},
+      {"m_node_min", m.m_node_min()},
+      {"k_s_max", m.k_s_max()},
+      {"alpha_bend_max", m.alpha_bend_max()},
       {"tension_T", tension(p)},
       {"line_density_mu", line_density(p)},
       {"compression_speed_v_c", compression_speed(p)},
       {"steps", steps_for(p.t_max, p.dt)},
-      {"max_stable_dt", number(max_stable_dt(p))},
+      {"max_stable_dt", number(max_stable_dt(p, loop))},
       {"k_crit_R_eq25", number(k)},
       {"lambda_crit_over_R_eq25", number(2 * std::numbers::pi / k)},
       {"lambda_crit_over_R_eq27", theory::lambda_crit_eq27(p)},
@@ -37,7 +42,7 @@ nlohmann::json derived_json(const Params& p) {
 
 nlohmann::json constraints_json(const Params& p) {
   nlohmann::json list = nlohmann::json::array();
-  for (const auto& c : check(p)) {
+  for (const auto& c : check(p, loop_profile(p))) {
     const char* verdict = c.ok ? "ok" : (c.severity == Severity::hard ? "fail" : "warn");
     list.push_back({{"id", c.id},
                     {"description", c.description},

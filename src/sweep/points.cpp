@@ -6,6 +6,7 @@
 #include "core/model.hpp"
 #include "core/rng.hpp"
 #include "io/config.hpp"
+#include "io/loop_profile.hpp"
 
 namespace boidloop::sweep {
 
@@ -68,13 +69,21 @@ void check_point(const SweepSpec& spec, const RunPoint& r) {
     const std::string key = err->substr(0, err->find(' '));
     throw io::ConfigError(at(spec, line_of(spec, key)) + ": at " + describe(r) + ": " + *err);
   }
-  for (const auto& c : check(r.params)) {
+  LoopProfile loop;
+  try {
+    loop = io::loop_profile(r.params);
+  } catch (const io::ConfigError& e) {
+    const std::string err = e.what();
+    throw io::ConfigError(at(spec, line_of(spec, err.substr(0, err.find(' ')))) + ": at " +
+                          describe(r) + ": " + err);
+  }
+  for (const auto& c : check(r.params, loop)) {
     if (c.ok || c.severity != Severity::hard || spec.allow_unstable) continue;
     std::ostringstream os;
     os << at(spec, line_of(spec, "dt")) << ": at " << describe(r) << ": dt = " << r.params.dt
        << " breaks the stability limit (" << c.description << ": " << c.value << " should be "
-       << (c.upper ? "<" : ">=") << " " << c.limit << "); use dt < " << max_stable_dt(r.params)
-       << ", or allow_unstable = true in [sweep] to run it anyway";
+       << (c.upper ? "<" : ">=") << " " << c.limit << "); use dt < "
+       << max_stable_dt(r.params, loop) << ", or allow_unstable = true in [sweep] to run it anyway";
     throw io::ConfigError(os.str());
   }
 }

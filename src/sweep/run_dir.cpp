@@ -12,6 +12,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/gsd.hpp"
+#include "io/loop_profile.hpp"
 #include "io/run_files.hpp"
 #include "io/staged_dir.hpp"
 #include "io/state_csv.hpp"
@@ -143,7 +144,9 @@ RunDirResult run_in_dir(const fs::path& target, const Params& p, std::optional<S
   const io::RunFiles files(stage.path());
   // The config first: a disk that cannot take a file shows before the first step.
   io::write_file_atomic(files.config(), params_toml(p));
-  Simulation sim = start ? Simulation(p, std::move(*start)) : Simulation(p);
+  LoopProfile loop = io::loop_profile(p);
+  Simulation sim =
+      start ? Simulation(p, std::move(*start), std::move(loop)) : Simulation(p, std::move(loop));
   sim.set_threads(o.threads);
   const std::int64_t first = sim.state().step;
   TimeSeries ts(ObserveOptions{p.border_band});

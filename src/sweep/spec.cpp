@@ -343,10 +343,10 @@ class SpecReader {
         if (vk.key == key)
           fail(line, what + ": " + key + " is also varied in [vary." + key + "] (line " +
                          std::to_string(vk.line) + ")");
-      Expression e;
+      io::Expression e;
       try {
-        e = Expression::parse(text->get());
-      } catch (const ExpressionError& err) {
+        e = io::Expression::parse(text->get());
+      } catch (const io::ExpressionError& err) {
         fail(line, what + " = " + io::show_value(*v) + ": " + err.what());
       }
       for (const std::string& name : e.names()) {

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/params.hpp"
-#include "sweep/expression.hpp"
+#include "io/expression.hpp"
 
 namespace boidloop::sweep {
 
@@ -27,7 +27,7 @@ struct VariedKey {
 struct DerivedKey {
   std::string key;
   std::string text;
-  Expression expression;
+  io::Expression expression;
   std::uint32_t line = 0;
 };
 

@@ -41,15 +41,28 @@ std::string quoted(std::string_view word) {
   return out;
 }
 
-// The word inside quotes, as --set takes a choice.
+// The word inside quotes, as --set takes a choice, and the text itself, as --set takes a text
+// key's (with the one escape used here, \u0009, turned into its tab).
 std::string unquoted(const KeySpec& s, const std::string& value) {
-  return s.type == KeyType::choice ? value.substr(1, value.size() - 2) : value;
+  if (s.type == KeyType::choice) return value.substr(1, value.size() - 2);
+  if (s.type != KeyType::text) return value;
+  std::string text;  // built char by char: GCC 12 sees a false overlap in replace()
+  for (std::size_t i = 1; i + 1 < value.size(); ++i) {
+    if (value.compare(i, 6, "\\u0009") == 0) {
+      text += '\t';
+      i += 5;
+    } else {
+      text += value[i];
+    }
+  }
+  return text;
 }
 
 // A value inside the key's range that differs from the default where the range allows, and
 // passes the cross-key rules with every other key at its default.
 std::string inside(const KeySpec& s) {
   if (s.type == KeyType::choice) return quoted(choice_text(s, 1));
+  if (s.type == KeyType::text) return quoted("2 - s");
   if (s.type == KeyType::integer) {
     const double v = s.min + 1;
     return text_of(s, v == s.get(Params{}) ? v + 1 : v);
@@ -60,6 +73,7 @@ std::string inside(const KeySpec& s) {
 // Values just outside the range: below the lower end and above a finite upper end.
 std::vector<std::string> outside(const KeySpec& s) {
   if (s.type == KeyType::choice) return {quoted("no_such_choice")};
+  if (s.type == KeyType::text) return {quoted("2 -\\u0009s")};  // a control character
   const double step = s.type == KeyType::integer ? 1 : 0.5;
   std::vector<std::string> out{text_of(s, s.min_inclusive ? s.min - step : s.min)};
   if (std::isfinite(s.max)) out.push_back(text_of(s, s.max_inclusive ? s.max + step : s.max));
@@ -132,7 +146,7 @@ TEST(ParamSurfaces, EveryKeyIsTakenInRangeAndRefusedOutsideWithOneMessage) {
         EXPECT_EQ(sweep_error(table_text(s, bad, "base.")),
                   "s.toml:2: [base." + std::string(s.table) + "] " + message);
       }
-      if (s.type != KeyType::choice) {
+      if (s.type != KeyType::choice && s.type != KeyType::text) {
         Params p;
         EXPECT_EQ(set_number(p, name, std::stod(bad)).value_or(""), message);
       }
@@ -168,6 +182,10 @@ TEST_F(ParamSurfacesCli, InfoJsonAndSchemaDescribeEveryKeyAsTheTableDoes) {
     if (s.type == KeyType::choice) {
       EXPECT_EQ(prop["type"], "string");
       EXPECT_EQ(prop["enum"], k["choices"]);
+      continue;
+    }
+    if (s.type == KeyType::text) {
+      EXPECT_EQ(prop["oneOf"][0]["maxLength"], k["max_length"]);
       continue;
     }
     EXPECT_EQ(prop["type"], s.type == KeyType::integer ? "integer" : "number");

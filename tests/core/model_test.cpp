@@ -9,10 +9,17 @@
 namespace boidloop {
 namespace {
 
-std::map<std::string, Constraint> by_id(const Params& p) {
+std::map<std::string, Constraint> by_id(const Params& p, const LoopProfile& f = {}) {
   std::map<std::string, Constraint> m;
-  for (const auto& c : check(p)) m.emplace(c.id, c);
+  for (const auto& c : check(p, f)) m.emplace(c.id, c);
   return m;
+}
+
+// The factors of `f` at s_i = i/n.
+std::vector<double> along(int n, double (*f)(double)) {
+  std::vector<double> out;
+  for (int i = 0; i < n; ++i) out.push_back(f(static_cast<double>(i) / n));
+  return out;
 }
 
 TEST(Model, DerivedQuantitiesMatchModelMd) {
@@ -132,6 +139,54 @@ TEST(Model, TheGridCutoffCoversCohesionOnlyWhenItIsOn) {
   EXPECT_EQ(derive(p).cut_grid(), 0.5);
   p.d_cohere = 0.05;
   EXPECT_EQ(derive(p).cut_grid(), derive(p).cut_boid());
+}
+
+TEST(Model, AProfileScalesMassesToMeanOneAndFoldsAUniformOne) {
+  Params p;
+  p.mass_profile = p.alpha_bend_profile = "(given)";
+  const LoopProfile f{std::vector<double>(150, 2.0),
+                      along(150, [](double s) { return 3 + std::cos(2 * M_PI * s); }),
+                      {}};
+  const Model m = derive(p, f);
+  ASSERT_TRUE(m.profiled());
+  double sum = 0;
+  for (double x : m.m_nodes) sum += x;
+  EXPECT_NEAR(sum, p.mass_ratio, 1e-12);  // M_nodes, hence the mass ratio, is kept
+  EXPECT_NEAR(m.m_nodes[0] / m.m_nodes[75], 4.0 / 2.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.alpha_node[10], 2 * p.alpha_bend);  // uniform 2, folded in with the others
+  EXPECT_DOUBLE_EQ(m.k_s_spring[10], m.k_s);
+  EXPECT_NEAR(m.m_node_min(), m.m_node * 2.0 / 3.0, 1e-12);
+
+  p.mass_profile = "";
+  const Model folded = derive(p, LoopProfile{f.bend, {}, {}});
+  EXPECT_FALSE(folded.profiled());
+  EXPECT_DOUBLE_EQ(folded.alpha_bend, 2 * p.alpha_bend);
+}
+
+TEST(Model, StabilityUsesTheLightestNodeTheStiffestSpringAndTheLargestAlpha) {
+  // A mass factor 1 + 0.5 cos 2 pi s: the lightest node has m_node/2, so the zig-zag spring mode
+  // has omega = 2 sqrt(2 k_s/m_node) = 400 at Table I, and dt = 0.005 = 2/omega is on the limit.
+  Params p;
+  p.mass_profile = "1 + 0.5*cos(2*pi*s)";
+  const LoopProfile light{
+      {}, along(150, [](double s) { return 1 + 0.5 * std::cos(2 * M_PI * s); }), {}};
+  const auto c = by_id(p, light);
+  EXPECT_NEAR(c.at("stab-springs").limit, 0.005, 1e-12);
+  EXPECT_FALSE(c.at("stab-boundary").ok);  // with bending and damping, below 0.005
+  EXPECT_TRUE(by_id(Params{}).at("stab-springs").ok);
+
+  Params q;
+  q.k_spring_profile = "(given)";
+  const LoopProfile stiff{{}, {}, along(150, [](double s) { return s < 0.5 ? 1.0 : 4.0; })};
+  EXPECT_NEAR(by_id(q, stiff).at("stab-springs").limit,
+              by_id(Params{}).at("stab-springs").limit / 2, 1e-12);
+
+  Params r;
+  r.alpha_bend_profile = "(given)";
+  const LoopProfile bent{along(150, [](double s) { return s < 0.25 ? 0.1 : 9.0; }), {}, {}};
+  EXPECT_NEAR(by_id(r, bent).at("stab-bending").limit, by_id(Params{}).at("stab-bending").limit / 3,
+              1e-12);
+  EXPECT_NEAR(by_id(r, bent).at("A5").limit, by_id(Params{}).at("A5").limit / 3, 1e-12);
 }
 
 }  // namespace

@@ -67,3 +67,21 @@ TEST(NumberText, RandomBitsMatchToChars) {
 
 }  // namespace
 }  // namespace boidloop
+
+namespace boidloop {
+namespace {
+
+TEST(NumberText, ReadNumberReadsADecimalAtTheStartAsFromCharsDoes) {
+  double v = 0;
+  EXPECT_EQ(read_number("0.25*s", v), 4u);
+  EXPECT_EQ(v, 0.25);
+  EXPECT_EQ(read_number("-1e-3, 2", v), 5u);
+  EXPECT_EQ(v, -1e-3);
+  EXPECT_EQ(read_number("+1", v), 0u);  // no sign but '-'
+  EXPECT_EQ(read_number(" 1", v), 0u);  // no leading space
+  EXPECT_EQ(read_number("x", v), 0u);
+  EXPECT_EQ(read_number("", v), 0u);
+}
+
+}  // namespace
+}  // namespace boidloop

@@ -43,13 +43,38 @@ TEST(Params, EveryKeyHasASpecAndRoundTripsThroughGetAndSet) {
   const Params defaults;
   for (const auto& spec : key_specs()) {
     Params p;
+    EXPECT_EQ(find_key(spec.name), &spec);
     if (spec.type == KeyType::choice) continue;
+    if (spec.type == KeyType::text) {
+      EXPECT_FALSE(set_text(p, spec.name, "2 - s")) << spec.name;
+      EXPECT_EQ(get_text(p, spec), "2 - s");
+      EXPECT_TRUE(std::isnan(get_number(p, spec.name))) << spec.name;
+      EXPECT_TRUE(set_number(p, spec.name, 1.0)) << spec.name;  // a text key takes no number
+      EXPECT_FALSE(set_text(p, spec.name, get_text(defaults, spec))) << spec.name;
+      EXPECT_EQ(p, defaults) << spec.name;
+      continue;
+    }
     const double v = get_number(defaults, spec.name);
     EXPECT_FALSE(set_number(p, spec.name, v)) << spec.name;
     EXPECT_EQ(p, defaults) << spec.name;
-    EXPECT_EQ(find_key(spec.name), &spec);
   }
   EXPECT_EQ(find_key("no_such_key"), nullptr);
+}
+
+TEST(Params, ATextKeyTakesPrintableTextUpToItsLimit) {
+  Params p;
+  EXPECT_FALSE(set_text(p, "mass_profile", std::string(kMaxTextValue, '1')));
+  const auto long_text = set_text(p, "mass_profile", std::string(kMaxTextValue + 1, '1'));
+  ASSERT_TRUE(long_text);
+  EXPECT_NE(long_text->find("(1000003 characters)"), std::string::npos) << *long_text;
+  EXPECT_NE(long_text->find("must be a text of at most 1000000 printable ASCII characters"),
+            std::string::npos)
+      << *long_text;
+  EXPECT_TRUE(set_text(p, "mass_profile", "1\n+ s"));
+  EXPECT_TRUE(set_text(p, "d_align", "0.3"));  // not a text key
+  p.mass_profile = "tab\there";
+  ASSERT_TRUE(validate(p));
+  EXPECT_EQ(validate(p)->rfind("mass_profile = ", 0), 0u) << *validate(p);
 }
 
 TEST(Params, OutOfRangeValuesNameKeyValueAndRange) {

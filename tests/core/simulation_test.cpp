@@ -9,7 +9,9 @@
 #include <vector>
 
 #include "analysis/observables.hpp"
+#include "core/boundary_forces.hpp"
 #include "core/checks.hpp"
+#include "core/energy.hpp"
 #include "core/initial.hpp"
 
 namespace boidloop {
@@ -17,12 +19,12 @@ namespace {
 
 // A ring with one boid resting at its centre: a resting boid with no neighbour feels nothing
 // (w = v = 0), so this is the loop alone.
-Simulation ring_alone(Params p, const State* start = nullptr) {
+Simulation ring_alone(Params p, const State* start = nullptr, LoopProfile f = {}) {
   p.n_boids = 1;
   State s = start ? *start : initial_state(p);
   for (auto member : {&State::x, &State::y, &State::vx, &State::vy}) (s.*member).resize(1);
   s.x[0] = s.y[0] = s.vx[0] = s.vy[0] = 0;
-  return Simulation(p, s);
+  return Simulation(p, s, std::move(f));
 }
 
 TEST(Simulation, RunTakesRoundedStepCount) {
@@ -115,6 +117,67 @@ TEST(Simulation, ABendOfModeTenOscillatesAtTheFrequencyOfEqA4) {
   const double mu = derive(p).m_node / derive(p).delta_s;
   const double omega_a4 = std::sqrt(p.alpha_bend / mu) * m * m;  // Eq. (A4), k = m/R
   EXPECT_NEAR(omega / omega_a4, 1.0, 0.05) << "omega " << omega << " vs " << omega_a4;
+}
+
+// The loop's energy and the power of its forces, sum_i u_i . F_i.
+double loop_energy(const Simulation& sim) {
+  return kinetic_energy(sim.model(), sim.state()) + bend_energy(sim.model(), sim.state()) +
+         spring_energy(sim.model(), sim.state());
+}
+double loop_power(const Simulation& sim) {
+  const State& s = sim.state();
+  Forces f;
+  f.reset(s.n_boids(), s.n_nodes());
+  add_boundary_forces(sim.model(), s, f, 1);
+  double power = 0;
+  for (int k = 0; k < s.n_nodes(); ++k) power += s.ux[k] * f.nx[k] + s.uy[k] * f.ny[k];
+  return power;
+}
+
+TEST(Simulation, AnUndampedLoopSoftOnOneQuarterAndOfVaryingMassKeepsEnergyAndMomentum) {
+  // Semi-implicit Euler is symplectic: it conserves H + (dt/2) sum u.F to O(dt^2) instead of H,
+  // so H itself stays within dt/2 |sum u.F| of a constant, without drift.
+  Params p;
+  p.gamma_damp = 0, p.alpha_bend = 1e-2, p.dt = 0.002;
+  p.alpha_bend_profile = "1 - 0.9*(s < 0.25)", p.mass_profile = "1 + 0.5*cos(2*pi*s)";
+  LoopProfile f;
+  for (int k = 0; k < p.n_nodes; ++k) {
+    const double s = static_cast<double>(k) / p.n_nodes;
+    f.bend.push_back(s < 0.25 ? 0.1 : 1.0);
+    f.mass.push_back(1 + 0.5 * std::cos(2 * std::numbers::pi * s));
+  }
+  State s = initial_state(p);
+  for (int k = 0; k < p.n_nodes; ++k) {
+    const double th = 2 * std::numbers::pi * k / p.n_nodes;
+    const double w = 0.01 * std::cos(3 * th) + 0.003 * std::sin(7 * th);
+    s.nx[k] *= 1 + w, s.ny[k] *= 1 + w;
+    s.ux[k] = 0.02 + 0.05 * std::sin(5 * th), s.uy[k] = -0.01;  // a drift: momentum to keep
+  }
+  Simulation sim = ring_alone(p, &s, f);
+  ASSERT_TRUE(sim.model().profiled());
+  const auto momentum = [&](double& px, double& py) {
+    px = py = 0;
+    for (int k = 0; k < p.n_nodes; ++k)
+      px += sim.model().m_nodes[k] * sim.state().ux[k],
+          py += sim.model().m_nodes[k] * sim.state().uy[k];
+  };
+  double px0, py0;
+  momentum(px0, py0);
+  const double e0 = loop_energy(sim), h0 = e0 + 0.5 * p.dt * loop_power(sim);
+  double worst_e = 0, worst_h = 0, bound = 0;
+  for (int n = 0; n < 10000; ++n) {
+    sim.step();
+    const double e = loop_energy(sim), power = loop_power(sim);
+    worst_e = std::max(worst_e, std::fabs(e - e0));
+    worst_h = std::max(worst_h, std::fabs(e + 0.5 * p.dt * power - h0));
+    bound = std::max(bound, 0.5 * p.dt * std::fabs(power));
+  }
+  double px, py;
+  momentum(px, py);
+  EXPECT_LT(std::hypot(px - px0, py - py0), 1e-13 * p.mass_ratio);
+  EXPECT_GT(worst_e, 0.0);
+  EXPECT_LE(worst_e, 2 * bound + 1e-3 * e0) << "E0 " << e0;
+  EXPECT_LE(worst_h, 0.1 * worst_e) << "the modified energy holds better than H";
 }
 
 TEST(Simulation, PairForcesConserveMomentumWithDampingAndAlignmentOff) {

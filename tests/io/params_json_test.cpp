@@ -13,6 +13,7 @@ TEST(ParamsJson, HoldsEveryKeyInTableOrderWithItsValue) {
   p.n_boids = 123;
   p.d_align = 0.1 + 0.2;
   p.start = Start::still;
+  p.mass_profile = "1 + \"s\"";
   const nlohmann::json j = params_json(p);
   ASSERT_EQ(j.size(), key_specs().size());
   for (const KeySpec& s : key_specs()) {
@@ -28,10 +29,12 @@ TEST(ParamsJson, HoldsEveryKeyInTableOrderWithItsValue) {
         EXPECT_EQ(v.get<double>(), s.get(p)) << s.name;
         break;
       case KeyType::choice:
+      case KeyType::text:
         EXPECT_EQ(v.get<std::string>(), get_text(p, s)) << s.name;
         break;
     }
   }
+  EXPECT_EQ(j["mass_profile"], "1 + \"s\"");
   EXPECT_EQ(j["n_boids"], 123);
   EXPECT_EQ(j["d_align"].get<double>(), 0.1 + 0.2);
   EXPECT_EQ(j["start"], "still");
@@ -51,6 +54,10 @@ TEST(ParamsJson, KeysDescribeTheirRangesAndChoices) {
     if (s.type == KeyType::choice) {
       EXPECT_EQ(k["choices"].size(), choice_list(s).size()) << s.name;
       EXPECT_FALSE(k.contains("min")) << s.name;
+    } else if (s.type == KeyType::text) {
+      EXPECT_EQ(k["type"], "text") << s.name;
+      EXPECT_EQ(k["max_length"], kMaxTextValue) << s.name;
+      EXPECT_FALSE(k.contains("min")) << s.name;
     } else {
       // An open end is null, never a JSON number that cannot be infinite.
       EXPECT_EQ(k["max"].is_null(), !std::isfinite(s.max)) << s.name;
@@ -69,6 +76,12 @@ TEST(ParamsJson, TheSchemaRefusesUnknownTablesAndKeysAndBoundsEachKey) {
     ASSERT_TRUE(k.is_object()) << s.name;
     if (s.type == KeyType::choice) {
       EXPECT_EQ(k["type"], "string");
+      continue;
+    }
+    if (s.type == KeyType::text) {  // a string, or an array of one number per node
+      ASSERT_EQ(k["oneOf"].size(), 2u) << s.name;
+      EXPECT_EQ(k["oneOf"][0]["type"], "string");
+      EXPECT_EQ(k["oneOf"][1]["type"], "array");
       continue;
     }
     EXPECT_EQ(k["type"], s.type == KeyType::integer ? "integer" : "number") << s.name;

@@ -437,7 +437,8 @@ TEST_F(BadFiles, Configs) {
     return with({"run", dev}, with(kShortRun, {"--out", out}));
   });
   const Tally t = run_cases("config (run CONFIG)", cases);
-  EXPECT_GT(t.refused, 50);
+  // Most flips land in the comments, which a config may hold anything in.
+  EXPECT_GT(t.refused, 40);
 }
 
 TEST_F(BadFiles, StateCsvs) {

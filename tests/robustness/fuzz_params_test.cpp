@@ -27,6 +27,7 @@
 #include "core/model.hpp"
 #include "core/simulation.hpp"
 #include "io/config.hpp"
+#include "io/loop_profile.hpp"
 #include "sweep/points.hpp"
 #include "sweep/spec.hpp"
 
@@ -160,13 +161,16 @@ class Generator {
 void expect_usable(const Params& p, const std::string& input) {
   const auto err = validate(p);
   ASSERT_FALSE(err) << *err << "\n" << input.substr(0, 500);
-  for (const Constraint& c : check(p)) ASSERT_FALSE(std::isnan(c.limit)) << c.id << " " << input;
+  const LoopProfile loop = io::loop_profile(p);  // accepted: its profiles evaluate
+  for (const Constraint& c : check(p, loop))
+    ASSERT_FALSE(std::isnan(c.limit)) << c.id << " " << input;
   const MemoryEstimate e = estimate_memory(p);
   ASSERT_TRUE(std::isfinite(e.total())) << input.substr(0, 500);
   bool stable = true;
-  for (const Constraint& c : check(p)) stable = stable && (c.ok || c.severity != Severity::hard);
+  for (const Constraint& c : check(p, loop))
+    stable = stable && (c.ok || c.severity != Severity::hard);
   if (!stable || p.n_boids > 2000 || p.n_nodes > 2000 || e.particles + e.pairs > 64e6) return;
-  Simulation sim(p);
+  Simulation sim(p, loop);
   try {
     sim.advance(3);
   } catch (const NonFiniteError&) {
@@ -246,6 +250,11 @@ TEST(FuzzParams, SetAssignmentsAreAcceptedValidOrRefusedNamingTheKey) {
       Params p;
       io::apply_override(p, assignment);
       if (auto err = validate(p)) throw io::ConfigError("--set: " + *err);
+      try {  // as `boidloop run` evaluates a profile after the last --set
+        io::loop_profile(p);
+      } catch (const io::ConfigError& e) {
+        throw io::ConfigError(std::string("--set: ") + e.what());
+      }
       return p;
     });
   }

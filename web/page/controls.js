@@ -66,6 +66,9 @@
       if (key.type === 'choice') {
         field = el('select', { 'aria-label': key.name, name: key.name });
         for (const c of key.choices.split('|')) field.appendChild(el('option', { value: c }, c));
+      } else if (key.type === 'text') {
+        field = el('input', { type: 'text', 'aria-label': key.name, name: key.name,
+                              placeholder: 'uniform', spellcheck: 'false' });
       } else {
         field = el('input', { type: 'number', 'aria-label': key.name, name: key.name,
                               step: key.type === 'integer' ? '1' : 'any' });
@@ -85,12 +88,12 @@
       (slider ? main : more).appendChild(box);
 
       const show = () => {
-        if (key.type === 'choice') field.value = engine.getText(key.name);
-        else field.value = engine.getText(key.name);
+        field.value = engine.getText(key.name);
         if (range) range.value = toSlider(slider, engine.getParam(key.name));
       };
       const apply = (value) => {
         const err = key.type === 'choice' ? engine.setChoice(key.name, value)
+                  : key.type === 'text'   ? engine.setText(key.name, value)
                                           : engine.setParam(key.name, value);
         message.textContent = err;
         box.classList.toggle('bad', err !== '');
@@ -102,7 +105,8 @@
       if (range) range.addEventListener('input', () =>
         apply(fromSlider(slider, Number(range.value), key.type === 'integer')));
       field.addEventListener('change', () =>
-        apply(key.type === 'choice' ? field.value : (field.value === '' ? NaN : Number(field.value))));
+        apply(key.type === 'choice' || key.type === 'text' ? field.value
+              : (field.value === '' ? NaN : Number(field.value))));
       show();
       controls.push({ show, box, message });
     }

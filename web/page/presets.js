@@ -17,7 +17,7 @@
   function presetValues(keys, series, i) {
     const out = {};
     for (const k of keys)
-      if (k.table === 'model') out[k.name] = k.type === 'choice' ? k.default_text : k.default;
+      if (k.table === 'model') out[k.name] = k.type === 'choice' || k.type === 'text' ? k.default_text : k.default;
     out.start = 'rotating';
     const s = SERIES[series];
     if (!s) return out;

@@ -87,9 +87,11 @@
         if (!spec) throw new Error(`unknown key '${name}' in [${table}]`);
         if (spec.table !== table)
           throw new Error(`key '${name}' belongs in [${spec.table}], not [${table}]`);
-        if (spec.type === 'choice' ? typeof value !== 'string' : typeof value !== 'number')
+        const stringy = spec.type === 'choice' || spec.type === 'text';
+        if (stringy ? typeof value !== 'string' : typeof value !== 'number')
           throw new Error(`${name} = ${JSON.stringify(value)}: must be ` +
-                          (spec.type === 'choice' ? `one of ${spec.choices}` : 'a number'));
+                          (spec.type === 'choice' ? `one of ${spec.choices}`
+                            : stringy ? 'a string' : 'a number'));
         if (spec.type === 'integer' && !Number.isInteger(value))
           throw new Error(`${name} = ${value}: must be an integer`);
         out[name] = value;

@@ -22,6 +22,8 @@
 #include "core/params.hpp"
 #include "core/params_toml.hpp"
 #include "core/simulation.hpp"
+#include "io/config.hpp"
+#include "io/loop_profile.hpp"
 
 namespace boidloop::web {
 
@@ -52,7 +54,9 @@ class Engine {
     // A page has at most 2 GiB: sizes the model allows may not fit, and the old run then stays.
     std::unique_ptr<Simulation> sim;
     try {
-      sim = std::make_unique<Simulation>(p);
+      sim = std::make_unique<Simulation>(p, io::loop_profile(p));
+    } catch (const io::ConfigError& e) {
+      return e.what();
     } catch (const std::bad_alloc&) {
       return "n_boids = " + std::to_string(p.n_boids) + ", n_nodes = " + std::to_string(p.n_nodes) +
              ": not enough memory in this page (at most 2 GiB); the run is unchanged";
@@ -81,6 +85,13 @@ class Engine {
     return adopt(p);
   }
 
+  /// Sets a text key (a profile along the loop: an expression in s, or a list of factors).
+  std::string set_text(const std::string& name, const std::string& value) {
+    Params p = params_;
+    if (auto err = boidloop::set_text(p, name, value)) return *err;
+    return adopt(p);
+  }
+
   /// Sets several keys at once from an object {key: number or choice text}, checked together (a
   /// config file or a preset); the first bad key's message, and nothing changed, or "". Keys that
   /// need a reset wait for one; the others reach the running simulation at once.
@@ -97,6 +108,9 @@ class Engine {
       if (spec->type == KeyType::choice) {
         if (!v.isString()) return name + ": must be one of " + std::string(spec->choices);
         err = boidloop::set_choice(p, name, v.as<std::string>());
+      } else if (spec->type == KeyType::text) {
+        if (!v.isString()) return name + ": must be " + describe_range(*spec);
+        err = boidloop::set_text(p, name, v.as<std::string>());
       } else {
         if (!v.isNumber()) return name + ": must be a number";
         err = set_number(p, name, v.as<double>());
@@ -218,10 +232,16 @@ class Engine {
       for (const KeySpec& spec : key_specs())
         if (spec.needs_reset) spec.set(live, spec.get(now));
       if (auto err = validate(live)) return *err;
+      LoopProfile loop;
+      try {
+        loop = io::loop_profile(live);
+      } catch (const io::ConfigError& e) {
+        return e.what();
+      }
       // The time is counted from the last change of dt, so that it does not drift by sums.
       t_base_ = t_;
       step_base_ = sim_->state().step;
-      sim_->set_params(live);
+      sim_->set_params(live, std::move(loop));
     }
     params_ = p;
     return "";
@@ -259,6 +279,7 @@ val keys() {
     k.set("equation", std::string(s.equation));
     k.set("type", s.type == KeyType::integer ? "integer"
                   : s.type == KeyType::real  ? "real"
+                  : s.type == KeyType::text  ? "text"
                                              : "choice");
     k.set("min", s.min);
     k.set("max", s.max);
@@ -300,6 +321,7 @@ EMSCRIPTEN_BINDINGS(boidloop) {
       .function("reset", &Engine::reset)
       .function("setParam", &Engine::set_param)
       .function("setChoice", &Engine::set_choice)
+      .function("setText", &Engine::set_text)
       .function("setParams", &Engine::set_params)
       .function("getParam", &Engine::get_param)
       .function("getText", &Engine::get_text)

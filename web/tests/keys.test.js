@@ -29,6 +29,7 @@ function shown(v) {
 // A value inside the range (not the default) and values just outside it.
 function insideAndOutside(key) {
   if (key.type === 'choice') return [key.choices.split('|')[1], ['no_such_choice']];
+  if (key.type === 'text') return ['2 - s', ['2 -\ts']];  // a control character
   const integer = key.type === 'integer';
   let good;
   if (integer) {
@@ -50,17 +51,39 @@ test('every key takes its range and refuses the rest with the command line messa
     const [good, bad] = insideAndOutside(key);
     const engine = new mod.Engine();
     const set = (v) => key.type === 'choice' ? engine.setChoice(key.name, v)
+                     : key.type === 'text'   ? engine.setText(key.name, v)
                                               : engine.setParam(key.name, v);
     assert.equal(set(good), '', key.name);
-    if (key.type === 'choice') assert.equal(engine.getText(key.name), good, key.name);
-    else assert.equal(engine.getParam(key.name), good, key.name);
+    if (key.type === 'choice' || key.type === 'text') {
+      assert.equal(engine.getText(key.name), good, key.name);
+    } else {
+      assert.equal(engine.getParam(key.name), good, key.name);
+    }
     for (const v of bad) {
-      const text = key.type === 'choice' ? `"${v}"` : shown(v);
+      const text = key.type === 'choice' ? `"${v}"`
+                 : key.type === 'text'   ? JSON.stringify(v).replace('\\t', '\\u0009')
+                                          : shown(v);
       assert.equal(set(v), `${key.name} = ${text}: must be ${key.range}`, key.name);
     }
     assert.equal(mod.appliesOnReset(key.name), key.needs_reset, key.name);
     engine.delete();
   }
+});
+
+test('a profile along the loop is evaluated as the command line does', () => {
+  const engine = new mod.Engine();
+  assert.equal(engine.setText('alpha_bend_profile', '1 - 0.9*(s < 0.25)'), '');
+  assert.equal(engine.setText('mass_profile', 's'),
+    'mass_profile = "s": the factor at node 0 (s = 0) is 0: must be finite and > 0');
+  assert.equal(engine.getText('mass_profile'), '');  // refused, and the run is unchanged
+  assert.equal(engine.reset(1), '');
+  engine.step(200);
+  const soft = engine.stateHash();
+  const uniform = new mod.Engine();
+  uniform.step(200);
+  assert.notEqual(soft, uniform.stateHash());  // the soft quarter bends differently
+  uniform.delete();
+  engine.delete();
 });
 
 test('the export is the config.toml the command line writes, and the keys are its keys', () => {

@@ -1,14 +1,17 @@
 // [derived] expressions: the arithmetic, its precedence, and the column of each syntax error.
 
-#include "sweep/expression.hpp"
+#include "io/expression.hpp"
 
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
 
 #include <cmath>
 #include <string>
 #include <string_view>
 
-namespace boidloop::sweep {
+namespace boidloop::io {
 namespace {
 
 double eval(std::string_view text, double n_boids = 400) {
@@ -65,10 +68,55 @@ TEST(Expression, ErrorsSayWhatAndWhere) {
   EXPECT_EQ(error_of("(1 + 2"), "at column 7: expected ')'");
   EXPECT_EQ(error_of("2 * $"), "at column 5: unexpected '$'");
   EXPECT_EQ(error_of("1 2"), "at column 3: unexpected '2'");
-  EXPECT_NE(error_of("cos(1)").find("unknown function 'cos'"), std::string::npos);
+  EXPECT_NE(error_of("tan(1)").find("unknown function 'tan'"), std::string::npos);
+  EXPECT_NE(error_of("1 < 2 < 3").find("comparisons do not chain"), std::string::npos);
   EXPECT_NE(error_of("sqrt 4").find("expected '(' after sqrt"), std::string::npos);
   EXPECT_EQ(error_of(""), "at column 1: expected a number, a name or '(' at the end");
 }
 
+double value_of(std::string_view text, double s = 0) {
+  return Expression::parse(text).evaluate(
+      [s](std::string_view n) { return n == "s" ? s : std::numbers::pi; });
+}
+
+TEST(Expression, ComparisonsAreOneOrZeroAndBindLooserThanSums) {
+  EXPECT_EQ(value_of("1 - 0.9*(s < 0.25)", 0.1), 1 - 0.9);
+  EXPECT_EQ(value_of("1 - 0.9*(s < 0.25)", 0.25), 1);
+  EXPECT_EQ(value_of("s <= 0.25", 0.25), 1);
+  EXPECT_EQ(value_of("s > 0.5", 0.5), 0);
+  EXPECT_EQ(value_of("s >= 0.5", 0.5), 1);
+  EXPECT_EQ(value_of("1 + 1 < 3"), 1);  // (1 + 1) < 3
+}
+
+TEST(Expression, TrigAndPowersAreThePortableOnes) {
+  // The portable sin and cos are within 2 ulp of the true values, so these are close, not equal.
+  EXPECT_NEAR(value_of("cos(2*pi*s)", 0.25), 0.0, 1e-15);
+  EXPECT_NEAR(value_of("sin(pi/6)"), 0.5, 1e-15);
+  EXPECT_EQ(value_of("abs(-2.5)"), 2.5);
+  EXPECT_EQ(value_of("2^10"), 1024);
+  EXPECT_EQ(value_of("(-2)^3"), -8);
+  EXPECT_EQ(value_of("2^-2"), 0.25);
+  EXPECT_NEAR(value_of("2^0.5"), std::sqrt(2.0), 4e-16);
+  EXPECT_TRUE(std::isnan(value_of("(-2)^0.5")));
+}
+
+TEST(Expression, NeitherATooLongNorATooDeepTextIsParsed) {
+  // Bounded so that parsing and evaluation cannot run out of stack on hostile input.
+  EXPECT_NE(error_of(std::string(Expression::kMaxLength + 1, '1')).find("longer than 4096"),
+            std::string::npos);
+  std::string deep(Expression::kMaxDepth + 1, '(');
+  deep += '1';
+  deep += std::string(Expression::kMaxDepth + 1, ')');
+  EXPECT_NE(error_of(deep).find("nested deeper than 64 levels"), std::string::npos);
+  EXPECT_NE(error_of(std::string(200, '-') + "1").find("nested deeper"), std::string::npos);
+  std::string shallow(20, '(');
+  shallow += '1';
+  shallow += std::string(20, ')');
+  EXPECT_EQ(value_of(shallow), 1);
+  std::string chain = "1";
+  for (int i = 0; i < 1000; ++i) chain += "+1";
+  EXPECT_EQ(value_of(chain), 1001);
+}
+
 }  // namespace
-}  // namespace boidloop::sweep
+}  // namespace boidloop::io

@@ -1,6 +1,9 @@
 #pragma once
-// The small arithmetic of a sweep's [derived] keys, e.g. "0.1 * sqrt(n_boids / 400)": numbers,
-// names, + - * / ^ (right-associative, above unary minus), parentheses, sqrt, exp and log.
+// The small arithmetic of a sweep's [derived] keys, e.g. "0.1 * sqrt(n_boids / 400)", and of the
+// loop's profiles, e.g. "1 - 0.9*(s < 0.25)": numbers, names, + - * / ^ (right-associative, above
+// unary minus), comparisons < <= > >= (1 if true, else 0; below + and -), parentheses, and sqrt,
+// exp, log, sin, cos, abs. exp, log, sin, cos and ^ use core/portable_math, so that a value is the
+// same bits on every platform.
 
 #include <functional>
 #include <stdexcept>
@@ -8,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-namespace boidloop::sweep {
+namespace boidloop::io {
 
 /// A malformed expression; what() says what and at which column (1-based).
 class ExpressionError : public std::invalid_argument {
@@ -18,6 +21,11 @@ class ExpressionError : public std::invalid_argument {
 
 class Expression {
  public:
+  /// The longest text and the deepest nesting of parentheses, unary signs and powers parsed (so
+  /// that neither parsing nor evaluation can exhaust the stack).
+  static constexpr std::size_t kMaxLength = 4096;
+  static constexpr int kMaxDepth = 64;
+
   /// Parses `text`; throws ExpressionError.
   static Expression parse(std::string_view text);
 
@@ -28,7 +36,26 @@ class Expression {
   const std::vector<std::string>& names() const { return names_; }
 
  private:
-  enum class Op { number, name, add, sub, mul, div, pow, neg, sqrt, exp, log };
+  enum class Op {
+    number,
+    name,
+    add,
+    sub,
+    mul,
+    div,
+    pow,
+    neg,
+    less,
+    less_equal,
+    greater,
+    greater_equal,
+    sqrt,
+    exp,
+    log,
+    sin,
+    cos,
+    abs
+  };
   struct Node {
     Op op;
     double value = 0;  // number
@@ -43,4 +70,4 @@ class Expression {
   int root_ = -1;
 };
 
-}  // namespace boidloop::sweep
+}  // namespace boidloop::io
