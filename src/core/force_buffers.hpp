@@ -38,4 +38,10 @@ struct ForceScratch {
   std::vector<int> cohere_counts;
 };
 
+/// The turns of the rotational noise in one step (core/integrator.hpp), by the boids' initial
+/// index: cos and sin of each angle, kept between steps to avoid allocation.
+struct NoiseScratch {
+  std::vector<double> cos_turn, sin_turn;
+};
+
 }  // namespace boidloop

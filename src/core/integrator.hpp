@@ -16,7 +16,9 @@ namespace boidloop {
 /// and perhaps reversed, after v <- v + dt F/m and before x <- x + dt v (semi-implicit; explicit
 /// Euler: after both, so the new v moves the boid from the next step on), by draws keyed by
 /// (seed, s.step, the boid's id): `ids` gives the id of each boid of `s` (null: its index), so
-/// that where a boid is stored changes no draw.
-void integrate(const Model& m, const Forces& f, State& s, int threads, const int* ids = nullptr);
+/// that where a boid is stored changes no draw. `scratch` keeps the turns' buffers between steps
+/// (null: buffers of this call).
+void integrate(const Model& m, const Forces& f, State& s, int threads, const int* ids = nullptr,
+               NoiseScratch* scratch = nullptr);
 
 }  // namespace boidloop

@@ -4,6 +4,7 @@
 // libm. core/ is compiled with -ffp-contract=off so that no compiler fuses a multiply and an add.
 
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 
@@ -133,6 +134,147 @@ inline F exp_negative_single(F x) {
   const F a0 = 1.0f + r, a1 = 0.5f + r * (1.0f / 6);
   const F a2 = 1.0f / 24 + r * (1.0f / 120), a3 = 1.0f / 720 + r * (1.0f / 5040);
   return ((a0 + r2 * a1) + r4 * (a2 + r2 * a3)) * two_n;
+}
+
+namespace detail {
+// The bits of a double or of each lane of a v4d, and back; all ones where a comparison holds (a
+// bool, or a lane of what comparing two v4d gives); a where the mask m is all ones, else b. With
+// these, one template body serves a scalar and four lanes with the same operations.
+inline std::uint64_t bits64(double x) {
+  return bit_cast<std::uint64_t>(x);
+}
+inline double real64(std::uint64_t b) {
+  return bit_cast<double>(b);
+}
+inline v4u bits64(v4d x) {
+  return (v4u)x;
+}
+inline v4d real64(v4u b) {
+  return (v4d)b;
+}
+inline std::uint64_t ones_where(bool holds) {
+  return 0 - static_cast<std::uint64_t>(holds);
+}
+inline v4u ones_where(v4l holds) {
+  return (v4u)holds;
+}
+template <class U>
+U pick(U m, U a, U b) {
+  return (a & m) | (b & ~m);
+}
+inline double sqrt_lanes(double x) {
+  return std::sqrt(x);
+}
+inline v4d sqrt_lanes(v4d x) {
+  return sqrt4(x);
+}
+
+// The integer k (|k| < 2^51, two's complement in U) as a double, exactly: 1.5 * 2^52 + k has k
+// in its low mantissa bits, and the subtraction is exact. No float-to-int instruction, which
+// AVX2 lacks for 64 bits.
+template <class U>
+auto int_to_real(U k) {
+  constexpr double shifter = 0x1.8p52;
+  return real64(bits64(shifter) + k) - shifter;
+}
+
+// Taylor kernels on |r| <= pi/4: truncation below 1e-17.
+template <class F>
+F sin_kernel(F r) {
+  const F r2 = r * r;
+  F p = r2 * (-1.0 / 1307674368000.0) + 1.0 / 6227020800.0;
+  p = p * r2 - 1.0 / 39916800.0;
+  p = p * r2 + 1.0 / 362880.0;
+  p = p * r2 - 1.0 / 5040.0;
+  p = p * r2 + 1.0 / 120.0;
+  p = p * r2 - 1.0 / 6.0;
+  return r + r * (r2 * p);
+}
+
+template <class F>
+F cos_kernel(F r) {
+  const F r2 = r * r;
+  F p = r2 * (1.0 / 20922789888000.0) - 1.0 / 87178291200.0;
+  p = p * r2 + 1.0 / 479001600.0;
+  p = p * r2 - 1.0 / 3628800.0;
+  p = p * r2 + 1.0 / 40320.0;
+  p = p * r2 - 1.0 / 720.0;
+  p = p * r2 + 1.0 / 24.0;
+  return 1.0 - 0.5 * r2 + r2 * r2 * p;
+}
+
+// sin and cos of q pi/2 + r from sr = sin r and cr = cos r, q given by its two low bits, without
+// branches: an odd q swaps them, and the sign bits are flipped by exclusive or (a random
+// quadrant mispredicts a switch three times in four).
+template <class F, class U>
+void by_quadrant(F sr, F cr, U q, F& s, F& c) {
+  const U swap = U{} - (q & 1);
+  const U flip_c = ((q + 1) & 2) << 62, flip_s = (q & 2) << 62;
+  c = real64(pick(swap, bits64(sr), bits64(cr)) ^ flip_c);
+  s = real64(pick(swap, bits64(cr), bits64(sr)) ^ flip_s);
+}
+
+// ln(1 + f) for sqrt(1/2) - 1 <= f < sqrt(2) - 1. With s = f/(2 + f): 2s = f - s f, so
+// ln(1 + f) = 2s + 2s^3/3 + ... = f - s (f - T) with T = 2s^2/3 + 2s^4/5 + ...: the leading f
+// carries no rounding, and s only enters the correction. The odd series to s^23: truncation
+// below 1e-18 relative.
+template <class F>
+F log1p_kernel(F f) {
+  const F s = f / (2.0 + f);
+  const F z = s * s;
+  F p = z * (2.0 / 23) + 2.0 / 21;
+  p = p * z + 2.0 / 19;
+  p = p * z + 2.0 / 17;
+  p = p * z + 2.0 / 15;
+  p = p * z + 2.0 / 13;
+  p = p * z + 2.0 / 11;
+  p = p * z + 2.0 / 9;
+  p = p * z + 2.0 / 7;
+  p = p * z + 2.0 / 5;
+  p = p * z + 2.0 / 3;
+  const F t = z * p;
+  return f - s * (f - t);
+}
+}  // namespace detail
+
+namespace detail {
+// ln(2^(e + k_offset) m) for a positive normal double of bits b = 2^e m, m in [1, 2): taken to
+// sqrt(1/2) <= m < sqrt(2) (halving is exact), f = m - 1 exact (Sterbenz), and k ln2_hi exact
+// for |k| < 2^11.
+template <class F, class U>
+F log_of_bits(U b, U k_offset) {
+  F m = real64((b & 0x000fffffffffffffULL) | 0x3ff0000000000000ULL);
+  const U big = ones_where(m > (F{} + 1.4142135623730951));
+  m = real64(pick(big, bits64(m * 0.5), bits64(m)));
+  const F dk = int_to_real(((b >> 52) & 0x7ff) - 1023 + k_offset - big);  // big: -1 or 0
+  return dk * ln2_hi + (dk * ln2_lo + log1p_kernel(m - 1.0));
+}
+}  // namespace detail
+
+/// ln x for a normal positive finite x (double or four lanes), without branches: the bits of
+/// pmath::log.
+template <class F>
+F log_normal(F x) {
+  using U = decltype(detail::bits64(x));
+  return detail::log_of_bits<F>(detail::bits64(x), U{});
+}
+
+/// sin x and cos x for |x| <= 1e6 (double or four lanes), within 2 ulp, without branches: x =
+/// q pi/2 + r with q = x 2/pi rounded to nearest by adding and removing 1.5 * 2^52 (whose sum
+/// keeps q mod 4 in its low bits), the reduction in three parts as in pmath::sincos. (Its bits
+/// may differ from pmath::sincos's where x 2/pi lies within an ulp of a half-integer, which
+/// rounds differently from floor(x 2/pi + 0.5).)
+template <class F>
+void sincos_lanes(F x, F& s, F& c) {
+  constexpr double shifter = 0x1.8p52;
+  constexpr double two_over_pi = 6.36619772367581382433e-01;
+  constexpr double pio2_1 = 1.57079632673412561417e+00;  // 33 bits each (fdlibm): q * part
+  constexpr double pio2_2 = 6.07710050630396597660e-11;  // is exact for |q| < 2^20
+  constexpr double pio2_3 = 2.02226624871116645580e-21;
+  const F t = x * two_over_pi + shifter;
+  const F q = t - shifter;
+  const F r = ((x - q * pio2_1) - q * pio2_2) - q * pio2_3;
+  detail::by_quadrant(detail::sin_kernel(r), detail::cos_kernel(r), detail::bits64(t), s, c);
 }
 
 /// e^x, within 2 ulp of the true value for every finite x (Cody-Waite reduction, degree-13 Taylor).

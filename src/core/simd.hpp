@@ -15,7 +15,8 @@ namespace boidloop {
 
 using v2d = double __attribute__((vector_size(16)));
 using v4d = double __attribute__((vector_size(32)));
-using v4l = long long __attribute__((vector_size(32)));  // what comparing two v4d gives
+using v4l = long long __attribute__((vector_size(32)));           // what comparing two v4d gives
+using v4u = unsigned long long __attribute__((vector_size(32)));  // the bits of a v4d
 using v4f = float __attribute__((vector_size(16)));
 using v8f = float __attribute__((vector_size(32)));
 using v8i = int __attribute__((vector_size(32)));  // what comparing two v8f gives: 0 or -1
@@ -47,6 +48,15 @@ inline v8f sqrt8(v8f v) {
   return (v8f)_mm256_sqrt_ps((__m256)v);
 #else
   for (int l = 0; l < 8; ++l) v[l] = std::sqrt(v[l]);
+  return v;
+#endif
+}
+
+inline v4d sqrt4(v4d v) {
+#ifdef __AVX__
+  return (v4d)_mm256_sqrt_pd((__m256d)v);
+#else
+  for (int l = 0; l < 4; ++l) v[l] = std::sqrt(v[l]);
   return v;
 #endif
 }

@@ -108,7 +108,7 @@ void Simulation::step() {
   add_interact_forces(model_, grid_, scratch_, forces_, threads_);  // Eq. (20)
   clock.lap(Phase::interact_forces);
 
-  integrate(model_, forces_, state_, threads_, id_.data());
+  integrate(model_, forces_, state_, threads_, id_.data(), &noise_);
   clock.lap(Phase::integrate);
 
   auto err = check_finite(state_, model_.dt);

@@ -59,6 +59,7 @@ class Simulation {
   NeighbourGrid grid_;  // scratch: rebuilt every step from state_
   Forces forces_;       // scratch
   ForceScratch scratch_;
+  NoiseScratch noise_;  // scratch of the integrator's noise
   Profile profile_;
   int threads_ = 1;
 };

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <vector>
 
+#include "core/rng.hpp"
+
 namespace boidloop {
 namespace {
 
@@ -150,6 +152,48 @@ TEST(Integrator, TheNoiseOfABoidFollowsItsIdNotItsStorage) {
     EXPECT_EQ(b.vy[k], a.vy[ids[k]]);
     EXPECT_EQ(b.x[k], a.x[ids[k]]);
   }
+}
+
+// The turn of the boid of id i in step n is sqrt(2 D_r dt) times normal number i of stream
+// kRotationStreams + n (docs/model.md, Extensions).
+TEST(Integrator, TheTurnOfBoidIIsItsScaleTimesNormalNumberIOfTheStepsStream) {
+  Params p;
+  p.noise_rot = 3;
+  const Model m = derive(p);
+  const int n = 21;
+  State s = moving_boids(n);
+  s.step = 12;
+  Forces f;
+  f.reset(n, 1);
+  integrate(m, f, s, 1);
+  for (int i = 0; i < n; ++i) {
+    const double expected =
+        std::sqrt(2 * p.noise_rot * p.dt) *
+        rng::normal(p.seed, rng::kRotationStreams + 12, static_cast<unsigned>(i));
+    const double angle = std::atan2(s.vy[i], s.vx[i]) - std::atan2(0.8, 0.6);
+    EXPECT_NEAR(angle, expected, 1e-14) << i;
+  }
+}
+
+// Above kParallelMinItems the turns are drawn in pieces on threads: the same bits as one thread,
+// and a scratch kept from step to step gives those of buffers of each call.
+TEST(Integrator, TheNoiseIsTheSameOnThreadsAndWithAKeptScratch) {
+  Params p;
+  p.noise_rot = 1;
+  p.reverse_rate = 3;
+  const Model m = derive(p);
+  const int n = 10001;
+  State a = moving_boids(n), b = moving_boids(n);
+  Forces f;
+  f.reset(n, 1);
+  NoiseScratch scratch;
+  for (int step = 0; step < 3; ++step)
+    integrate(m, f, a, 1), integrate(m, f, b, 2, nullptr, &scratch);
+  for (int i = 0; i < n; i += 97) {
+    EXPECT_EQ(a.vx[i], b.vx[i]) << i;
+    EXPECT_EQ(a.vy[i], b.vy[i]) << i;
+  }
+  EXPECT_EQ(a.vx[n - 1], b.vx[n - 1]);
 }
 
 // A different seed or step draws different noise.

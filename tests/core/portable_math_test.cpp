@@ -108,5 +108,52 @@ TEST(PortableMath, LogIsWithinTwoUlpOfLibm) {
   EXPECT_TRUE(std::isnan(pmath::log(-1.0)));
 }
 
+// The branch-free ln of four lanes gives lane by lane the bits of the scalar template and of
+// pmath::log, over the decades of the Box-Muller draws (2^-52 .. 1) and beyond.
+TEST(PortableMath, LogNormalOfFourLanesGivesTheBitsOfLog) {
+  int differ = 0;
+  for (int k = 0; k < 100000; k += 4) {
+    v4d x;
+    for (int l = 0; l < 4; ++l)
+      x[l] = std::ldexp(0.5 + rng::uniform(6, 0, k + l), -60 + (k + l) % 120);
+    const v4d lx = pmath::log_normal(x);
+    for (int l = 0; l < 4; ++l) {
+      differ +=
+          std::bit_cast<std::uint64_t>(lx[l]) != std::bit_cast<std::uint64_t>(pmath::log(x[l]));
+      differ += pmath::log_normal(x[l]) != pmath::log(x[l]);
+    }
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_EQ(pmath::log_normal(1.0), 0.0);
+}
+
+// The branch-free sin and cos: within 2 ulp of libm over the angles of the rotational noise (and
+// far beyond), the four lanes giving the scalar's bits, and sin^2 + cos^2 = 1 to a few ulp (the
+// rounding of the squares).
+TEST(PortableMath, SinCosLanesAreWithinTwoUlpOfLibmAndTheLanesGiveTheScalarBits) {
+  std::int64_t worst = 0;
+  int differ = 0;
+  for (int k = 0; k < 200000; k += 4) {
+    v4d x;
+    for (int l = 0; l < 4; ++l) x[l] = (k % 8 == 0 ? 2e3 : 2.0) * (rng::uniform(9, 1, k + l) - 0.5);
+    v4d s, c;
+    pmath::sincos_lanes(x, s, c);
+    for (int l = 0; l < 4; ++l) {
+      double s1, c1;
+      pmath::sincos_lanes(x[l], s1, c1);
+      differ += s1 != s[l] || c1 != c[l];
+      if (std::fabs(std::sin(x[l])) > 1e-3) worst = std::max(worst, ulps(s1, std::sin(x[l])));
+      if (std::fabs(std::cos(x[l])) > 1e-3) worst = std::max(worst, ulps(c1, std::cos(x[l])));
+      EXPECT_NEAR(s1 * s1 + c1 * c1, 1.0, 5e-16);
+    }
+  }
+  EXPECT_LE(worst, 2);
+  EXPECT_EQ(differ, 0);
+  double s, c;
+  pmath::sincos_lanes(0.0, s, c);
+  EXPECT_EQ(s, 0.0);
+  EXPECT_EQ(c, 1.0);
+}
+
 }  // namespace
 }  // namespace boidloop
