@@ -216,28 +216,22 @@ void by_quadrant(F sr, F cr, U q, F& s, F& c) {
 
 // ln(1 + f) for sqrt(1/2) - 1 <= f < sqrt(2) - 1. With s = f/(2 + f): 2s = f - s f, so
 // ln(1 + f) = 2s + 2s^3/3 + ... = f - s (f - T) with T = 2s^2/3 + 2s^4/5 + ...: the leading f
-// carries no rounding, and s only enters the correction. The odd series to s^23: truncation
-// below 1e-18 relative.
+// carries no rounding, and s only enters the correction. The odd series to s^23 (truncation
+// below 1e-18 relative), its polynomial in z = s^2 by Estrin's scheme: four levels of
+// independent products after the division instead of Horner's chain of ten, which the
+// Box-Muller pass would wait on.
 template <class F>
 F log1p_kernel(F f) {
   const F s = f / (2.0 + f);
-  const F z = s * s;
-  F p = z * (2.0 / 23) + 2.0 / 21;
-  p = p * z + 2.0 / 19;
-  p = p * z + 2.0 / 17;
-  p = p * z + 2.0 / 15;
-  p = p * z + 2.0 / 13;
-  p = p * z + 2.0 / 11;
-  p = p * z + 2.0 / 9;
-  p = p * z + 2.0 / 7;
-  p = p * z + 2.0 / 5;
-  p = p * z + 2.0 / 3;
-  const F t = z * p;
+  const F z = s * s, z2 = z * z, z4 = z2 * z2, z8 = z4 * z4;
+  const F a0 = z * (2.0 / 5) + 2.0 / 3, a1 = z * (2.0 / 9) + 2.0 / 7;
+  const F a2 = z * (2.0 / 13) + 2.0 / 11, a3 = z * (2.0 / 17) + 2.0 / 15;
+  const F a4 = z * (2.0 / 21) + 2.0 / 19;
+  const F b0 = a0 + z2 * a1, b1 = a2 + z2 * a3, b2 = a4 + z2 * (2.0 / 23);
+  const F t = z * ((b0 + z4 * b1) + z8 * b2);
   return f - s * (f - t);
 }
-}  // namespace detail
 
-namespace detail {
 // ln(2^(e + k_offset) m) for a positive normal double of bits b = 2^e m, m in [1, 2): taken to
 // sqrt(1/2) <= m < sqrt(2) (halving is exact), f = m - 1 exact (Sterbenz), and k ln2_hi exact
 // for |k| < 2^11.

@@ -27,7 +27,7 @@ namespace {
 // turn, and the rest m - q 2^51, an integer of at most 50 bits, turns into theta - q pi/2 in
 // [-pi/4, pi/4] with one rounding, so the kernels need no general reduction.
 template <class F, class U>
-void box_muller(U b1, U b2, F& z0, F& z1) {
+[[gnu::always_inline]] inline void box_muller(U b1, U b2, F& z0, F& z1) {
   using pmath::detail::bits64, pmath::detail::real64;
   const F u1 = 1.0 - (real64((b1 >> 12) | 0x3ff0000000000000ULL) - 1.0);  // exact, in (0, 1]
   const F r = pmath::detail::sqrt_lanes(-2.0 * pmath::log_normal(u1));
@@ -43,7 +43,7 @@ void box_muller(U b1, U b2, F& z0, F& z1) {
 }
 
 // Normal numbers 2 pair .. 2 pair + 7 of the stream of `key`, in order.
-void eight_normals(std::uint64_t key, std::uint64_t pair, double* z) {
+[[gnu::always_inline]] inline void eight_normals(std::uint64_t key, std::uint64_t pair, double* z) {
   const v4u pairs = v4u{0, 1, 2, 3} + pair;
   v4d z0, z1;
   box_muller(keyed_bits(key, 2 * pairs), keyed_bits(key, 2 * pairs + 1), z0, z1);
@@ -58,6 +58,11 @@ void eight_normals(std::uint64_t key, std::uint64_t pair, double* z) {
 void normals(std::uint64_t seed, std::uint64_t stream, std::uint64_t first, int n, double* z) {
   const std::uint64_t key = stream_key(seed, stream);
   int j = 0;
+  // Sixteen at a time: the two groups' long chains (hash, division, square root) overlap.
+  for (; j + 16 <= n; j += 16) {
+    eight_normals(key, (first + j) / 2, z + j);
+    eight_normals(key, (first + j) / 2 + 4, z + j + 8);
+  }
   for (; j + 8 <= n; j += 8) eight_normals(key, (first + j) / 2, z + j);
   if (j < n) {
     double tail[8];

@@ -358,7 +358,7 @@ TEST(Simulation, RotationalNoiseHasItsOwnGoldenHashForAnyThreadCount) {
   two.advance(1000);
   EXPECT_EQ(one.state(), two.state());
   EXPECT_NE(hash(one.state()), 0x68b36bb830aa5087ULL);
-  EXPECT_EQ(hash(one.state()), 0xe934f6f004072111ULL) << std::hex << hash(one.state());
+  EXPECT_EQ(hash(one.state()), 0x51ac0ca19348eeefULL) << std::hex << hash(one.state());
 }
 
 // Nematic alignment in motion: two boids meeting head on in parallel lanes 0.1 apart (inside

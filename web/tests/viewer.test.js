@@ -194,7 +194,7 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
   await page.selectOption('select[name="pair_precision"]', 'double');
   await page.fill('input[name="noise_rot"]', '0.5');
   await page.press('input[name="noise_rot"]', 'Enter');
-  assert.equal(await hashAfterReset(), 'e934f6f004072111');
+  assert.equal(await hashAfterReset(), '51ac0ca19348eeef');
   await page.context().close();
 });
 
