@@ -129,13 +129,18 @@ TEST(Integrator, AReversalFlipsTheVelocityBeforeTheMove) {
   }
 }
 
+// The model of the defaults with the two kinds of noise.
+Model with_noise(double noise_rot, double reverse_rate) {
+  Params p;
+  p.noise_rot = noise_rot;
+  p.reverse_rate = reverse_rate;
+  return derive(p);
+}
+
 // The draws follow the boid's id, not where it is stored: the boids stored backwards with their
 // ids get the same velocities.
 TEST(Integrator, TheNoiseOfABoidFollowsItsIdNotItsStorage) {
-  Params p;
-  p.noise_rot = 2;
-  p.reverse_rate = 50;
-  const Model m = derive(p);
+  const Model m = with_noise(2, 50);
   const int n = 50;
   State a = moving_boids(n), b = moving_boids(n);
   std::vector<int> ids(n);
@@ -178,10 +183,7 @@ TEST(Integrator, TheTurnOfBoidIIsItsScaleTimesNormalNumberIOfTheStepsStream) {
 // Above kParallelMinItems the turns are drawn in pieces on threads: the same bits as one thread,
 // and a scratch kept from step to step gives those of buffers of each call.
 TEST(Integrator, TheNoiseIsTheSameOnThreadsAndWithAKeptScratch) {
-  Params p;
-  p.noise_rot = 1;
-  p.reverse_rate = 3;
-  const Model m = derive(p);
+  const Model m = with_noise(1, 3);
   const int n = 10001;
   State a = moving_boids(n), b = moving_boids(n);
   Forces f;
