@@ -87,7 +87,7 @@ TEST(PortableMath, SinCosAreWithinTwoUlpOfLibm) {
   EXPECT_LE(worst, 2);
 }
 
-// ln x against libm over the decades the Box-Muller draws reach (2^-53 .. 1) and beyond, near 1,
+// ln x against libm over the decades the Box-Muller draws reach (2^-52 .. 1) and beyond, near 1,
 // at powers of two and among the subnormals.
 TEST(PortableMath, LogIsWithinTwoUlpOfLibm) {
   std::int64_t worst = 0;
