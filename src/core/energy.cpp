@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "core/portable_math.hpp"
+#include "core/self_repel_forces.hpp"
 
 namespace boidloop {
 
@@ -65,6 +66,20 @@ double kinetic_energy(const Model& m, const State& s) {
   for (int i = 0; i < s.n_boids(); ++i) eb += s.vx[i] * s.vx[i] + s.vy[i] * s.vy[i];
   for (int i = 0; i < s.n_nodes(); ++i) en += s.ux[i] * s.ux[i] + s.uy[i] * s.uy[i];
   return 0.5 * (m.m_boid * eb + m.m_node * en);
+}
+
+double self_repel_energy(const Model& m, const State& s) {
+  if (!m.self_repulsion()) return 0;
+  const double cut = m.cut_self_repel(), d = m.d_self_repel;
+  const int n = s.n_nodes();
+  double e = 0;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j) {
+      if (loop_separation(i, j, n) < kSelfRepelMinSeparation) continue;
+      const double r = distance(s.nx[i] - s.nx[j], s.ny[i] - s.ny[j]);
+      if (r > 0 && r < cut) e += m.f_self_repel * d * pmath::exp(-r / d);
+    }
+  return e;
 }
 
 }  // namespace boidloop

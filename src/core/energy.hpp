@@ -12,5 +12,8 @@ double spring_energy(const Model& m, const State& s);    // Eq. (17)
 double bend_energy(const Model& m, const State& s);      // Eq. (14)
 double interact_energy(const Model& m, const State& s);  // sum F_interact d_interact e^{-r/d}
 double kinetic_energy(const Model& m, const State& s);
+/// sum over node pairs at least 3 apart along the loop of f_self_repel d_self_repel e^{-r/d}
+/// (docs/model.md, Extensions); 0 when d_self_repel = 0.
+double self_repel_energy(const Model& m, const State& s);
 
 }  // namespace boidloop

@@ -36,6 +36,8 @@ struct ForceScratch {
   PairList cohere_pairs;
   std::vector<v2d> cohere_sums;
   std::vector<int> cohere_counts;
+  // Self-repulsion (self_repel_forces.hpp): the nodes binned in cells of its cutoff.
+  CellList self_repel_cells;
 };
 
 }  // namespace boidloop

@@ -28,6 +28,11 @@ double omega2_interact(const Model& m) {
   return m.f_interact / m.d_interact / reduced;
 }
 
+// Node-node self-repulsion: F_self/d_self at contact, on the reduced mass of two nodes.
+double omega2_self_repel(const Model& m) {
+  return m.self_repulsion() ? m.f_self_repel / m.d_self_repel / (0.5 * m.m_node) : 0.0;
+}
+
 // The largest dt at which an oscillator of frequency^2 `w2` and damping rate `gamma` does not grow.
 // Semi-implicit Euler: omega dt < 2. Explicit Euler: |1 + lambda dt| < 1 with
 // lambda = -gamma/2 +- i omega, i.e. dt < gamma / (omega^2 + gamma^2/4); zero when undamped.
@@ -77,6 +82,8 @@ Model derive(const Params& p) {
   m.align_mode = p.align_mode;
   m.alpha_cohere = p.alpha_cohere;
   m.d_cohere = p.d_cohere;
+  m.d_self_repel = p.d_self_repel;
+  m.f_self_repel = p.f_self_repel;
   m.seed = p.seed;
   m.dt = p.dt;
   m.integrator = p.integrator;
@@ -136,6 +143,10 @@ std::vector<Constraint> check(const Params& p) {
   c.push_back(make(
       "stab-interact", "node-boid contact stiffness F_interact/d_interact on the reduced mass", dt,
       stable_dt(Integrator::semi_implicit, omega2_interact(mm), 0.0), true, Severity::hard));
+  c.push_back(make("stab-self-repel",
+                   "node-node contact stiffness f_self_repel/d_self_repel on the reduced mass", dt,
+                   stable_dt(Integrator::semi_implicit, omega2_self_repel(mm), 0.0), true,
+                   Severity::hard));
   c.push_back(make("stab-align", "velocity relaxation alpha_align dt < 2", dt,
                    m.alpha_align > 0 ? 2.0 / m.alpha_align : kInf, true, Severity::hard));
   // Cohesion relaxes v towards v0 c_hat at rate alpha_cohere, as alignment does towards w_hat.

@@ -31,6 +31,8 @@ struct Model {
   AlignMode align_mode = AlignMode::polar;
   double alpha_cohere = 0;  // 0: no cohesion
   double d_cohere = 0;
+  double d_self_repel = 0;  // 0: no self-repulsion
+  double f_self_repel = 0;
   std::uint64_t seed = 0;  // the noise draws of a step (integrator.hpp)
   double dt = 0;
   Integrator integrator = Integrator::semi_implicit;
@@ -41,6 +43,8 @@ struct Model {
   double cut_interact() const { return 3.0 * d_interact; }  // Eq. (20)
   double cut_boid() const { return d_align > cut_repel() ? d_align : cut_repel(); }
   bool cohesion() const { return alpha_cohere > 0; }
+  bool self_repulsion() const { return d_self_repel > 0 && f_self_repel > 0; }
+  double cut_self_repel() const { return 3.0 * d_self_repel; }  // Eq. (20)'s cutoff
   /// What the grid's pair search must reach: cut_boid(), and d_cohere where cohesion is on.
   double cut_grid() const { return cohesion() && d_cohere > cut_boid() ? d_cohere : cut_boid(); }
   /// Whether the integrator turns or reverses velocities.

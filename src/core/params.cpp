@@ -212,6 +212,24 @@ constexpr std::array kSpecs{
                                  .equation = "docs/model.md, Extensions",
                                  .slider = {0.003, 5, true}},
                                 1e-6, kClosed, 1e3)),
+    key<&Params::d_self_repel>(real({.name = "d_self_repel",
+                                     .table = "model",
+                                     .symbol = "d_self",
+                                     .unit = "R",
+                                     .meaning = "self-repulsion length: nodes at least 3 apart "
+                                                "along the loop repel with the law of Eq. (20) "
+                                                "within 3 d_self; 0: off",
+                                     .equation = "Eq. (20); docs/model.md, Extensions",
+                                     .slider = {0.003, 0.2, true}},
+                                    0, kClosed, 10)),
+    key<&Params::f_self_repel>(real({.name = "f_self_repel",
+                                     .table = "model",
+                                     .symbol = "F_self",
+                                     .unit = "M_boids v0^2/R",
+                                     .meaning = "self-repulsion strength",
+                                     .equation = "Eq. (20); docs/model.md, Extensions",
+                                     .slider = {0.01, 100, true}},
+                                    0, kClosed, 1e6)),
     // [run]
     key<&Params::dt>(real({.name = "dt",
                            .table = "run",
@@ -522,6 +540,8 @@ Params similar_at_fixed_density(const Params& base, int n_boids) {
   p.reverse_rate = base.reverse_rate / s;
   p.alpha_cohere = base.alpha_cohere / s;
   p.d_cohere = base.d_cohere * s;
+  p.d_self_repel = base.d_self_repel * s;
+  p.f_self_repel = base.f_self_repel * s;  // a force, like f_interact
   p.alpha_bend = base.alpha_bend * s * s * s;
   p.gamma_damp = base.gamma_damp / s;
   p.k_spring = base.k_spring / (s * s);

@@ -41,6 +41,8 @@ struct Params {
   AlignMode align_mode = AlignMode::polar;  // the sign of each neighbour's v in Eq. (7)
   double alpha_cohere = 0.0;                // alpha_cohere t_R: cohesion rate
   double d_cohere = 0.2;                    // d_cohere / R: cohesion distance
+  double d_self_repel = 0.0;                // d / R: node-node self-repulsion length; 0: off
+  double f_self_repel = 1.5;                // F R / (M_boids v0^2): its strength
 
   // [run]
   double dt = 0.005;    // dt / t_R

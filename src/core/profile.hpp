@@ -8,10 +8,20 @@
 
 namespace boidloop {
 
-enum class Phase { grid, boid_forces, boundary_forces, interact_forces, integrate, check, count };
+enum class Phase {
+  grid,
+  boid_forces,
+  boundary_forces,
+  interact_forces,
+  self_repel_forces,
+  integrate,
+  check,
+  count
+};
 
-inline constexpr std::array<std::string_view, 6> kPhaseNames{
-    "grid", "boid_forces", "boundary_forces", "interact_forces", "integrate", "check"};
+inline constexpr std::array<std::string_view, 7> kPhaseNames{
+    "grid",      "boid_forces", "boundary_forces", "interact_forces", "self_repel_forces",
+    "integrate", "check"};
 
 struct Profile {
   std::array<std::int64_t, static_cast<int>(Phase::count)> ns{};  // nanoseconds per phase

@@ -16,6 +16,7 @@
 #include "core/integrator.hpp"
 #include "core/interact_forces.hpp"
 #include "core/parallel.hpp"
+#include "core/self_repel_forces.hpp"
 
 namespace boidloop {
 
@@ -107,6 +108,10 @@ void Simulation::step() {
 
   add_interact_forces(model_, grid_, scratch_, forces_, threads_);  // Eq. (20)
   clock.lap(Phase::interact_forces);
+
+  if (model_.self_repulsion())  // docs/model.md, Extensions
+    add_self_repel_forces(model_, state_, scratch_.self_repel_cells, forces_);
+  clock.lap(Phase::self_repel_forces);
 
   integrate(model_, forces_, state_, threads_, id_.data());
   clock.lap(Phase::integrate);

@@ -26,7 +26,8 @@ class Simulation {
   /// Starts from `initial`, whose sizes must equal p.n_boids and p.n_nodes.
   Simulation(const Params& p, State initial);
 
-  /// One step: grid, boid forces, boundary forces, node-boid forces, integrate, check.
+  /// One step: grid, boid forces, boundary forces, node-boid forces, self-repulsion, integrate,
+  /// check.
   /// Throws NonFiniteError, leaving the state of the failed step for inspection.
   void step();
   void advance(std::int64_t n_steps);

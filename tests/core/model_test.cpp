@@ -123,6 +123,24 @@ TEST(Model, CohesionAddsItsRelaxationLimit) {
   EXPECT_LE(max_stable_dt(p), 2.0 / 500);
 }
 
+// Self-repulsion's contact stiffness f/d on the reduced mass of two nodes, m_node/2: a limit
+// only where it is on (d_self_repel > 0).
+TEST(Model, SelfRepulsionAddsItsContactLimit) {
+  Params p;
+  p.f_self_repel = 1e4;
+  EXPECT_TRUE(by_id(p).at("stab-self-repel").ok);  // d_self_repel = 0: off, no limit
+  EXPECT_FALSE(derive(p).self_repulsion());
+  p.d_self_repel = 0.01;
+  const auto c = by_id(p);
+  const double omega = std::sqrt(1e4 / 0.01 / (0.5 * derive(p).m_node));
+  EXPECT_TRUE(derive(p).self_repulsion());
+  EXPECT_EQ(c.at("stab-self-repel").severity, Severity::hard);
+  EXPECT_NEAR(c.at("stab-self-repel").limit, 2.0 / omega, 1e-15);
+  EXPECT_FALSE(c.at("stab-self-repel").ok);  // 0.005 > 2/omega = 0.00037
+  EXPECT_LE(max_stable_dt(p), 2.0 / omega);
+  EXPECT_DOUBLE_EQ(derive(p).cut_self_repel(), 0.03);
+}
+
 // The grid's reach covers d_cohere only where cohesion is on.
 TEST(Model, TheGridCutoffCoversCohesionOnlyWhenItIsOn) {
   Params p;

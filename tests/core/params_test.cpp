@@ -32,6 +32,8 @@ TEST(Params, DefaultsAreTableOneWithTheDefaultSeries) {
   EXPECT_EQ(p.k_spring, 2e4);
   EXPECT_EQ(p.f_interact, 1.5);
   EXPECT_EQ(p.d_interact, 0.02);
+  EXPECT_EQ(p.d_self_repel, 0.0);  // self-repulsion off, as in the paper
+  EXPECT_EQ(p.f_self_repel, p.f_interact);
   EXPECT_EQ(p.dt, 0.005);
   EXPECT_EQ(p.t_max, 50);
   EXPECT_EQ(p.start, Start::rotating);
@@ -162,6 +164,10 @@ TEST(Params, FixedDensityScalingIsTheIdentityAtTheReferenceSize) {
   EXPECT_DOUBLE_EQ(q.d_interact, 0.01);
   EXPECT_DOUBLE_EQ(q.dt, 0.0025);
   EXPECT_DOUBLE_EQ(q.mass_ratio, 5);
+  EXPECT_DOUBLE_EQ(q.f_self_repel, 0.75);  // a force, as f_interact
+  Params on = p;
+  on.d_self_repel = 0.03;
+  EXPECT_DOUBLE_EQ(similar_at_fixed_density(on, 1600).d_self_repel, 0.015);
   // The spring rest length in the reference units stays 2 pi / 150.
   EXPECT_DOUBLE_EQ(2.0 / q.n_nodes, 1.0 / p.n_nodes);
 }
