@@ -4,7 +4,9 @@
 #include <pybind11/stl.h>
 
 #include <cmath>
+#include <span>
 #include <string>
+#include <utility>
 
 #include "analysis/classify.hpp"
 #include "bindings.hpp"
@@ -35,6 +37,15 @@ constexpr ObservableField kObservableFields[] = {
     {"perimeter_ratio", &Observables::perimeter_ratio, nullptr},
     {"border_fraction", &Observables::border_fraction, nullptr},
     {"max_spring_strain", &Observables::max_spring_strain, nullptr},
+};
+
+// The loop's motion (docs/model.md, Extensions): columns of timeseries() that a dict of columns
+// may leave out (they are then 0, and a run's locomotion is not measured).
+constexpr ObservableField kSwimmerFields[] = {
+    {"centroid_vx", &Observables::centroid_vx, nullptr},
+    {"centroid_vy", &Observables::centroid_vy, nullptr},
+    {"node_spin", &Observables::node_spin, nullptr},
+    {"loop_crossed", nullptr, &Observables::loop_crossed},
 };
 
 double get(const Observables& o, const ObservableField& f) {
@@ -85,12 +96,15 @@ py::array_t<double> to_array(std::span<const double> v) {
 
 py::dict observables_dict(const Observables& o) {
   py::dict d;
-  for (const auto& f : kObservableFields) {
-    if (f.integer != nullptr)
-      d[f.name] = o.*f.integer;
-    else
-      d[f.name] = o.*f.real;
-  }
+  for (const std::span<const ObservableField> fields :
+       {std::span<const ObservableField>(kObservableFields),
+        std::span<const ObservableField>(kSwimmerFields)})
+    for (const auto& f : fields) {
+      if (f.integer != nullptr)
+        d[f.name] = o.*f.integer;
+      else
+        d[f.name] = o.*f.real;
+    }
   return d;
 }
 
@@ -111,13 +125,23 @@ py::dict samples_to_dict(std::span<const ClassifySample> samples) {
   py::dict d;
   d["step"] = step;
   d["t"] = t;
-  for (const auto& f : kObservableFields) {
-    // Integer observables too as float64, so that every column can be plotted alike.
-    py::array_t<double> col(n);
-    for (py::ssize_t i = 0; i < n; ++i)
-      col.mutable_at(i) = get(samples[static_cast<std::size_t>(i)].obs, f);
-    d[f.name] = col;
+  for (const std::span<const ObservableField> fields :
+       {std::span<const ObservableField>(kObservableFields),
+        std::span<const ObservableField>(kSwimmerFields)})
+    for (const auto& f : fields) {
+      // Integer observables too as float64, so that every column can be plotted alike.
+      py::array_t<double> col(n);
+      for (py::ssize_t i = 0; i < n; ++i)
+        col.mutable_at(i) = get(samples[static_cast<std::size_t>(i)].obs, f);
+      d[f.name] = col;
+    }
+  py::array_t<double> cx(n), cy(n);  // the node centroid, as timeseries.csv's centroid_x, _y
+  for (py::ssize_t i = 0; i < n; ++i) {
+    cx.mutable_at(i) = samples[static_cast<std::size_t>(i)].modes.cx;
+    cy.mutable_at(i) = samples[static_cast<std::size_t>(i)].modes.cy;
   }
+  d["centroid_x"] = cx;
+  d["centroid_y"] = cy;
   d["amplitude"] = amplitude;
   d["phase"] = phase;
   return d;
@@ -137,6 +161,19 @@ std::vector<ClassifySample> samples_from_dict(const py::dict& d) {
     const auto col = column(d, f.name, 1, n);
     for (py::ssize_t i = 0; i < n; ++i)
       set(samples[static_cast<std::size_t>(i)].obs, f, col.at(i), i);
+  }
+  for (const auto& f : kSwimmerFields) {
+    if (!d.contains(f.name)) continue;
+    const auto col = column(d, f.name, 1, n);
+    for (py::ssize_t i = 0; i < n; ++i)
+      set(samples[static_cast<std::size_t>(i)].obs, f, col.at(i), i);
+  }
+  for (const auto& [key, member] :
+       {std::pair{"centroid_x", &BoundaryModes::cx}, std::pair{"centroid_y", &BoundaryModes::cy}}) {
+    if (!d.contains(key)) continue;
+    const auto col = column(d, key, 1, n);
+    for (py::ssize_t i = 0; i < n; ++i)
+      samples[static_cast<std::size_t>(i)].modes.*member = col.at(i);
   }
   for (py::ssize_t i = 0; i < n; ++i) {
     ClassifySample& s = samples[static_cast<std::size_t>(i)];

@@ -92,6 +92,13 @@ def test_classify_and_analyze_a_simulation():
     a = boidloop.analyze(sim)
     assert a["linear_theory"]["k_crit_R"] == pytest.approx(37.8, abs=0.05)
     assert a["window"]["n_samples"] == len(sim.samples)
+    # The loop as a swimmer and the crossing detector, as in summary.json.
+    assert a["loop_crossed_at"] is None
+    loco = a["locomotion"]
+    assert loco["mean_centroid_speed"] >= 0 and loco["net_displacement"] >= 0
+    assert len(loco["msd"]["lag"]) == len(loco["msd"]["msd"]) > 0
+    assert set(loco["msd_fit"]) >= {"ok", "tau_p", "d_eff", "v_p", "reason"}
+    assert "centroid_vx" in sim.timeseries() and "loop_crossed" in sim.timeseries()
 
 
 def test_analyze_names_its_numbers_as_summary_json_does(cli_run, reference_params):

@@ -142,4 +142,10 @@ Classification classify(std::span<const ClassifySample> window, const ClassifyTh
   return c;
 }
 
+void unclassify_boundary(Classification& c, const std::string& why) {
+  c.boundary = "unclassified";
+  c.sprocket_m = 0;
+  add_reason(c.reason, why);
+}
+
 }  // namespace boidloop

@@ -86,4 +86,8 @@ struct Classification {
 
 Classification classify(std::span<const ClassifySample> window, const ClassifyThresholds& th = {});
 
+/// Replaces the boundary's shape label with "unclassified" and adds `why` to the reason (the flock
+/// keeps its label): for a run whose loop crossed itself, which has no shape of a boundary.
+void unclassify_boundary(Classification& c, const std::string& why);
+
 }  // namespace boidloop

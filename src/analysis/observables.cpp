@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "analysis/loop_band.hpp"
+#include "analysis/loop_crossing.hpp"
 #include "core/containment.hpp"
 #include "core/force_buffers.hpp"
 #include "core/interact_forces.hpp"
@@ -89,6 +90,23 @@ double max_spring_strain(const State& s) {
   return worst;
 }
 
+// The centroid's velocity U (the mean node velocity) and the nodes' mean angular velocity about
+// the centroid, (r x (u - U)) / |r|^2 (a node at the centroid has none).
+void add_node_motion(const State& s, double cx, double cy, Observables& o) {
+  const int nn = s.n_nodes();
+  if (nn == 0) return;
+  double ux = 0, uy = 0;
+  for (int i = 0; i < nn; ++i) ux += s.ux[i], uy += s.uy[i];
+  ux /= nn, uy /= nn;
+  double spin = 0;
+  for (int i = 0; i < nn; ++i) {
+    const double dx = s.nx[i] - cx, dy = s.ny[i] - cy, r2 = dx * dx + dy * dy;
+    if (r2 > 0) spin += (dx * (s.uy[i] - uy) - dy * (s.ux[i] - ux)) / r2;
+  }
+  o.centroid_vx = ux, o.centroid_vy = uy;
+  o.node_spin = spin / nn;
+}
+
 // Twice the signed area of the node polygon: > 0 when the loop runs counter-clockwise.
 double twice_signed_area(const State& s) {
   const int nn = s.n_nodes();
@@ -134,6 +152,8 @@ Observables observe(const State& s, const ObserveOptions& opt) {
   o.perimeter_ratio = o.perimeter / (2 * std::numbers::pi);
   o.border_fraction = border_fraction(s, opt.band);
   o.max_spring_strain = max_spring_strain(s);
+  add_node_motion(s, cx, cy, o);
+  o.loop_crossed = loop_crosses_itself(s) ? 1 : 0;
   return o;
 }
 

@@ -26,6 +26,10 @@ struct Observables {
   double perimeter_ratio = 0;    // perimeter / (2 pi R)
   double border_fraction = 0;    // fraction of boids closer than ObserveOptions::band to the loop
   double max_spring_strain = 0;  // max_i |r_{i,i+1} - delta_s| / delta_s, delta_s = 2 pi R / N
+  // The loop as a swimmer (docs/model.md, Extensions).
+  double centroid_vx = 0, centroid_vy = 0;  // the node centroid's velocity: mean node velocity
+  double node_spin = 0;  // t_R^-1: mean over nodes of (r x (u - U)) / |r|^2 about the centroid
+  int loop_crossed = 0;  // 1 when the loop crosses or touches itself (analysis/loop_crossing)
 };
 
 struct ObserveOptions {

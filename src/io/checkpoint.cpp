@@ -112,6 +112,13 @@ std::array<double*, kObservableReals> reals_of(Observables& o) {
           &o.perimeter_ratio,  &o.border_fraction, &o.max_spring_strain};
 }
 
+// Version 3 adds, at the end of each sample, the loop's motion and whether it crossed itself.
+constexpr int kSwimmerReals = 3;
+
+std::array<double*, kSwimmerReals> swimmer_reals_of(Observables& o) {
+  return {&o.centroid_vx, &o.centroid_vy, &o.node_spin};
+}
+
 void put_samples(std::string& payload, std::span<const ClassifySample> samples) {
   const std::size_t n_modes = samples.empty() ? 0 : samples.front().modes.amplitude.size();
   put_u64(payload, samples.size());
@@ -130,11 +137,14 @@ void put_samples(std::string& payload, std::span<const ClassifySample> samples) 
     put_f64(c.modes.cy);
     for (const double a : c.modes.amplitude) put_f64(a);
     for (const double ph : c.modes.phase) put_f64(ph);
+    for (const double* v : swimmer_reals_of(o)) put_f64(*v);
+    put_u64(payload, static_cast<std::uint64_t>(static_cast<std::int64_t>(o.loop_crossed)));
   }
 }
 
-std::size_t sample_bytes(std::uint64_t n_modes) {
-  return 8 * (2 + kObservableReals + 2 + 2 + 2 * static_cast<std::size_t>(n_modes));
+std::size_t sample_bytes(std::uint64_t n_modes, std::uint32_t version) {
+  const std::size_t swimmer = version >= 3 ? kSwimmerReals + 1 : 0;
+  return 8 * (2 + kObservableReals + 2 + 2 + 2 * static_cast<std::size_t>(n_modes) + swimmer);
 }
 
 // An int that was written from one: anything else is corruption.
@@ -146,11 +156,12 @@ int small_int(std::uint64_t bits, const std::string& source) {
   return static_cast<int>(v);
 }
 
-std::vector<ClassifySample> read_samples(Cursor& in, const std::string& source) {
+std::vector<ClassifySample> read_samples(Cursor& in, const std::string& source,
+                                         std::uint32_t version) {
   const std::uint64_t n = in.u64("sample count");
   const std::uint64_t n_modes = in.u64("mode count");
-  if (n_modes > 100000 || n > in.left() / sample_bytes(n_modes) ||
-      in.left() != n * sample_bytes(n_modes))
+  const std::size_t size = n_modes > 100000 ? 1 : sample_bytes(n_modes, version);
+  if (n_modes > 100000 || n > in.left() / size || in.left() != n * size)
     throw FormatError(source + ": corrupt checkpoint: " + std::to_string(n) + " samples of " +
                       std::to_string(n_modes) + " modes do not fill the " +
                       std::to_string(in.left()) + " bytes left");
@@ -165,6 +176,9 @@ std::vector<ClassifySample> read_samples(Cursor& in, const std::string& source) 
     c.modes.cy = in.f64("samples");
     in.doubles(c.modes.amplitude, static_cast<std::size_t>(n_modes), "samples");
     in.doubles(c.modes.phase, static_cast<std::size_t>(n_modes), "samples");
+    if (version < 3) continue;  // a version 2 sample has no motion of the loop: zeros
+    for (double* v : swimmer_reals_of(c.obs)) *v = in.f64("samples");
+    c.obs.loop_crossed = small_int(in.u64("samples"), source);
   }
   return out;
 }
@@ -227,7 +241,7 @@ void check_header(std::string_view bytes, std::uint64_t file_size, const std::st
     fail("truncated checkpoint: " + std::to_string(bytes.size()) +
          " bytes, fewer than the 32 of its header");
   const std::uint32_t version = get_u32(bytes.data() + 8);
-  if (version != 1 && version != kCheckpointVersion)
+  if (version < 1 || version > kCheckpointVersion)
     fail("checkpoint format version " + std::to_string(version) +
          " is not supported (this build reads versions 1 to " + std::to_string(kCheckpointVersion) +
          ")");
@@ -304,7 +318,7 @@ Checkpoint parse_checkpoint(std::string_view bytes, const std::string& source) {
          std::to_string(c.params.n_boids) + " and n_nodes = " + std::to_string(c.params.n_nodes));
   if (const auto bad = first_non_finite(c.state))
     throw FormatError(source + ": corrupt checkpoint: " + *bad);
-  if (version >= 2) c.samples = read_samples(in, source);
+  if (version >= 2) c.samples = read_samples(in, source, version);
   std::int64_t last = 0;
   for (std::size_t k = 0; k < c.samples.size(); ++k) {
     const std::int64_t at = c.samples[k].step;

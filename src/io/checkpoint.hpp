@@ -4,7 +4,8 @@
 // Layout (every number little-endian):
 //   offset  size  field
 //        0     8  magic: 89 'B' 'L' 'C' 'K' 0d 0a 1a
-//        8     4  format version (uint32, 2; version 1, without the samples, is read too)
+//        8     4  format version (uint32, 3; versions 1, without the samples, and 2, without
+//                   their last four fields, are read too)
 //       12     4  reserved (uint32, 0)
 //       16     8  payload size in bytes (uint64)
 //       24     8  FNV-1a 64 hash of the payload (uint64)
@@ -16,7 +17,8 @@
 //                   uint64 n_samples, uint64 n_modes (m_max + 1, the same for every sample)
 //                   per sample: int64 step, float64 t, the Observables (float64 each, in
 //                   declaration order, the two integers as int64), float64 cx, cy, then
-//                   n_modes amplitudes and n_modes phases
+//                   n_modes amplitudes and n_modes phases, then (version 3) float64
+//                   centroid_vx, centroid_vy, node_spin and int64 loop_crossed
 // The file ends with the payload. The samples are the run's time series so far, so that a
 // restarted run's timeseries.csv and summary are those of the run that did not stop.
 
@@ -38,7 +40,7 @@ inline constexpr std::string_view kCheckpointMagic{
     "\x89"
     "BLCK\r\n\x1a",
     8};
-inline constexpr std::uint32_t kCheckpointVersion = 2;
+inline constexpr std::uint32_t kCheckpointVersion = 3;
 
 struct Checkpoint {
   Params params;

@@ -64,7 +64,11 @@ nlohmann::json observables_json(const Observables& o) {
           {"area_over_piR2", number(o.area_ratio)},
           {"border_fraction", number(o.border_fraction)},
           {"max_spring_strain", number(o.max_spring_strain)},
-          {"escaped", o.escaped}};
+          {"escaped", o.escaped},
+          {"centroid_vx", number(o.centroid_vx)},
+          {"centroid_vy", number(o.centroid_vy)},
+          {"node_spin", number(o.node_spin)},
+          {"loop_crossed", o.loop_crossed}};
 }
 
 namespace {
@@ -76,6 +80,25 @@ nlohmann::json growth_json(const GrowthFit& g) {
           {"t_end", number(g.t_end)},
           {"r2", number(g.r2)},
           {"reason", g.reason}};
+}
+
+nlohmann::json locomotion_json(const Locomotion& l) {
+  const PersistenceFit& f = l.fit;
+  return {{"mean_centroid_speed", number(l.mean_centroid_speed)},
+          {"net_displacement", number(l.net_displacement)},
+          {"displacement", {number(l.displacement_x), number(l.displacement_y)}},
+          {"rotation_rate", number(l.rotation_rate)},
+          {"msd", {{"lag", l.msd.lag}, {"msd", l.msd.msd}, {"pairs", l.msd.pairs}}},
+          {"msd_fit",
+           {{"ok", f.ok},
+            {"tau_p", f.ok ? number(f.tau_p) : nlohmann::json()},
+            {"v_p", f.ok ? number(f.v_p) : nlohmann::json()},
+            {"d_eff", f.ok ? number(f.d_eff) : nlohmann::json()},
+            {"rms_relative_residual", f.ok ? number(f.rms_relative_residual) : nlohmann::json()},
+            {"n_lags", f.n_lags},
+            {"lag_min", number(f.lag_min)},
+            {"lag_max", number(f.lag_max)},
+            {"reason", f.reason}}}};
 }
 
 nlohmann::json classification_json(const Classification& c) {
@@ -124,6 +147,8 @@ nlohmann::json analysis_json(const RunAnalysis& a) {
            {{"m", a.dominant.m},
             {"amplitude_over_R", number(a.dominant.amplitude)},
             {"relative", number(a.dominant.relative)}}},
+          {"loop_crossed_at", number(a.loop_crossed_at)},
+          {"locomotion", locomotion_json(a.locomotion)},
           {"growth_3_7", growth_json(a.growth_3_7)},
           {"growth_10_20", growth_json(a.growth_10_20)},
           {"linear_theory",

@@ -14,7 +14,8 @@ void put(std::string& out, double v) {
 std::string timeseries_header() {
   return "step,t,mean_speed,polarization,boid_tangential,node_tangential,angular_momentum,"
          "dispersion,perimeter,area,border_fraction,max_spring_strain,escaped,band_3_7,"
-         "band_10_20,dominant_m,dominant_relative";
+         "band_10_20,dominant_m,dominant_relative,centroid_x,centroid_y,centroid_vx,centroid_vy,"
+         "node_spin,loop_crossed";
 }
 
 std::string timeseries_to_csv(const TimeSeries& ts) {
@@ -35,6 +36,11 @@ std::string timeseries_to_csv(const TimeSeries& ts) {
     put(out, band_sum(s.modes, 10, 20));
     out += ',' + std::to_string(d.m) + ',';
     put(out, d.relative);
+    for (double v : {s.modes.cx, s.modes.cy, o.centroid_vx, o.centroid_vy, o.node_spin}) {
+      out += ',';
+      put(out, v);
+    }
+    out += ',' + std::to_string(o.loop_crossed);
     out += '\n';
   }
   return out;

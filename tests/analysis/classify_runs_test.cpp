@@ -57,12 +57,16 @@ TEST(ClassifyRuns, WeakAlignmentIsAGas) {
 
 // The rightmost panel of Fig. 1(d): the boids jam and push the whole loop. The loop's damping
 // balances their propulsion, so the bullet moves at alpha / (alpha + gamma M_nodes/M_boids) v0.
+// The jam folds the light loop until it passes through itself a few t_R in (docs/model.md,
+// Extensions: self-repulsion), so the boundary has no shape; the flock is still a bullet.
 TEST(ClassifyRuns, LongRangeAlignmentIsABullet) {
   for (std::uint64_t seed : {1, 2}) {
     const Params p = fig1d(1.1, seed == 1 ? 30 : 25, seed);
     const RunAnalysis a = run_and_analyze(p);
     const Classification& c = a.classification;
-    EXPECT_TRUE(c.reason.empty()) << c.reason;
+    EXPECT_EQ(c.reason.rfind("loop crossed itself at t = ", 0), 0u) << c.reason;
+    EXPECT_EQ(c.reason.find(';'), std::string::npos) << c.reason;  // and no other reason
+    EXPECT_EQ(c.boundary, "unclassified");
     EXPECT_EQ(c.flock, "bullet") << "seed " << seed;
     EXPECT_LT(c.dispersion, 0.9 * c.thresholds.bullet_dispersion);
     const double v_bullet = p.alpha_align / (p.alpha_align + p.gamma_damp * p.mass_ratio);

@@ -107,6 +107,18 @@ TEST(Classify, ModeTwoIsAnOval) {
   EXPECT_NEAR(c.dominant_relative, 0.05, 1e-6);
 }
 
+TEST(Classify, UnclassifyingTheBoundaryKeepsTheFlockAndGivesTheReason) {
+  Classification c = classify(run([](double th) { return 1 + 0.05 * std::cos(2 * th); }, rotate));
+  ASSERT_EQ(c.boundary, "oval");
+  const std::string flock = c.flock;
+  unclassify_boundary(c, "loop crossed itself at t = 3");
+  EXPECT_EQ(c.boundary, "unclassified");
+  EXPECT_EQ(c.flock, flock);
+  EXPECT_EQ(c.reason, "loop crossed itself at t = 3");
+  unclassify_boundary(c, "another");
+  EXPECT_EQ(c.reason, "loop crossed itself at t = 3; another");
+}
+
 TEST(Classify, ARotatingDiscThatFillsTheLoopIsNoCirculatingFlock) {
   // Boids uniform in r < 0.8 turning rigidly: fast enough, but not at the loop.
   const Classification c = classify(run(round_shape, rotate));

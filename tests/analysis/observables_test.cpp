@@ -57,6 +57,28 @@ TEST(Observables, RandomIsotropicVelocities) {
   EXPECT_LT(std::fabs(o.angular_momentum), 3 / std::sqrt(double(n)));
 }
 
+// A loop that translates at U and turns rigidly at omega about its centroid: the centroid moves
+// at U and every node's angular velocity about it is omega.
+TEST(Observables, CentroidVelocityAndSpinOfATurningDriftingLoop) {
+  State s = testing::circle(150, 0.8, 0.3, -0.2);
+  const double ux = 0.25, uy = -0.1, omega = 0.7;
+  for (int k = 0; k < s.n_nodes(); ++k) {
+    s.ux[k] = ux - omega * (s.ny[k] + 0.2);
+    s.uy[k] = uy + omega * (s.nx[k] - 0.3);
+  }
+  const Observables o = observe(s);
+  EXPECT_NEAR(o.centroid_vx, ux, 1e-14);
+  EXPECT_NEAR(o.centroid_vy, uy, 1e-14);
+  EXPECT_NEAR(o.node_spin, omega, 1e-12);
+  EXPECT_EQ(o.loop_crossed, 0);
+}
+
+TEST(Observables, AFigureEightLoopHasCrossedItself) {
+  State s = testing::circle(151);
+  for (int k = 0; k < s.n_nodes(); ++k) s.ny[k] = s.nx[k] * s.ny[k];  // (cos t, sin(2t)/2)
+  EXPECT_EQ(observe(s).loop_crossed, 1);
+}
+
 TEST(Observables, ZeroMotionHasNoRotation) {
   const Observables o = observe(disc_of_boids(100, 7));
   EXPECT_EQ(o.rotation, 0);

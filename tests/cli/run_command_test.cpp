@@ -584,8 +584,9 @@ TEST_F(RunCommand, RestartFromCheckpointContinuesBitForBit) {
 // what the uninterrupted run drew.
 TEST_F(RunCommand, RestartWithTheExtensionsOnContinuesBitForBit) {
   const std::vector<std::string> extensions{
-      "--set", "noise_rot=0.5",  "--set", "reverse_rate=0.2", "--set",  "align_mode=nematic",
-      "--set", "alpha_cohere=1", "--set", "d_cohere=0.3",     "--quiet"};
+      "--set",  "noise_rot=0.5",  "--set", "reverse_rate=0.2", "--set", "align_mode=nematic",
+      "--set",  "alpha_cohere=1", "--set", "d_cohere=0.3",     "--set", "d_self_repel=0.05",
+      "--quiet"};
   const auto with = [&](std::vector<std::string> args) {
     args.insert(args.end(), extensions.begin(), extensions.end());
     return args;
@@ -603,6 +604,13 @@ TEST_F(RunCommand, RestartWithTheExtensionsOnContinuesBitForBit) {
   const auto summary = nlohmann::json::parse(testing::read_file(rest / "summary.json"));
   EXPECT_EQ(summary.at("params").at("align_mode"), "nematic");
   EXPECT_EQ(summary.at("params").at("noise_rot"), 0.5);
+  EXPECT_EQ(summary.at("params").at("d_self_repel"), 0.05);
+  EXPECT_GT(summary.at("profile_seconds").at("self_repel_forces"), 0.0);
+  // The loop's motion of the samples before the restart came back from the checkpoint.
+  EXPECT_EQ(summary.at("analysis").at("locomotion"),
+            nlohmann::json::parse(testing::read_file(whole / "summary.json"))
+                .at("analysis")
+                .at("locomotion"));
 }
 
 // Stopped at a step on neither the sampling nor the frame grid (once an extra row of

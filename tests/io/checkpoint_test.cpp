@@ -172,6 +172,7 @@ TEST_F(CheckpointFile, SamplesRoundTripExactly) {
   }
   samples[1].obs.escaped = 3;
   samples[2].obs.rotation = -1;
+  samples[2].obs.loop_crossed = 1;
   const Checkpoint c = parse_checkpoint(checkpoint_bytes(params_for(s), s, samples), "c");
   ASSERT_EQ(c.samples.size(), samples.size());
   for (std::size_t k = 0; k < samples.size(); ++k) {
@@ -182,6 +183,10 @@ TEST_F(CheckpointFile, SamplesRoundTripExactly) {
     EXPECT_EQ(a.obs.max_spring_strain, b.obs.max_spring_strain);
     EXPECT_EQ(a.obs.escaped, b.obs.escaped);
     EXPECT_EQ(a.obs.rotation, b.obs.rotation);
+    EXPECT_EQ(a.obs.centroid_vx, b.obs.centroid_vx);
+    EXPECT_EQ(a.obs.centroid_vy, b.obs.centroid_vy);
+    EXPECT_EQ(a.obs.node_spin, b.obs.node_spin);
+    EXPECT_EQ(a.obs.loop_crossed, b.obs.loop_crossed);
     EXPECT_EQ(a.modes.cx, b.modes.cx);
     EXPECT_EQ(bits(a.modes.amplitude), bits(b.modes.amplitude));
     EXPECT_EQ(bits(a.modes.phase), bits(b.modes.phase));
@@ -204,6 +209,33 @@ TEST_F(CheckpointFile, VersionOneIsRead) {
   const Checkpoint c = parse_checkpoint(b, "v1.ckpt");
   EXPECT_EQ(c.state.x, s.x);
   EXPECT_TRUE(c.samples.empty());
+}
+
+// Checkpoints of version 2 (samples without the loop's motion) still restart, with zeros there.
+TEST_F(CheckpointFile, VersionTwoIsRead) {
+  const State s = random_state(3, 5, 4);
+  State at = random_state(3, 5, 6);
+  at.nx[0] = 3;  // a non-zero centroid velocity and spin
+  at.ux[0] = 0.5;
+  const std::vector<ClassifySample> samples{make_sample(at, 0.0, 2), make_sample(at, 0.1, 2)};
+  ASSERT_NE(samples[0].obs.centroid_vx, 0.0);
+  const std::string v3 = checkpoint_bytes(params_for(s), s, samples);
+  // Each sample of 3 modes ends with the 4 words of version 3: drop them.
+  const std::size_t sample = 8 * (2 + 12 + 2 + 2 + 2 * 3 + 4);
+  std::string b = v3.substr(0, v3.size() - 2 * sample);
+  for (int k = 0; k < 2; ++k) b += v3.substr(v3.size() - (2 - k) * sample, sample - 32);
+  b[8] = 2;
+  const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
+  for (int i = 0; i < 8; ++i) {
+    b[16 + i] = static_cast<char>(size >> (8 * i));
+    b[24 + i] = static_cast<char>(sum >> (8 * i));
+  }
+  const Checkpoint c = parse_checkpoint(b, "v2.ckpt");
+  ASSERT_EQ(c.samples.size(), 2u);
+  EXPECT_EQ(c.samples[1].obs.polarization, samples[1].obs.polarization);
+  EXPECT_EQ(c.samples[1].modes.phase, samples[1].modes.phase);
+  EXPECT_EQ(c.samples[1].obs.centroid_vx, 0.0);
+  EXPECT_EQ(c.samples[1].obs.loop_crossed, 0);
 }
 
 TEST_F(CheckpointFile, Fnv1a64KnownValues) {
@@ -268,12 +300,12 @@ TEST_F(CheckpointFile, EveryCorruptByteIsReported) {
 
 TEST_F(CheckpointFile, VersionAndWrongKinds) {
   std::string b = checkpoint_bytes(Params{}, State{});
-  b[8] = 3;
+  b[8] = 4;
   try {
     parse_checkpoint(b, "c.ckpt");
     FAIL();
   } catch (const FormatError& e) {
-    EXPECT_TRUE(Contains(e.what(), "version 3 is not supported"));
+    EXPECT_TRUE(Contains(e.what(), "version 4 is not supported"));
   }
   spit(path("p.ckpt"), std::string("\x89PNG\r\n\x1a\n", 8) + std::string(100, '\0'));
   EXPECT_TRUE(Contains(error_of(path("p.ckpt")), "not a boidloop checkpoint (it is a PNG image)"));

@@ -42,10 +42,13 @@ TimeSeries series() {
 
 TEST(TimeseriesCsv, HeaderNamesOneColumnPerField) {
   const auto columns = split(timeseries_header());
-  ASSERT_EQ(columns.size(), 17u);
+  ASSERT_EQ(columns.size(), 23u);
   EXPECT_EQ(columns.front(), "step");
   EXPECT_EQ(columns[1], "t");
-  EXPECT_EQ(columns.back(), "dominant_relative");
+  EXPECT_EQ(columns[16], "dominant_relative");
+  EXPECT_EQ(columns[17], "centroid_x");
+  EXPECT_EQ(columns[19], "centroid_vx");
+  EXPECT_EQ(columns.back(), "loop_crossed");
 }
 
 TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
@@ -57,7 +60,7 @@ TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
   for (const ClassifySample& s : ts.samples()) {
     ASSERT_TRUE(std::getline(in, line));
     const auto f = split(line);
-    ASSERT_EQ(f.size(), 17u) << line;
+    ASSERT_EQ(f.size(), 23u) << line;
     EXPECT_EQ(f[0], std::to_string(s.step));
     // Shortest round-trip text: the doubles come back to the bit.
     EXPECT_EQ(parse(f[1]), s.t);
@@ -72,6 +75,12 @@ TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
     const DominantMode d = dominant_mode(s.modes, 2);
     EXPECT_EQ(f[15], std::to_string(d.m));
     EXPECT_EQ(parse(f[16]), d.relative);
+    EXPECT_EQ(parse(f[17]), s.modes.cx);
+    EXPECT_EQ(parse(f[18]), s.modes.cy);
+    EXPECT_EQ(parse(f[19]), s.obs.centroid_vx);
+    EXPECT_EQ(parse(f[20]), s.obs.centroid_vy);
+    EXPECT_EQ(parse(f[21]), s.obs.node_spin);
+    EXPECT_EQ(f[22], std::to_string(s.obs.loop_crossed));
   }
   EXPECT_FALSE(std::getline(in, line)) << "an extra line: " << line;
 }
