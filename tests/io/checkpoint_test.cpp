@@ -138,7 +138,7 @@ TEST_F(CheckpointFile, LayoutIsAsDocumented) {
   EXPECT_EQ(b.substr(0, 8), std::string("\x89"
                                         "BLCK\r\n\x1a",
                                         8));
-  EXPECT_EQ(b.substr(8, 8), std::string("\2\0\0\0\0\0\0\0", 8));
+  EXPECT_EQ(b.substr(8, 8), std::string("\3\0\0\0\0\0\0\0", 8));
   const std::string_view payload = std::string_view(b).substr(32);
   std::uint64_t size = 0, sum = 0;
   for (int i = 7; i >= 0; --i) {
@@ -183,9 +183,8 @@ TEST_F(CheckpointFile, SamplesRoundTripExactly) {
     EXPECT_EQ(a.obs.max_spring_strain, b.obs.max_spring_strain);
     EXPECT_EQ(a.obs.escaped, b.obs.escaped);
     EXPECT_EQ(a.obs.rotation, b.obs.rotation);
-    EXPECT_EQ(a.obs.centroid_vx, b.obs.centroid_vx);
-    EXPECT_EQ(a.obs.centroid_vy, b.obs.centroid_vy);
-    EXPECT_EQ(a.obs.node_spin, b.obs.node_spin);
+    EXPECT_TRUE(bits_equal({a.obs.centroid_vx, a.obs.centroid_vy, a.obs.node_spin},
+                           {b.obs.centroid_vx, b.obs.centroid_vy, b.obs.node_spin}));
     EXPECT_EQ(a.obs.loop_crossed, b.obs.loop_crossed);
     EXPECT_EQ(a.modes.cx, b.modes.cx);
     EXPECT_EQ(bits(a.modes.amplitude), bits(b.modes.amplitude));
@@ -213,10 +212,12 @@ TEST_F(CheckpointFile, VersionOneIsRead) {
 
 // Checkpoints of version 2 (samples without the loop's motion) still restart, with zeros there.
 TEST_F(CheckpointFile, VersionTwoIsRead) {
-  const State s = random_state(3, 5, 4);
-  State at = random_state(3, 5, 6);
-  at.nx[0] = 3;  // a non-zero centroid velocity and spin
-  at.ux[0] = 0.5;
+  State s = random_state(3, 5, 4);
+  s.step = 100;
+  State at;
+  at.resize(3, 5);
+  for (int k = 0; k < 5; ++k) at.nx[k] = std::cos(1.2566 * k), at.ny[k] = std::sin(1.2566 * k);
+  at.ux[0] = 0.5;  // a centroid velocity and a spin
   const std::vector<ClassifySample> samples{make_sample(at, 0.0, 2), make_sample(at, 0.1, 2)};
   ASSERT_NE(samples[0].obs.centroid_vx, 0.0);
   const std::string v3 = checkpoint_bytes(params_for(s), s, samples);
