@@ -37,20 +37,12 @@ TEST(InteractForces, AreMinusTheGradientOfTheirPotential) {
   const Forces f = via_grid(m, s);
   auto energy = [&](const State& t) { return interact_energy(m, t); };
   int checked = 0;
-  for (int i = 0; i < 300; i += 7) {
-    if (std::hypot(f.bx[i], f.by[i]) < 1e-9) continue;
-    const double gx = testing::minus_gradient(energy, s, &State::x, i, 1e-7);
-    const double gy = testing::minus_gradient(energy, s, &State::y, i, 1e-7);
-    EXPECT_LE(testing::vector_rel(gx, gy, f.bx[i], f.by[i]), 1e-6) << "boid " << i;
-    ++checked;
-  }
-  for (int k = 0; k < 150; k += 5) {
-    if (std::hypot(f.nx[k], f.ny[k]) < 1e-9) continue;
-    const double gx = testing::minus_gradient(energy, s, &State::nx, k, 1e-7);
-    const double gy = testing::minus_gradient(energy, s, &State::ny, k, 1e-7);
-    EXPECT_LE(testing::vector_rel(gx, gy, f.nx[k], f.ny[k]), 1e-6) << "node " << k;
-    ++checked;
-  }
+  for (int i = 0; i < 300; i += 7)
+    checked += testing::expect_minus_gradient(energy, s, &State::x, &State::y, i, f.bx[i], f.by[i],
+                                              "boid");
+  for (int k = 0; k < 150; k += 5)
+    checked += testing::expect_minus_gradient(energy, s, &State::nx, &State::ny, k, f.nx[k],
+                                              f.ny[k], "node");
   EXPECT_GT(checked, 30);
 }
 

@@ -50,13 +50,9 @@ TEST(SelfRepelForces, AreMinusTheGradientOfTheirPotential) {
   const Forces f = via_grid(m, s);
   auto energy = [&](const State& t) { return self_repel_energy(m, t); };
   int checked = 0;
-  for (int k = 0; k < s.n_nodes(); k += 3) {
-    if (std::hypot(f.nx[k], f.ny[k]) < 1e-9) continue;
-    const double gx = testing::minus_gradient(energy, s, &State::nx, k, 1e-7);
-    const double gy = testing::minus_gradient(energy, s, &State::ny, k, 1e-7);
-    EXPECT_LE(testing::vector_rel(gx, gy, f.nx[k], f.ny[k]), 1e-6) << "node " << k;
-    ++checked;
-  }
+  for (int k = 0; k < s.n_nodes(); k += 3)
+    checked += testing::expect_minus_gradient(energy, s, &State::nx, &State::ny, k, f.nx[k],
+                                              f.ny[k], "node");
   EXPECT_GT(checked, 30);
 }
 

@@ -194,17 +194,23 @@ TEST_F(CheckpointFile, SamplesRoundTripExactly) {
   EXPECT_THROW(checkpoint_bytes(Params{}, s, samples), std::invalid_argument);
 }
 
+// The header's size and checksum made to match `b`'s payload again.
+std::string rehashed(std::string b) {
+  const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
+  for (int i = 0; i < 8; ++i) {
+    b[16 + i] = static_cast<char>(size >> (8 * i));
+    b[24 + i] = static_cast<char>(sum >> (8 * i));
+  }
+  return b;
+}
+
 // Checkpoints of version 1 (no samples) still restart.
 TEST_F(CheckpointFile, VersionOneIsRead) {
   const State s = random_state(3, 5, 4);
   std::string b = checkpoint_bytes(params_for(s), s);
   b.resize(b.size() - 16);  // no sample counts
   b[8] = 1;
-  const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
-  for (int i = 0; i < 8; ++i) {
-    b[16 + i] = static_cast<char>(size >> (8 * i));
-    b[24 + i] = static_cast<char>(sum >> (8 * i));
-  }
+  b = rehashed(b);
   const Checkpoint c = parse_checkpoint(b, "v1.ckpt");
   EXPECT_EQ(c.state.x, s.x);
   EXPECT_TRUE(c.samples.empty());
@@ -226,11 +232,7 @@ TEST_F(CheckpointFile, VersionTwoIsRead) {
   std::string b = v3.substr(0, v3.size() - 2 * sample);
   for (int k = 0; k < 2; ++k) b += v3.substr(v3.size() - (2 - k) * sample, sample - 32);
   b[8] = 2;
-  const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
-  for (int i = 0; i < 8; ++i) {
-    b[16 + i] = static_cast<char>(size >> (8 * i));
-    b[24 + i] = static_cast<char>(sum >> (8 * i));
-  }
+  b = rehashed(b);
   const Checkpoint c = parse_checkpoint(b, "v2.ckpt");
   ASSERT_EQ(c.samples.size(), 2u);
   EXPECT_EQ(c.samples[1].obs.polarization, samples[1].obs.polarization);
@@ -323,14 +325,7 @@ TEST_F(CheckpointFile, VersionAndWrongKinds) {
 
 // The payload's own structure is checked too (a checksum that matches bad contents).
 TEST_F(CheckpointFile, InconsistentPayloadsAreReported) {
-  const auto rehash = [](std::string b) {
-    const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
-    for (int i = 0; i < 8; ++i) {
-      b[16 + i] = static_cast<char>(size >> (8 * i));
-      b[24 + i] = static_cast<char>(sum >> (8 * i));
-    }
-    return b;
-  };
+  const auto rehash = rehashed;
   const State two = random_state(2, 5, 9);
   const std::string good = checkpoint_bytes(params_for(two, Params{}), two);
   std::string more_boids = good;
@@ -361,16 +356,6 @@ TEST_F(CheckpointFile, InconsistentPayloadsAreReported) {
   } catch (const FormatError& e) {
     EXPECT_TRUE(Contains(e.what(), "runs past the end"));
   }
-}
-
-// The header's size and checksum made to match `b`'s payload again.
-std::string rehashed(std::string b) {
-  const std::uint64_t size = b.size() - 32, sum = fnv1a64(std::string_view(b).substr(32));
-  for (int i = 0; i < 8; ++i) {
-    b[16 + i] = static_cast<char>(size >> (8 * i));
-    b[24 + i] = static_cast<char>(sum >> (8 * i));
-  }
-  return b;
 }
 
 void put_u64_at(std::string& b, std::size_t at, std::uint64_t v) {

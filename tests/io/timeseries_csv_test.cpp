@@ -75,11 +75,10 @@ TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
     const DominantMode d = dominant_mode(s.modes, 2);
     EXPECT_EQ(f[15], std::to_string(d.m));
     EXPECT_EQ(parse(f[16]), d.relative);
-    EXPECT_EQ(parse(f[17]), s.modes.cx);
-    EXPECT_EQ(parse(f[18]), s.modes.cy);
-    EXPECT_EQ(parse(f[19]), s.obs.centroid_vx);
-    EXPECT_EQ(parse(f[20]), s.obs.centroid_vy);
-    EXPECT_EQ(parse(f[21]), s.obs.node_spin);
+    // The loop's motion: centroid, its velocity, the nodes' spin about it.
+    const double motion[] = {s.modes.cx, s.modes.cy, s.obs.centroid_vx, s.obs.centroid_vy,
+                             s.obs.node_spin};
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(parse(f[17 + k]), motion[k]) << "column " << 17 + k;
     EXPECT_EQ(f[22], std::to_string(s.obs.loop_crossed));
   }
   EXPECT_FALSE(std::getline(in, line)) << "an extra line: " << line;
