@@ -258,6 +258,24 @@ constexpr std::array kSpecs{
          .meaning = "spring constant along the loop: a factor on k_s of spring i -> i+1 "
                     "(expression in s = (i + 1/2)/N_nodes or list); \"\": uniform",
          .equation = "docs/model.md, Extensions"}),
+    key<&Params::d_self_repel>(real({.name = "d_self_repel",
+                                     .table = "model",
+                                     .symbol = "d_self",
+                                     .unit = "R",
+                                     .meaning = "self-repulsion length: nodes at least 3 apart "
+                                                "along the loop repel with the law of Eq. (20) "
+                                                "within 3 d_self; 0: off",
+                                     .equation = "Eq. (20); docs/model.md, Extensions",
+                                     .slider = {0.003, 0.2, true}},
+                                    0, kClosed, 10)),
+    key<&Params::f_self_repel>(real({.name = "f_self_repel",
+                                     .table = "model",
+                                     .symbol = "F_self",
+                                     .unit = "M_boids v0^2/R",
+                                     .meaning = "self-repulsion strength",
+                                     .equation = "Eq. (20); docs/model.md, Extensions",
+                                     .slider = {0.01, 100, true}},
+                                    0, kClosed, 1e6)),
     // [run]
     key<&Params::dt>(real({.name = "dt",
                            .table = "run",
@@ -613,6 +631,8 @@ Params similar_at_fixed_density(const Params& base, int n_boids) {
   p.reverse_rate = base.reverse_rate / s;
   p.alpha_cohere = base.alpha_cohere / s;
   p.d_cohere = base.d_cohere * s;
+  p.d_self_repel = base.d_self_repel * s;
+  p.f_self_repel = base.f_self_repel * s;  // a force, like f_interact
   p.alpha_bend = base.alpha_bend * s * s * s;
   p.gamma_damp = base.gamma_damp / s;
   p.k_spring = base.k_spring / (s * s);

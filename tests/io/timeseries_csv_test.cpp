@@ -42,10 +42,13 @@ TimeSeries series() {
 
 TEST(TimeseriesCsv, HeaderNamesOneColumnPerField) {
   const auto columns = split(timeseries_header());
-  ASSERT_EQ(columns.size(), 17u);
+  ASSERT_EQ(columns.size(), 23u);
   EXPECT_EQ(columns.front(), "step");
   EXPECT_EQ(columns[1], "t");
-  EXPECT_EQ(columns.back(), "dominant_relative");
+  EXPECT_EQ(columns[16], "dominant_relative");
+  EXPECT_EQ(columns[17], "centroid_x");
+  EXPECT_EQ(columns[19], "centroid_vx");
+  EXPECT_EQ(columns.back(), "loop_crossed");
 }
 
 TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
@@ -57,7 +60,7 @@ TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
   for (const ClassifySample& s : ts.samples()) {
     ASSERT_TRUE(std::getline(in, line));
     const auto f = split(line);
-    ASSERT_EQ(f.size(), 17u) << line;
+    ASSERT_EQ(f.size(), 23u) << line;
     EXPECT_EQ(f[0], std::to_string(s.step));
     // Shortest round-trip text: the doubles come back to the bit.
     EXPECT_EQ(parse(f[1]), s.t);
@@ -72,6 +75,11 @@ TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
     const DominantMode d = dominant_mode(s.modes, 2);
     EXPECT_EQ(f[15], std::to_string(d.m));
     EXPECT_EQ(parse(f[16]), d.relative);
+    // The loop's motion: centroid, its velocity, the nodes' spin about it.
+    const double motion[] = {s.modes.cx, s.modes.cy, s.obs.centroid_vx, s.obs.centroid_vy,
+                             s.obs.node_spin};
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(parse(f[17 + k]), motion[k]) << "column " << 17 + k;
+    EXPECT_EQ(f[22], std::to_string(s.obs.loop_crossed));
   }
   EXPECT_FALSE(std::getline(in, line)) << "an extra line: " << line;
 }
