@@ -10,8 +10,6 @@
 
 namespace boidloop {
 
-namespace {
-// Half the angle from node i-1 to node i+1, normalised to sum to 1 (uniform if they cannot be).
 std::vector<double> angle_weights(const std::vector<double>& theta) {
   const int n = static_cast<int>(theta.size());
   std::vector<double> w(theta.size());
@@ -27,7 +25,6 @@ std::vector<double> angle_weights(const std::vector<double>& theta) {
   for (double& v : w) v /= sum;
   return w;
 }
-}  // namespace
 
 BoundaryModes boundary_modes(const State& s, int m_max, ModeAverage avg) {
   BoundaryModes modes;

@@ -25,6 +25,10 @@ struct BoundaryModes {
 
 enum class ModeAverage { nodes, angle };
 
+/// Each node's weight in the angle average: half the angle from node i-1 to node i+1 (theta_i
+/// the node angles in loop order), normalised to sum to 1 (uniform if they cannot be).
+std::vector<double> angle_weights(const std::vector<double>& theta);
+
 /// The modes m = 0..m_max of the node polygon of `s` (all zero when it has no nodes).
 BoundaryModes boundary_modes(const State& s, int m_max = 40, ModeAverage avg = ModeAverage::nodes);
 
