@@ -1,11 +1,13 @@
 // The cost of recording: a default run's steps alone, with the time series recorded every 10
-// steps (observables and 40 boundary modes), and with a GSD frame every 100 steps.
+// steps (observables and 40 boundary modes), with the complex modes c_1..c_40 beside it (what a
+// run records every sample), and with a GSD frame every 100 steps.
 // Run: build/release/bench/record_bench --benchmark_repetitions=5
 
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "analysis/mode_series.hpp"
 #include "analysis/timeseries.hpp"
 #include "core/simulation.hpp"
 #include "io/gsd.hpp"
@@ -44,6 +46,23 @@ void BM_StepsAndTimeSeries(benchmark::State& st) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+void BM_StepsTimeSeriesAndModes(benchmark::State& st) {
+  Simulation sim = warmed();
+  boidloop::TimeSeries ts;
+  boidloop::ModeSeries ms;
+  for (auto _ : st)
+    for (int k = 0; k < kBlock; ++k) {
+      sim.step();
+      if (sim.state().step % 10 == 0) {
+        ts.record(sim.state(), sim.params().dt);
+        ms.record(sim.state(), sim.params().dt);
+      }
+    }
+  st.counters["us_per_step"] =
+      benchmark::Counter(kBlock * static_cast<double>(st.iterations()),
+                         benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
 void BM_StepsAndGsd(benchmark::State& st) {
   Simulation sim = warmed();
   const auto path = std::filesystem::temp_directory_path() / "boidloop_record_bench.gsd";
@@ -64,6 +83,7 @@ void BM_StepsAndGsd(benchmark::State& st) {
 
 BENCHMARK(BM_Steps)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepsAndTimeSeries)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_StepsTimeSeriesAndModes)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepsAndGsd)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

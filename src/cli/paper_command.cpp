@@ -11,6 +11,7 @@
 #include "cli/paper_fig2.hpp"
 #include "cli/paper_fig3.hpp"
 #include "cli/paper_fig4.hpp"
+#include "cli/paper_theory.hpp"
 #include "cli/progress.hpp"
 
 namespace boidloop::cli {
@@ -24,11 +25,13 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "configs/paper/, Table II), then draw it as PNG beside the data it plots. fig1: the "
       "5 x 11 montage of the Table II series; fig2: the steady-state diagrams (a)-(c); fig3: the "
       "phase velocities of Eq. (24) (theory, no runs); fig4: the growth of the boundary modes "
-      "with fitted rates and the delta_lag of Eq. (31). Finished runs in DIR/runs/ are reused, so "
+      "with fitted rates and the delta_lag of Eq. (31); theory: Sec. III C measured mode by mode "
+      "(wave speeds, tension, the swim pressure's beta and delta, growth against the discrete "
+      "loop's solver; not part of all). Finished runs in DIR/runs/ are reused, so "
       "an interrupted call continues where it stopped.");
-  cmd->add_option("figure", o.figure, "fig1, fig2, fig3, fig4, or all four")
+  cmd->add_option("figure", o.figure, "fig1, fig2, fig3, fig4, all four, or theory")
       ->required()
-      ->check(CLI::IsMember({"fig1", "fig2", "fig3", "fig4", "all"}))
+      ->check(CLI::IsMember({"fig1", "fig2", "fig3", "fig4", "all", "theory"}))
       ->type_name("FIGURE");
   cmd->add_option("--out,-o", o.out,
                   "output directory: DIR/figN/ gets figN.png and its CSV tables, DIR/runs/ the "
@@ -52,6 +55,7 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "  boidloop paper all --out paper --jobs 2          every figure (196 runs, 8 min on 2 "
       "cores)\n"
       "  boidloop paper all --out /tmp/p --quick          the CI version\n"
+      "  boidloop paper theory --out paper --jobs 2       Sec. III C mode by mode (40 runs)\n"
       "Plots are drawn by scripts/paper/plot_figN.py with Debian's /usr/bin/python3 and "
       "matplotlib ($BOIDLOOP_PYTHON names another python). docs/reproduction.md compares every "
       "figure with the paper. Exit status: 0 done, 1 a run, python or a plot failed, 2 bad "
@@ -61,9 +65,11 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
 
 std::vector<std::string> paper_figures(const std::string& figure) {
   if (figure == "all") return {"fig1", "fig2", "fig3", "fig4"};
-  if (figure == "fig1" || figure == "fig2" || figure == "fig3" || figure == "fig4") return {figure};
+  if (figure == "fig1" || figure == "fig2" || figure == "fig3" || figure == "fig4" ||
+      figure == "theory")
+    return {figure};
   throw std::invalid_argument("paper: unknown figure '" + figure +
-                              "'; use fig1, fig2, fig3, fig4 or all");
+                              "'; use fig1, fig2, fig3, fig4, all or theory");
 }
 
 namespace {
@@ -72,6 +78,7 @@ void make_figure(const std::string& fig, const PaperContext& ctx) {
   if (fig == "fig1") return make_fig1(ctx);
   if (fig == "fig2") return make_fig2(ctx);
   if (fig == "fig3") return make_fig3(ctx);
+  if (fig == "theory") return make_theory(ctx);
   make_fig4(ctx);
 }
 

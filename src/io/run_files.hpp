@@ -30,14 +30,15 @@ class RunFiles {
   static constexpr std::string_view kConfig = "config.toml";
   static constexpr std::string_view kSummary = "summary.json";
   static constexpr std::string_view kTimeseries = "timeseries.csv";
+  static constexpr std::string_view kModes = "modes.csv";  // complex boundary modes per sample
   static constexpr std::string_view kTrajectory = "trajectory.gsd";
   static constexpr std::string_view kFinalState = "final_state.csv";
   static constexpr std::string_view kCheckpoint = "checkpoint.bin";
   static constexpr std::string_view kFinalPng = "final.png";
   static constexpr std::string_view kAnalysis = "analysis.json";  // `analyze --write`, not a run
   /// Every file, in the order a run writes them (summary.json last: it marks a finished run).
-  static constexpr std::array<std::string_view, 7> kAll{
-      kConfig, kTimeseries, kTrajectory, kFinalState, kCheckpoint, kFinalPng, kSummary};
+  static constexpr std::array<std::string_view, 8> kAll{
+      kConfig, kTimeseries, kModes, kTrajectory, kFinalState, kCheckpoint, kFinalPng, kSummary};
   /// The files written into a run directory later, by other commands.
   static constexpr std::array<std::string_view, 1> kLater{kAnalysis};
 
@@ -47,6 +48,7 @@ class RunFiles {
   std::filesystem::path config() const { return dir_ / kConfig; }
   std::filesystem::path summary() const { return dir_ / kSummary; }
   std::filesystem::path timeseries() const { return dir_ / kTimeseries; }
+  std::filesystem::path modes() const { return dir_ / kModes; }
   std::filesystem::path trajectory() const { return dir_ / kTrajectory; }
   std::filesystem::path final_state() const { return dir_ / kFinalState; }
   std::filesystem::path checkpoint() const { return dir_ / kCheckpoint; }

@@ -1,8 +1,10 @@
 #include "sweep/run_dir.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
+#include "analysis/mode_series.hpp"
 #include "analysis/run_analysis.hpp"
 #include "analysis/timeseries.hpp"
 #include "core/checks.hpp"
@@ -12,6 +14,7 @@
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/gsd.hpp"
+#include "io/modes_csv.hpp"
 #include "io/run_files.hpp"
 #include "io/staged_dir.hpp"
 #include "io/state_csv.hpp"
@@ -29,21 +32,37 @@ struct Simulated {
   State last_good;  // the state written as final_state.csv and checkpoint.bin
 };
 
-io::GsdLog frame_log(const Observables& o) {
-  return {{"mean_speed", o.mean_speed},
-          {"polarization", o.polarization},
-          {"boid_tangential", o.boid_tangential},
-          {"node_tangential", o.node_tangential},
-          {"perimeter", o.perimeter},
-          {"area", o.area},
-          {"escaped", static_cast<double>(o.escaped)}};
+constexpr const char* kModeLogFirst = "modes/loop_rotation";
+
+// The frame's observables, and its complex boundary modes as modes/re_M and modes/im_M (left out
+// when `with_modes` is false: a trajectory continued from frames written without them).
+io::GsdLog frame_log(const Observables& o, const ModeSample& modes, bool with_modes) {
+  io::GsdLog log = {{"mean_speed", o.mean_speed},
+                    {"polarization", o.polarization},
+                    {"boid_tangential", o.boid_tangential},
+                    {"node_tangential", o.node_tangential},
+                    {"perimeter", o.perimeter},
+                    {"area", o.area},
+                    {"escaped", static_cast<double>(o.escaped)}};
+  if (!with_modes) return log;
+  log.emplace_back(kModeLogFirst, modes.rotation);
+  for (std::size_t m = 1; m < modes.c.size(); ++m) {
+    const std::string n = std::to_string(m);
+    std::string re = "modes/re_", im = "modes/im_";
+    re += n;
+    im += n;
+    log.emplace_back(re, modes.c[m].real());
+    log.emplace_back(im, modes.c[m].imag());
+  }
+  return log;
 }
 
 // Copies the frames of `from` before step `first` that the run which did not stop would have
 // written (multiples of gsd_every) into `gsd`, when `from` ends at the start state bit for bit;
-// false, copying nothing, when it does not (another run's file, or none).
+// false, copying nothing, when it does not (another run's file, or none). `with_modes` tells
+// whether the copied frames log the modes (a file written before they were logged does not).
 bool copy_prior_frames(const std::string& from, const State& start, const Params& p,
-                       io::GsdWriter& gsd) {
+                       io::GsdWriter& gsd, bool& with_modes) {
   std::error_code ec;
   if (from.empty() || !fs::is_regular_file(from, ec)) return false;
   const io::GsdReader in(from);
@@ -53,10 +72,16 @@ bool copy_prior_frames(const std::string& from, const State& start, const Params
       end.vy != start.vy || end.nx != start.nx || end.ny != start.ny || end.ux != start.ux ||
       end.uy != start.uy)
     return false;
+  bool first = true;
   for (std::int64_t k = 0; k + 1 < in.n_frames(); ++k) {
     const io::GsdFrame f = in.read_frame(k);
-    if (f.state.step < start.step && f.state.step % p.gsd_every == 0)
+    if (f.state.step < start.step && f.state.step % p.gsd_every == 0) {
+      if (first)
+        with_modes = std::any_of(f.log.begin(), f.log.end(),
+                                 [](const auto& e) { return e.first == kModeLogFirst; });
+      first = false;
       gsd.write_frame(f.state, f.time, f.log);
+    }
   }
   return true;
 }
@@ -77,8 +102,8 @@ void append_history(TimeSeries& ts, const std::vector<ClassifySample>& history, 
 // sample_every and gsd_every counted from step 0, so a restarted run records what the
 // uninterrupted one would have. A run without a past also records its first step; one with a
 // past (`continued`, `frames_continued`) has it already where the grid has it.
-Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, bool continued,
-                   bool frames_continued, const RunDirOptions& o) {
+Simulated simulate(Simulation& sim, TimeSeries& ts, ModeSeries& ms, io::GsdWriter* gsd,
+                   bool continued, bool frames_continued, bool log_modes, const RunDirOptions& o) {
   const Params& p = sim.params();
   const std::int64_t end = steps_for(p.t_max, p.dt);
   const std::int64_t first = sim.step_count();
@@ -93,8 +118,11 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, bool con
     if (!sample && !frame) return;
     const State& s = sim.state();  // rebuilt only here, not every step
     ts.record(s, p.dt);
+    ms.record(s, p.dt);
     r.last_good = s;
-    if (frame) gsd->write_frame(s, sim.time(), frame_log(ts.samples().back().obs));
+    if (frame)
+      gsd->write_frame(s, sim.time(),
+                       frame_log(ts.samples().back().obs, ms.samples().back(), log_modes));
     if (o.progress) o.progress(s.step - first);
   };
   r.last_good = sim.state();  // until a sample replaces it (a restart may not record its start)
@@ -116,9 +144,10 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, io::GsdWriter* gsd, bool con
 }
 
 nlohmann::json write_outputs(const fs::path& dir, const Params& p, const Simulated& r,
-                             const TimeSeries& ts, const Profile& profile) {
+                             const TimeSeries& ts, const ModeSeries& ms, const Profile& profile) {
   const io::RunFiles files(dir);
   io::write_file_atomic(files.timeseries(), io::timeseries_to_csv(ts));
+  io::write_file_atomic(files.modes(), io::modes_to_csv(ms));
   io::write_file_atomic(files.final_state(), io::state_to_csv(r.last_good));
   io::write_checkpoint(files.checkpoint().string(), p, r.last_good, ts.samples());
   render::SnapshotStyle style;
@@ -149,16 +178,18 @@ RunDirResult run_in_dir(const fs::path& target, const Params& p, std::optional<S
   TimeSeries ts(ObserveOptions{p.border_band});
   append_history(ts, o.history, first, p);
   std::optional<io::GsdWriter> gsd;
-  bool frames_continued = false;
+  bool frames_continued = false, log_modes = true;
   if (p.gsd_every > 0) {
     gsd.emplace(files.trajectory().string());
-    frames_continued = copy_prior_frames(o.history_trajectory, sim.state(), p, *gsd);
+    frames_continued = copy_prior_frames(o.history_trajectory, sim.state(), p, *gsd, log_modes);
   }
-  Simulated r = simulate(sim, ts, gsd ? &*gsd : nullptr, !o.history.empty(), frames_continued, o);
+  ModeSeries ms;  // from this run's start: a checkpoint keeps no modes
+  Simulated r = simulate(sim, ts, ms, gsd ? &*gsd : nullptr, !o.history.empty(), frames_continued,
+                         log_modes, o);
   if (gsd) gsd->close();
   r.info.init = o.init;
   RunDirResult out;
-  out.summary = write_outputs(stage.path(), p, r, ts, sim.profile());
+  out.summary = write_outputs(stage.path(), p, r, ts, ms, sim.profile());
   stage.commit();
   out.info = r.info;
   out.first_step = first;

@@ -1,0 +1,233 @@
+#include "cli/paper_theory.hpp"
+
+#include <cmath>
+#include <map>
+
+#include "analysis/linear_theory.hpp"
+#include "analysis/mode_measurement.hpp"
+#include "core/model.hpp"
+#include "io/gsd.hpp"
+#include "io/run_files.hpp"
+
+namespace boidloop::cli {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// The frames of the run's trajectory, as the pressure response needs them.
+std::vector<FrameModes> read_frames(const fs::path& dir, const Params& p) {
+  const io::GsdReader in(io::RunFiles(dir).trajectory().string());
+  const Model model = derive(p);
+  std::vector<FrameModes> frames;
+  for (std::int64_t k = 0; k < in.n_frames(); ++k) {
+    const State s = in.read_state(k);
+    frames.push_back(frame_modes(model, s, static_cast<double>(s.step) * p.dt));
+  }
+  return frames;
+}
+
+// Mean and standard deviation (n - 1) of the finite values.
+struct Spread {
+  double mean = std::nan(""), sd = std::nan("");
+  int n = 0;
+};
+
+Spread spread(const std::vector<double>& v) {
+  Spread s;
+  double sum = 0, sum2 = 0;
+  for (double x : v)
+    if (std::isfinite(x)) sum += x, sum2 += x * x, ++s.n;
+  if (s.n == 0) return s;
+  s.mean = sum / s.n;
+  s.sd = s.n > 1 ? std::sqrt(std::max(0.0, (sum2 - s.n * s.mean * s.mean) / (s.n - 1))) : 0.0;
+  return s;
+}
+
+// What sets.csv keeps of one run: its tension and the fastest-growing mode's numbers.
+struct RunSummary {
+  double tension = 0, fastest_m = std::nan(""), fastest_gamma = std::nan("");
+  double fastest_phase_velocity = std::nan(""), fastest_beta = std::nan("");
+  double fastest_delta = std::nan(""), fastest_solver_gamma = std::nan("");
+  double beta_mean = std::nan(""), delta_mean = std::nan("");  // over the growing modes
+};
+
+RunSummary summarise(const RunModes& rm) {
+  RunSummary s;
+  s.tension = rm.tension;
+  std::vector<double> betas, deltas;
+  const ModeMeasurement* best = nullptr;
+  for (const ModeMeasurement& m : rm.modes) {
+    if (!m.growth.growth) continue;
+    betas.push_back(m.response.beta);
+    deltas.push_back(m.response.delta);
+    if (best == nullptr || m.growth.gamma > best->growth.gamma) best = &m;
+  }
+  s.beta_mean = spread(betas).mean;
+  s.delta_mean = spread(deltas).mean;
+  if (best != nullptr) {
+    s.fastest_m = best->m;
+    s.fastest_gamma = best->growth.gamma;
+    s.fastest_phase_velocity = best->along_flow;
+    s.fastest_beta = best->response.beta;
+    s.fastest_delta = best->response.delta;
+    s.fastest_solver_gamma = best->solver.growth();
+  }
+  return s;
+}
+
+void add_mode_rows(CsvTable& t, const PresetRun& run, const Params& p, const RunModes& rm) {
+  for (const ModeMeasurement& m : rm.modes) {
+    const double k = m.m / rm.radius;
+    t.add({std::to_string(run.index),
+           std::to_string(run.replica),
+           csv_number(p.mass_ratio),
+           csv_number(p.alpha_bend),
+           std::to_string(m.m),
+           m.growth.growth ? "1" : "0",
+           csv_number(m.growth.gamma),
+           csv_number(m.growth.gamma_err),
+           csv_number(m.t0),
+           csv_number(m.t1),
+           csv_number(m.rotation),
+           csv_number(m.wave.omega_ccw),
+           csv_number(m.wave.amp_ccw),
+           csv_number(m.wave.omega_cw),
+           csv_number(m.wave.amp_cw),
+           csv_number(m.phase_velocity),
+           csv_number(m.along_flow),
+           csv_number(std::sqrt(theory::omega2(p, k)) / k),
+           csv_number(m.response.beta),
+           csv_number(m.response.delta),
+           csv_number(m.delta_eq28),
+           std::to_string(m.frames),
+           csv_number(m.solver.growth()),
+           csv_number(m.solver.omega()),
+           csv_number(m.gamma_eq30)});
+  }
+}
+
+CsvTable sets_table(const std::vector<PresetRun>& runs, const std::vector<Params>& params,
+                    const std::vector<RunSummary>& sums) {
+  CsvTable t({"set",
+              "mass_ratio",
+              "alpha_bend",
+              "seeds",
+              "tension",
+              "tension_sd",
+              "tension_A7",
+              "beta",
+              "beta_sd",
+              "delta",
+              "delta_sd",
+              "fastest_m",
+              "fastest_m_sd",
+              "fastest_gamma",
+              "fastest_gamma_sd",
+              "fastest_solver_gamma",
+              "fastest_solver_gamma_sd",
+              "fastest_phase_velocity",
+              "fastest_phase_velocity_sd",
+              "k_crit_R_eq25",
+              "growing_runs"});
+  std::map<int, std::vector<std::size_t>> by_set;
+  for (std::size_t i = 0; i < runs.size(); ++i) by_set[runs[i].index].push_back(i);
+  for (const auto& [set, members] : by_set) {
+    auto column = [&](double RunSummary::*field) {
+      std::vector<double> v;
+      for (std::size_t i : members) v.push_back(sums[i].*field);
+      return spread(v);
+    };
+    const Params& p = params[members.front()];
+    const Spread tn = column(&RunSummary::tension), b = column(&RunSummary::beta_mean);
+    const Spread d = column(&RunSummary::delta_mean), fm = column(&RunSummary::fastest_m);
+    const Spread fg = column(&RunSummary::fastest_gamma);
+    const Spread fs = column(&RunSummary::fastest_solver_gamma);
+    const Spread fv = column(&RunSummary::fastest_phase_velocity);
+    t.add({std::to_string(set),      csv_number(p.mass_ratio),
+           csv_number(p.alpha_bend), std::to_string(members.size()),
+           csv_number(tn.mean),      csv_number(tn.sd),
+           csv_number(tension(p)),   csv_number(b.mean),
+           csv_number(b.sd),         csv_number(d.mean),
+           csv_number(d.sd),         csv_number(fm.mean),
+           csv_number(fm.sd),        csv_number(fg.mean),
+           csv_number(fg.sd),        csv_number(fs.mean),
+           csv_number(fs.sd),        csv_number(fv.mean),
+           csv_number(fv.sd),        csv_number(theory::k_crit(p)),
+           std::to_string(fm.n)});
+  }
+  return t;
+}
+
+}  // namespace
+
+ModeSeries read_mode_series(const fs::path& dir, int m_max) {
+  std::vector<std::string> names = {"step", "t", "loop_rotation"};
+  for (int m = 1; m <= m_max; ++m) {
+    const std::string n = std::to_string(m);
+    std::string re = "re_", im = "im_";
+    re += n;
+    im += n;
+    names.push_back(re);
+    names.push_back(im);
+  }
+  const auto cols = read_csv_columns(io::RunFiles(dir).modes(), names);
+  ModeSeries ms(m_max);
+  for (std::size_t j = 0; j < cols[0].size(); ++j) {
+    ModeVector c(static_cast<std::size_t>(m_max) + 1, 1.0);  // c_0 = <r> = R, not stored
+    for (int m = 1; m <= m_max; ++m) c[m] = {cols[1 + 2 * m][j], cols[2 + 2 * m][j]};
+    ms.append({static_cast<std::int64_t>(cols[0][j]), cols[1][j], cols[2][j], std::move(c)});
+  }
+  return ms;
+}
+
+void make_theory(const PaperContext& ctx) {
+  const std::vector<PresetRun> runs = run_preset(ctx, "theory");
+  CsvTable modes({"set",
+                  "replica",
+                  "mass_ratio",
+                  "alpha_bend",
+                  "m",
+                  "growth",
+                  "gamma",
+                  "gamma_err",
+                  "t_start",
+                  "t_end",
+                  "loop_rotation",
+                  "omega_ccw",
+                  "amp_ccw",
+                  "omega_cw",
+                  "amp_cw",
+                  "phase_velocity",
+                  "along_flow",
+                  "phase_velocity_eq24_A7",
+                  "beta",
+                  "delta",
+                  "delta_eq28",
+                  "frames",
+                  "solver_gamma",
+                  "solver_omega",
+                  "gamma_eq30"});
+  CsvTable tensions({"set", "replica", "mass_ratio", "alpha_bend", "tension", "tension_A7"});
+  std::vector<Params> params;
+  std::vector<RunSummary> sums;
+  for (const PresetRun& run : runs) {
+    const Params p = io::RunFiles(run.record.dir).read_config();
+    const double flow = run.record.numbers.value("boid_tangential", 0.0);
+    const RunModes rm = measure_modes(p, read_mode_series(run.record.dir),
+                                      read_frames(run.record.dir, p), flow < 0 ? -1 : 1);
+    add_mode_rows(modes, run, p, rm);
+    tensions.add({std::to_string(run.index), std::to_string(run.replica), csv_number(p.mass_ratio),
+                  csv_number(p.alpha_bend), csv_number(rm.tension), csv_number(tension(p))});
+    params.push_back(p);
+    sums.push_back(summarise(rm));
+  }
+  const fs::path dir = ctx.figure_dir("theory");
+  fs::create_directories(dir);
+  modes.write(dir / "per_mode.csv");
+  tensions.write(dir / "tension.csv");
+  sets_table(runs, params, sums).write(dir / "sets.csv");
+  run_plot_script(ctx.tools, "plot_theory.py", {dir.string()});
+}
+
+}  // namespace boidloop::cli
