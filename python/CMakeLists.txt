@@ -6,6 +6,7 @@ pybind11_add_module(_boidloop MODULE ${CMAKE_CURRENT_SOURCE_DIR}/src/module.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/src/state_bindings.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/src/samples_bindings.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/src/analysis_bindings.cpp
+                    ${CMAKE_CURRENT_SOURCE_DIR}/src/mode_bindings.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/src/simulation_bindings.cpp
                     ${CMAKE_CURRENT_SOURCE_DIR}/src/run_bindings.cpp)
 target_link_libraries(_boidloop PRIVATE boidloop_io)

@@ -29,6 +29,7 @@ from ._boidloop import (  # noqa: F401  (the public API)
     Trajectory,
     __version__,
     linear_theory,
+    loop_stability,
     read_state_csv,
 )
 from . import _boidloop
@@ -52,7 +53,9 @@ Params.__reduce__ = lambda self: (_params_from_toml, (self.to_toml(),))
 __all__ = [
     "ConfigError", "FormatError", "NonFiniteError", "Params", "ParamsTypeError", "Sample",
     "Run", "Simulation", "State", "Trajectory",
-    "analyze", "classify", "fourier_modes", "linear_theory", "observables", "sample",
+    "analyze", "classify", "complex_modes", "fourier_modes", "linear_theory", "loop_stability",
+    "mode_growth", "observables", "pressure_modes", "pressure_response", "sample",
+    "wave_frequencies",
     "load_run", "read_state_csv", "samples_from_timeseries", "timeseries",
 ]
 
@@ -99,6 +102,43 @@ def fourier_modes(nodes, m_max=40, average="nodes"):
     if isinstance(nodes, (Simulation, State)):
         nodes = nodes.node_positions
     return _boidloop._fourier_modes(nodes, m_max, average)
+
+
+def complex_modes(source, m_max=40):
+    """The complex modes c_m (m = 0..m_max) of the node radius about the node centroid, angle
+    averaged, as a complex128 array: R(theta) = Re sum_m c_m e^{i m theta}, c_m = A_m e^{i phi_m};
+    a wave travelling counter-clockwise at omega has c_m ~ e^{-i omega t} (docs/theory.md).
+    source: a Simulation, a State or a tuple of the four (N, 2) arrays."""
+    return _boidloop._complex_modes(_as_state(source), m_max)
+
+
+def pressure_modes(source, params=None, m_max=40):
+    """The complex modes p_m of the swim pressure along the loop (the outward normal node-boid
+    force of Eq. 20 per unit length), angle averaged like complex_modes. params: the run's
+    Params (default: a Simulation's)."""
+    if params is None:
+        if not isinstance(source, Simulation):
+            raise TypeError("pressure_modes(state): give the params")
+        params = source.params
+    return _boidloop._pressure_modes(_as_state(source), params, m_max)
+
+
+def wave_frequencies(t, c):
+    """The counter-clockwise (omega_ccw > 0) and clockwise (omega_cw < 0) parts of a mode's
+    series c(t) at equally spaced times: a dict of omega_ccw, amp_ccw, omega_cw, amp_cw."""
+    return _boidloop._wave_frequencies(t, c)
+
+
+def mode_growth(t, c, omega):
+    """The growth rate of a mode's series c(t) (the slope of ln(|c|^2 + |dc/dt|^2/omega^2)/2 in
+    its exponential window): a dict of growth, gamma, gamma_err, t_start, t_end, reason."""
+    return _boidloop._mode_growth(t, c, omega)
+
+
+def pressure_response(p, w, tension, k, omega):
+    """H = <p w*> / <|w|^2> over the samples and its parts beta = Re H / (T k^2) and delta =
+    -sgn(omega) Im H / (T k^2) (delta > 0 feeds the wave): a dict of h, beta, delta."""
+    return _boidloop._pressure_response(p, w, tension, k, omega)
 
 
 def sample(source, t=None, m_max=40, band=None):

@@ -18,8 +18,10 @@ class Run:
     timeseries  timeseries.csv as a numpy structured array, one field per column
                 (step, t, mean_speed, polarization, ..., band_3_7, band_10_20)
     final_state the State of final_state.csv
+    modes       modes.csv: a dict of t, loop_rotation and c, a complex (n_samples, m_max + 1)
+                array of the boundary modes c_m (column 0, not recorded, is nan)
     trajectory  trajectory.gsd as a boidloop.Trajectory (len, [k], time(k)), or None
-    path(role)  the file of a role: "config", "summary", "timeseries", "trajectory",
+    path(role)  the file of a role: "config", "summary", "timeseries", "modes", "trajectory",
                 "final_state", "checkpoint", "final_png"
     """
 
@@ -54,6 +56,14 @@ class Run:
             self._timeseries = numpy.genfromtxt(self.path("timeseries"), delimiter=",",
                                                 names=True, dtype=None, encoding="utf-8")
         return self._timeseries
+
+    @property
+    def modes(self):
+        table = numpy.loadtxt(self.path("modes"), delimiter=",", skiprows=1, ndmin=2)
+        m_max = (table.shape[1] - 3) // 2
+        c = numpy.full((table.shape[0], m_max + 1), numpy.nan, dtype=complex)
+        c[:, 1:] = table[:, 3::2] + 1j * table[:, 4::2]
+        return {"t": table[:, 1], "loop_rotation": table[:, 2], "c": c}
 
     @property
     def final_state(self):

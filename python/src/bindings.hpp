@@ -32,6 +32,9 @@ void bind_samples(py::module_& m);
 /// Observables, Fourier modes, classification and the linear theory of Sec. III C.
 void bind_analysis(py::module_& m);
 
+/// Complex modes, waves, the pressure response and the loop's linear stability (mode_bindings).
+void bind_modes(py::module_& m);
+
 /// The files of a run directory: their names, the final state, the trajectory frame by frame.
 void bind_runs(py::module_& m);
 

@@ -18,6 +18,7 @@ PYBIND11_MODULE(_boidloop, m) {
   bp::bind_state(m);
   bp::bind_samples(m);
   bp::bind_analysis(m);
+  bp::bind_modes(m);
   bp::bind_simulation(m);
   bp::bind_runs(m);
 }

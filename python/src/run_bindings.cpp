@@ -21,6 +21,7 @@ py::dict run_file_names() {
   d["config"] = std::string(RunFiles::kConfig);
   d["summary"] = std::string(RunFiles::kSummary);
   d["timeseries"] = std::string(RunFiles::kTimeseries);
+  d["modes"] = std::string(RunFiles::kModes);
   d["trajectory"] = std::string(RunFiles::kTrajectory);
   d["final_state"] = std::string(RunFiles::kFinalState);
   d["checkpoint"] = std::string(RunFiles::kCheckpoint);

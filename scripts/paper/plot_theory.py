@@ -67,15 +67,18 @@ def main(out):
             d.plot(list(v), [x[0] for x in v.values()], color=st["color"], linestyle=ls,
                    linewidth=1.0)
     a.axhline(1.0, color="grey", linewidth=0.8)
-    a.set_ylabel(r"phase velocity along the flow / $v_0$ (lines: Eq. 24, $\beta$=0, T of A7)")
+    a.set_ylabel(r"phase velocity along the flow / $v_0$")
+    a.set_title("(a) lines: Eq. (24), $\\beta$ = 0, T of (A7)")
     b.set_ylabel(r"$\beta_m$ = Re $H_m$ / (T $k^2$)")
     c.axhline(0.1, color="grey", linewidth=0.8)
     c.set_ylabel(r"$\delta_m$ = $-$sgn($\omega$) Im $H_m$ / (T $k^2$)  (grey: 0.1)")
     d.axhline(0.0, color="grey", linewidth=0.8)
-    d.set_ylabel(r"$\gamma_m t_R$ (points: measured; solid: solver; dotted: Eq. 30)")
-    for ax, letter in zip((a, b, c, d), "abcd"):
-        ax.set_xlabel("m")
+    d.set_ylabel(r"$\gamma_m t_R$")
+    d.set_title("(d) points: measured; solid: solver; dotted: Eq. (30)")
+    for ax, letter in zip((b, c), "bc"):
         ax.set_title(f"({letter})")
+    for ax in (a, b, c, d):
+        ax.set_xlabel("m")
     a.legend(fontsize=7)
     sets = {}
     for r in tensions:

@@ -19,6 +19,7 @@ using testing::contains;
 TEST(PaperCommand, AllIsTheFourFiguresInOrder) {
   EXPECT_EQ(paper_figures("all"), (std::vector<std::string>{"fig1", "fig2", "fig3", "fig4"}));
   EXPECT_EQ(paper_figures("fig2"), (std::vector<std::string>{"fig2"}));
+  EXPECT_EQ(paper_figures("theory"), (std::vector<std::string>{"theory"}));
   EXPECT_THROW(paper_figures("fig5"), std::invalid_argument);
 }
 
