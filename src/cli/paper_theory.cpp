@@ -7,6 +7,7 @@
 #include "analysis/mode_measurement.hpp"
 #include "core/model.hpp"
 #include "io/gsd.hpp"
+#include "io/modes_csv.hpp"
 #include "io/run_files.hpp"
 
 namespace boidloop::cli {
@@ -161,24 +162,8 @@ CsvTable sets_table(const std::vector<PresetRun>& runs, const std::vector<Params
 
 }  // namespace
 
-ModeSeries read_mode_series(const fs::path& dir, int m_max) {
-  std::vector<std::string> names = {"step", "t", "loop_rotation"};
-  for (int m = 1; m <= m_max; ++m) {
-    const std::string n = std::to_string(m);
-    std::string re = "re_", im = "im_";
-    re += n;
-    im += n;
-    names.push_back(re);
-    names.push_back(im);
-  }
-  const auto cols = read_csv_columns(io::RunFiles(dir).modes(), names);
-  ModeSeries ms(m_max);
-  for (std::size_t j = 0; j < cols[0].size(); ++j) {
-    ModeVector c(static_cast<std::size_t>(m_max) + 1, 1.0);  // c_0 = <r> = R, not stored
-    for (int m = 1; m <= m_max; ++m) c[m] = {cols[1 + 2 * m][j], cols[2 + 2 * m][j]};
-    ms.append({static_cast<std::int64_t>(cols[0][j]), cols[1][j], cols[2][j], std::move(c)});
-  }
-  return ms;
+ModeSeries read_mode_series(const fs::path& dir) {
+  return io::read_modes_csv(io::RunFiles(dir).modes().string());
 }
 
 void make_theory(const PaperContext& ctx) {

@@ -14,8 +14,8 @@
 
 namespace boidloop::cli {
 
-/// The complex modes of a run directory's modes.csv.
-ModeSeries read_mode_series(const std::filesystem::path& dir, int m_max = 40);
+/// The complex modes of a run directory's modes.csv (io::read_modes_csv).
+ModeSeries read_mode_series(const std::filesystem::path& dir);
 
 /// Runs the preset, writes DIR/theory/per_mode.csv (one row per run and mode), tension.csv (one row
 /// per run) and sets.csv (per parameter set, means and standard deviations over the seeds), then

@@ -8,6 +8,7 @@
 #include "analysis/run_analysis.hpp"
 #include "analysis/timeseries.hpp"
 #include "core/checks.hpp"
+#include "core/errors.hpp"
 #include "core/params_toml.hpp"
 #include "core/simulation.hpp"
 #include "io/atomic_file.hpp"
@@ -98,6 +99,34 @@ void append_history(TimeSeries& ts, const std::vector<ClassifySample>& history, 
   }
 }
 
+// The samples of the modes.csv beside a restart's trajectory (the run that stopped) that the
+// time series' history holds (the same steps, before `first`): a continued run's modes.csv then
+// is that of the run that did not stop. Nothing when the file is missing or does not hold them
+// all (another run's, or one written before modes were recorded).
+void append_mode_history(ModeSeries& ms, const TimeSeries& ts, const std::string& trajectory,
+                         std::int64_t first) {
+  std::error_code ec;
+  if (trajectory.empty() || ts.empty()) return;
+  const fs::path path = io::RunFiles(fs::path(trajectory).parent_path()).modes();
+  if (!fs::is_regular_file(path, ec)) return;
+  ModeSeries prior(ms.m_max());
+  try {
+    prior = io::read_modes_csv(path.string());
+  } catch (const InputError&) {
+    return;
+  }
+  if (prior.m_max() != ms.m_max()) return;
+  std::vector<ModeSample> kept;
+  std::size_t k = 0;
+  for (const ClassifySample& h : ts.samples()) {
+    if (h.step >= first) break;
+    while (k < prior.samples().size() && prior.samples()[k].step < h.step) ++k;
+    if (k == prior.samples().size() || prior.samples()[k].step != h.step) return;
+    kept.push_back(prior.samples()[k]);
+  }
+  for (ModeSample& s : kept) ms.append(std::move(s));
+}
+
 // Steps from the start state to round(t_max/dt); samples and frames fall on multiples of
 // sample_every and gsd_every counted from step 0, so a restarted run records what the
 // uninterrupted one would have. A run without a past also records its first step; one with a
@@ -183,7 +212,8 @@ RunDirResult run_in_dir(const fs::path& target, const Params& p, std::optional<S
     gsd.emplace(files.trajectory().string());
     frames_continued = copy_prior_frames(o.history_trajectory, sim.state(), p, *gsd, log_modes);
   }
-  ModeSeries ms;  // from this run's start: a checkpoint keeps no modes
+  ModeSeries ms;  // a checkpoint keeps no modes: the history's come from the stopped run's file
+  append_mode_history(ms, ts, o.history_trajectory, first);
   Simulated r = simulate(sim, ts, ms, gsd ? &*gsd : nullptr, !o.history.empty(), frames_continued,
                          log_modes, o);
   if (gsd) gsd->close();

@@ -49,7 +49,7 @@ TEST(PaperTheory, AModesFileWithoutAColumnIsBadInput) {
     read_mode_series(dir);
     FAIL() << "no error";
   } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("im_1"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("modes.csv:1"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
 }

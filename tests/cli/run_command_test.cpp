@@ -622,7 +622,8 @@ TEST_F(RunCommand, RestartGivesTheFilesOfTheRunThatDidNotStop) {
                         "--quiet", "--out", part.string()});
     ASSERT_EQ(r.exit_code, 0) << r;
   }
-  for (const char* f : {"timeseries.csv", "trajectory.gsd", "final_state.csv", "checkpoint.bin"})
+  for (const char* f :
+       {"timeseries.csv", "modes.csv", "trajectory.gsd", "final_state.csv", "checkpoint.bin"})
     EXPECT_EQ(testing::read_file(part / f), testing::read_file(whole / f)) << f;
   const auto a = read_json("whole/summary.json"), b = read_json("part/summary.json");
   EXPECT_EQ(a["analysis"], b["analysis"]);

@@ -3,10 +3,13 @@
 
 #include <gtest/gtest.h>
 
+#include <charconv>
 #include <filesystem>
 #include <random>
+#include <sstream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace boidloop::io::testing {
 
@@ -14,6 +17,23 @@ namespace boidloop::io::testing {
 inline ::testing::AssertionResult Contains(const std::string& text, std::string_view part) {
   if (text.find(part) != std::string::npos) return ::testing::AssertionSuccess();
   return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+
+/// The comma-separated fields of one CSV line.
+inline std::vector<std::string> csv_fields(const std::string& line) {
+  std::vector<std::string> fields;
+  std::stringstream in(line);
+  for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
+  return fields;
+}
+
+/// A CSV cell as a number, failing the test unless all of it is one.
+inline double csv_number(const std::string& text) {
+  double v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  EXPECT_EQ(r.ec, std::errc()) << text;
+  EXPECT_EQ(r.ptr, text.data() + text.size()) << text;
+  return v;
 }
 
 /// A fresh directory for each test, named after it, under the system's temporary directory, and

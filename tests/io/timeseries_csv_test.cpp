@@ -8,24 +8,13 @@
 #include <vector>
 
 #include "core/simulation.hpp"
+#include "io_test_support.hpp"
 
 namespace boidloop::io {
 namespace {
 
-std::vector<std::string> split(const std::string& line) {
-  std::vector<std::string> fields;
-  std::stringstream in(line);
-  for (std::string f; std::getline(in, f, ',');) fields.push_back(f);
-  return fields;
-}
-
-double parse(const std::string& text) {
-  double v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  EXPECT_EQ(r.ec, std::errc()) << text;
-  EXPECT_EQ(r.ptr, text.data() + text.size()) << text;
-  return v;
-}
+using testing::csv_fields;
+using testing::csv_number;
 
 // A short default run's series: two samples of a real state.
 TimeSeries series() {
@@ -41,7 +30,7 @@ TimeSeries series() {
 }
 
 TEST(TimeseriesCsv, HeaderNamesOneColumnPerField) {
-  const auto columns = split(timeseries_header());
+  const auto columns = csv_fields(timeseries_header());
   ASSERT_EQ(columns.size(), 17u);
   EXPECT_EQ(columns.front(), "step");
   EXPECT_EQ(columns[1], "t");
@@ -56,22 +45,22 @@ TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
   EXPECT_EQ(line, timeseries_header());
   for (const ClassifySample& s : ts.samples()) {
     ASSERT_TRUE(std::getline(in, line));
-    const auto f = split(line);
+    const auto f = csv_fields(line);
     ASSERT_EQ(f.size(), 17u) << line;
     EXPECT_EQ(f[0], std::to_string(s.step));
     // Shortest round-trip text: the doubles come back to the bit.
-    EXPECT_EQ(parse(f[1]), s.t);
-    EXPECT_EQ(parse(f[2]), s.obs.mean_speed);
-    EXPECT_EQ(parse(f[3]), s.obs.polarization);
-    EXPECT_EQ(parse(f[7]), s.obs.dispersion);
-    EXPECT_EQ(parse(f[8]), s.obs.perimeter);
-    EXPECT_EQ(parse(f[9]), s.obs.area);
+    EXPECT_EQ(csv_number(f[1]), s.t);
+    EXPECT_EQ(csv_number(f[2]), s.obs.mean_speed);
+    EXPECT_EQ(csv_number(f[3]), s.obs.polarization);
+    EXPECT_EQ(csv_number(f[7]), s.obs.dispersion);
+    EXPECT_EQ(csv_number(f[8]), s.obs.perimeter);
+    EXPECT_EQ(csv_number(f[9]), s.obs.area);
     EXPECT_EQ(f[12], std::to_string(s.obs.escaped));
-    EXPECT_EQ(parse(f[13]), band_sum(s.modes, 3, 7));
-    EXPECT_EQ(parse(f[14]), band_sum(s.modes, 10, 20));
+    EXPECT_EQ(csv_number(f[13]), band_sum(s.modes, 3, 7));
+    EXPECT_EQ(csv_number(f[14]), band_sum(s.modes, 10, 20));
     const DominantMode d = dominant_mode(s.modes, 2);
     EXPECT_EQ(f[15], std::to_string(d.m));
-    EXPECT_EQ(parse(f[16]), d.relative);
+    EXPECT_EQ(csv_number(f[16]), d.relative);
   }
   EXPECT_FALSE(std::getline(in, line)) << "an extra line: " << line;
 }
