@@ -1,6 +1,7 @@
 // The cost of recording: a default run's steps alone, with the time series recorded every 10
 // steps (observables and 40 boundary modes), with the complex modes c_1..c_40 beside it (what a
-// run records every sample), and with a GSD frame every 100 steps.
+// run records every sample), one sample of those modes alone, and with a GSD frame every 100
+// steps.
 // Run: build/release/bench/record_bench --benchmark_repetitions=5
 
 #include <benchmark/benchmark.h>
@@ -63,6 +64,18 @@ void BM_StepsTimeSeriesAndModes(benchmark::State& st) {
                          benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
+// One sample of the complex modes alone, of a warmed default state: a tenth of it is what
+// recording them every 10 steps adds to a step.
+void BM_ModeSample(benchmark::State& st) {
+  const Simulation sim = warmed();
+  const boidloop::State& s = sim.state();
+  for (auto _ : st) {
+    boidloop::ModeSeries ms;
+    ms.record(s, sim.params().dt);
+    benchmark::DoNotOptimize(ms.samples().back().c.data());
+  }
+}
+
 void BM_StepsAndGsd(benchmark::State& st) {
   Simulation sim = warmed();
   const auto path = std::filesystem::temp_directory_path() / "boidloop_record_bench.gsd";
@@ -84,6 +97,7 @@ void BM_StepsAndGsd(benchmark::State& st) {
 BENCHMARK(BM_Steps)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepsAndTimeSeries)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_StepsTimeSeriesAndModes)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ModeSample)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_StepsAndGsd)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();
