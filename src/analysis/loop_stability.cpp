@@ -159,16 +159,34 @@ Ring free_ring(const Params& p) {
   return r;
 }
 
-Ring ring_with_tension(const Params& p, double tension) {
-  Ring r = base_ring(p);
-  r.tension = tension;
-  r.radius = (r.delta_s + tension / r.k_s) / (2 * std::sin(kPi / r.n_nodes));
+namespace {
+// The circle whose springs carry r.tension, and the pressure that holds it.
+void hold_at_tension(Ring& r) {
+  r.radius = (r.delta_s + r.tension / r.k_s) / (2 * std::sin(kPi / r.n_nodes));
   // Radial balance of node 0: springs -2 T sin(phi/2), bending -(alpha/Delta s^3) 16 sin^4(phi/2)
   // R, pressure + P R sin(phi).
   const double ds3 = r.delta_s * r.delta_s * r.delta_s;
   r.pressure =
-      (2 * tension * std::sin(kPi / r.n_nodes) + r.alpha_bend / ds3 * stencil_on_circle(r)) /
+      (2 * r.tension * std::sin(kPi / r.n_nodes) + r.alpha_bend / ds3 * stencil_on_circle(r)) /
       (r.radius * std::sin(2 * kPi / r.n_nodes));
+}
+}  // namespace
+
+Ring ring_with_tension(const Params& p, double tension) {
+  Ring r = base_ring(p);
+  r.tension = tension;
+  hold_at_tension(r);
+  return r;
+}
+
+Ring refined(const Ring& ring, int factor) {
+  Ring r = ring;
+  const double stretch = ring.k_s * ring.delta_s, mu = ring.line_density();
+  r.n_nodes = ring.n_nodes * factor;
+  r.delta_s = ring.delta_s / factor;
+  r.k_s = stretch / r.delta_s;
+  hold_at_tension(r);
+  r.m_node = mu * r.spacing();
   return r;
 }
 

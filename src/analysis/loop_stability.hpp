@@ -53,6 +53,11 @@ Ring free_ring(const Params& p);
 /// The loop of `p` on the circle whose springs carry `tension`, held by the pressure it needs.
 Ring ring_with_tension(const Params& p, double tension);
 
+/// The same loop with `factor` times the nodes at the same line density, stretch stiffness
+/// k_s Delta s, bending modulus and tension, held by the pressure it needs: towards the continuum
+/// ring as the factor grows.
+Ring refined(const Ring& ring, int factor);
+
 /// The swim-pressure closure: p_m = tension k^2 (beta - i delta sgn(omega)) w_m.
 struct Closure {
   double beta = 0, delta = 0;

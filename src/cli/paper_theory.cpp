@@ -162,6 +162,27 @@ CsvTable sets_table(const std::vector<PresetRun>& runs, const std::vector<Params
 
 }  // namespace
 
+CsvTable corrections_table(const Params& p) {
+  CsvTable t({"m", "omega_eq22", "continuum_over_eq22", "inextensible_factor",
+              "nodes_over_continuum", "damped_over_undamped", "growth", "phase_velocity",
+              "phase_velocity_eq24"});
+  const theory::Ring ring = theory::ring_with_tension(p, tension(p));
+  theory::Ring undamped = ring;
+  undamped.gamma_damp = 0;
+  const theory::Ring continuum = theory::refined(undamped, 64);
+  for (int m = 2; m <= 40; ++m) {
+    const double w22 = std::sqrt(theory::omega2(p, m)), m2 = 1.0 * m * m;
+    const double wc = theory::ring_modes(continuum, m).bend_ccw.omega();
+    const double wu = theory::ring_modes(undamped, m).bend_ccw.omega();
+    const theory::Root damped = theory::ring_modes(ring, m).bend_ccw;
+    t.add({std::to_string(m), csv_number(w22), csv_number(wc / w22),
+           csv_number(std::sqrt((m2 - 1) * (m2 - 1) / (m2 * (m2 + 1)))), csv_number(wu / wc),
+           csv_number(damped.omega() / wu), csv_number(damped.growth()),
+           csv_number(damped.omega() * ring.radius / m), csv_number(theory::phase_velocity(p, m))});
+  }
+  return t;
+}
+
 ModeSeries read_mode_series(const fs::path& dir) {
   return io::read_modes_csv(io::RunFiles(dir).modes().string());
 }
@@ -212,6 +233,7 @@ void make_theory(const PaperContext& ctx) {
   modes.write(dir / "per_mode.csv");
   tensions.write(dir / "tension.csv");
   sets_table(runs, params, sums).write(dir / "sets.csv");
+  corrections_table(Params{}).write(dir / "corrections.csv");
   run_plot_script(ctx.tools, "plot_theory.py", {dir.string()});
 }
 

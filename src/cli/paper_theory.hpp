@@ -17,8 +17,17 @@ namespace boidloop::cli {
 /// The complex modes of a run directory's modes.csv (io::read_modes_csv).
 ModeSeries read_mode_series(const std::filesystem::path& dir);
 
+/// The corrections of the discrete loop to Eq. (22), m = 2..40, for `p` at the T of Eq. (A7)
+/// (analysis/loop_stability.hpp): columns m, omega_eq22, continuum_over_eq22 (the ring's
+/// curvature: 64 times the nodes, no damping), inextensible_factor (sqrt((m^2-1)^2 / (m^2
+/// (m^2+1))), the inextensible ring without tension), nodes_over_continuum (the stencil's
+/// discreteness), damped_over_undamped, growth (the damping's decay), phase_velocity (the loop's,
+/// damped) and phase_velocity_eq24 (beta = 0).
+CsvTable corrections_table(const Params& p);
+
 /// Runs the preset, writes DIR/theory/per_mode.csv (one row per run and mode), tension.csv (one row
-/// per run) and sets.csv (per parameter set, means and standard deviations over the seeds), then
+/// per run) and sets.csv (per parameter set, means and standard deviations over the seeds) and
+/// corrections.csv (corrections_table of Table I), then
 /// draws theory.png.
 void make_theory(const PaperContext& ctx);
 

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "analysis/linear_theory.hpp"
+#include "core/model.hpp"
 #include "core/simulation.hpp"
 
 namespace boidloop::theory {
@@ -82,6 +84,23 @@ TEST(LoopStability, TheFreeRingIsInEquilibriumUnderCompression) {
   EXPECT_NEAR(same.pressure, 0, 1e-9);
   // The uniform expansion m = 0 is stable.
   EXPECT_LT(ring_modes(ring, 0).bend_ccw.growth(), 0);
+}
+
+TEST(LoopStability, ARefinedLoopApproachesTheContinuumRing) {
+  const Params p;
+  Ring ring = ring_with_tension(p, tension(p));
+  ring.gamma_damp = 0;
+  const Ring fine = refined(ring, 64), finer = refined(ring, 128);
+  EXPECT_EQ(fine.n_nodes, 64 * p.n_nodes);
+  EXPECT_NEAR(fine.line_density(), ring.line_density(), 1e-12);
+  EXPECT_NEAR(fine.radius, ring.radius, 1e-3);
+  // The ring's curvature at m = 2, the stencil's discreteness at m = 38 (k Delta s = 1.6).
+  const double w22 = std::sqrt(theory::omega2(p, 38.0));
+  const double w_fine = ring_modes(fine, 38).bend_ccw.omega();
+  EXPECT_NEAR(w_fine / w22, 1.0, 2e-3);
+  EXPECT_NEAR(ring_modes(finer, 2).bend_ccw.omega() / ring_modes(fine, 2).bend_ccw.omega(), 1.0,
+              1e-5);
+  EXPECT_LT(ring_modes(ring, 38).bend_ccw.omega(), 0.85 * w_fine);
 }
 
 TEST(LoopStability, TheEulerMapApproachesContinuousTime) {

@@ -4,8 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 
 #include "core/errors.hpp"
+#include "core/params.hpp"
 #include "io/modes_csv.hpp"
 #include "io/run_files.hpp"
 
@@ -52,6 +56,28 @@ TEST(PaperTheory, AModesFileWithoutAColumnIsBadInput) {
     EXPECT_NE(std::string(e.what()).find("modes.csv:1"), std::string::npos) << e.what();
   }
   fs::remove_all(dir);
+}
+
+// Table I: the ring's curvature lowers m = 2 by a fifth, the 150-node stencil m = 38 by a
+// fifth, and damping makes every root decay at gamma_damp / 2.
+TEST(PaperTheory, CorrectionsOfTheDiscreteLoop) {
+  const CsvTable t = corrections_table(Params{});
+  ASSERT_EQ(t.rows(), 39u);
+  std::istringstream in(t.text());
+  std::string line;
+  std::vector<std::vector<double>> rows;
+  std::getline(in, line);
+  while (std::getline(in, line)) {
+    std::vector<double> r;
+    std::istringstream cells(line);
+    for (std::string c; std::getline(cells, c, ',');) r.push_back(std::stod(c));
+    rows.push_back(r);
+  }
+  EXPECT_NEAR(rows[0][2], 0.773, 0.01);    // m = 2, continuum / Eq. (22)
+  EXPECT_NEAR(rows[36][4], 0.815, 0.01);   // m = 38, 150 nodes / continuum
+  EXPECT_NEAR(rows[10][6], -0.05, 1e-12);  // growth
+  EXPECT_LT(rows[36][7], 0.85);            // the loop's phase velocity at m = 38, below v0
+  EXPECT_GT(rows[36][8], 1.0);             // Eq. (24)'s, above
 }
 
 }  // namespace
