@@ -121,9 +121,9 @@ def _samples_and_params(source, params):
 
 def classify(source, params=None):
     """The state of the flock and of the boundary over the last params.window t_R of samples, as
-    a dict: flock ("bullet", "circulating", "gas" or "unclassified"), boundary ("circle", "oval",
-    "sprocket", "irregular" or "unclassified"), sprocket_m, boundary_rotating, reason, and the
-    window means behind the labels (docs/classification.md).
+    a dict: flock ("gas", "circulating", "bullet", "sloshing" or "unclassified"), boundary
+    ("circle", "oval", "sprocket", "irregular" or "unclassified"), sprocket_m, boundary_rotating,
+    reason, and the window means behind the labels (docs/classification.md).
 
     source: a Simulation (its recorded samples and params), a list of Sample in increasing t, or
     a dict of numpy arrays as Simulation.timeseries() returns.

@@ -12,8 +12,10 @@ ClassifySample make_sample(const State& s, double t, int m_max, const ObserveOpt
 
 ClassifyThresholds thresholds_from(const Params& p) {
   ClassifyThresholds th;
+  th.gas_polarization = p.gas_polarization;
   th.bullet_dispersion = p.bullet_dispersion;
   th.bullet_polarization = p.bullet_polarization;
+  th.sloshing_polarization = p.sloshing_polarization;
   th.circulating_tangential = p.circulating_tangential;
   th.circulating_border = p.circulating_border;
   th.circle_max = p.circle_max;
@@ -41,8 +43,50 @@ std::string text(double v) {
   return buf;
 }
 
-void add_reason(std::string& reason, const std::string& why) {
-  reason += reason.empty() ? why : "; " + why;
+void add_reason(std::string& reason, std::string_view why) {
+  if (!reason.empty()) reason += "; ";
+  reason += why;
+}
+
+// The flock labels whose rules the window means of `c` fit, in the order of kFlockLabels.
+std::vector<std::string> flock_matches(const Classification& c, const ClassifyThresholds& th) {
+  const double turn = std::fabs(c.boid_tangential);
+  const bool turning = turn > th.circulating_tangential;
+  const bool at_loop = c.border_fraction > th.circulating_border;
+  const bool jammed = c.dispersion < th.bullet_dispersion;
+  std::vector<std::string> fits;
+  if (c.polarization < th.gas_polarization && !(turning && at_loop)) fits.emplace_back("gas");
+  if (turning && at_loop && turn > c.polarization) fits.emplace_back("circulating");
+  if (jammed && c.polarization > th.bullet_polarization) fits.emplace_back("bullet");
+  if (!jammed && c.polarization > th.sloshing_polarization && c.polarization >= turn)
+    fits.emplace_back("sloshing");
+  return fits;
+}
+
+// The numbers every flock rule reads, with the thresholds they are compared with.
+std::string flock_numbers(const Classification& c, const ClassifyThresholds& th) {
+  std::string s = "polarization ";
+  s += text(c.polarization);
+  s += " (gas < ";
+  s += text(th.gas_polarization);
+  s += ", bullet > ";
+  s += text(th.bullet_polarization);
+  s += ", sloshing > ";
+  s += text(th.sloshing_polarization);
+  s += "), dispersion ";
+  s += text(c.dispersion);
+  s += " (bullet < ";
+  s += text(th.bullet_dispersion);
+  s += "), |boid_tangential| ";
+  s += text(std::fabs(c.boid_tangential));
+  s += " (circulating > ";
+  s += text(th.circulating_tangential);
+  s += " and > polarization), border_fraction ";
+  s += text(c.border_fraction);
+  s += " (circulating > ";
+  s += text(th.circulating_border);
+  s += ")";
+  return s;
 }
 
 // Window means of the observables and of the relative spectrum A_m / A_0, m = 2..m_max; false
@@ -74,16 +118,6 @@ bool take_means(std::span<const ClassifySample> w, Classification& c, std::vecto
   return finite;
 }
 
-void label_flock(Classification& c, const ClassifyThresholds& th) {
-  if (c.dispersion < th.bullet_dispersion && c.polarization > th.bullet_polarization)
-    c.flock = "bullet";
-  else if (std::fabs(c.boid_tangential) > th.circulating_tangential &&
-           c.border_fraction > th.circulating_border)
-    c.flock = "circulating";
-  else
-    c.flock = "gas";
-}
-
 // The largest and second largest a_m, m >= 2.
 void find_peaks(Classification& c, const std::vector<double>& a) {
   for (int m = 2; m < static_cast<int>(a.size()); ++m) {
@@ -112,6 +146,29 @@ void label_boundary(Classification& c, const ClassifyThresholds& th) {
 }
 
 }  // namespace
+
+void label_flock(Classification& c, const ClassifyThresholds& th) {
+  const std::vector<std::string> fits = flock_matches(c, th);
+  if (fits.size() == 1) {
+    c.flock = fits.front();
+    return;
+  }
+  c.flock = "unclassified";
+  std::string why = fits.empty() ? "no flock rule fits" : "several flock rules fit (";
+  for (std::size_t i = 0; i < fits.size(); ++i) {
+    why += fits[i];
+    why += i + 1 < fits.size() ? " and " : ")";
+  }
+  why += ": ";
+  why += flock_numbers(c, th);
+  add_reason(c.reason, why);
+}
+
+void mark_unclassified(Classification& c, std::string_view why) {
+  c.flock = c.boundary = "unclassified";
+  c.sprocket_m = 0;
+  add_reason(c.reason, why);
+}
 
 Classification classify(std::span<const ClassifySample> window, const ClassifyThresholds& th) {
   Classification c;

@@ -6,12 +6,19 @@
 // Every label comes with the numbers behind it, and a window that cannot be judged is
 // "unclassified" with a reason.
 //
-// Rules, on window means (<.>) of the samples:
-//   flock    bullet       <dispersion> < bullet_dispersion and <polarization> > bullet_polarization
-//            circulating  otherwise, if |<boid_tangential>| > circulating_tangential and
-//                         <border_fraction> > circulating_border (a circulating flock is pressed
-//                         against the loop; a gas that drifts round fills the disc)
-//            gas          otherwise
+// Rules, on window means (<.>) of the samples. Each flock label has its own rule, none is what is
+// left over; a window that fits none of them, or more than one, is unclassified with the reason:
+//   flock    gas          <polarization> < gas_polarization and not at the loop and turning
+//                         (the circulating rule's first two conditions fail)
+//            circulating  |<boid_tangential>| > circulating_tangential, <border_fraction> >
+//                         circulating_border (a circulating flock is pressed against the loop; a
+//                         gas that drifts round fills the disc) and |<boid_tangential>| >
+//                         <polarization> (it turns more than it travels)
+//            bullet       <dispersion> < bullet_dispersion and <polarization> > bullet_polarization
+//            sloshing     <polarization> > sloshing_polarization, <dispersion> >=
+//                         bullet_dispersion and <polarization> >= |<boid_tangential>|: an aligned
+//                         flock, not jammed, that travels more than it turns (it sweeps from one
+//                         side of the loop to the other)
 //   boundary from the window mean a_m = <A_m / A_0> of each mode m >= 2 (amplitudes, so a shape
 //            that turns keeps its spectrum), with m* the largest and a_2nd the next largest:
 //            circle       a_m* < circle_max
@@ -20,11 +27,15 @@
 //            irregular    otherwise
 //            rotating     |<node_tangential>| > rotating_tangential
 //   unclassified          a boid escaped in some sample, a non-finite number, or a window shorter
-//                         than min_duration or with fewer than min_samples samples.
+//                         than min_duration or with fewer than min_samples samples (flock and
+//                         boundary); no flock rule or several (flock only); or another analysis
+//                         rejects the run (mark_unclassified).
 
+#include <array>
 #include <cstdint>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "analysis/boundary_modes.hpp"
@@ -33,9 +44,15 @@
 
 namespace boidloop {
 
+/// The flock labels, "unclassified" last.
+inline constexpr std::array<std::string_view, 5> kFlockLabels{"gas", "circulating", "bullet",
+                                                              "sloshing", "unclassified"};
+
 struct ClassifyThresholds {
-  double bullet_dispersion = 0.1;  // v0
+  double gas_polarization = 0.3;
+  double bullet_dispersion = 0.2;  // v0
   double bullet_polarization = 0.4;
+  double sloshing_polarization = 0.5;
   double circulating_tangential = 0.2;  // v0
   double circulating_border = 0.25;     // fraction of boids within border_band of the loop
   double circle_max = 0.02;             // A_m / A_0
@@ -66,11 +83,11 @@ std::span<const ClassifySample> window_of(std::span<const ClassifySample> sample
                                           double t_window = 10.0);
 
 struct Classification {
-  std::string flock;     // "bullet", "circulating", "gas" or "unclassified"
+  std::string flock;     // one of kFlockLabels
   std::string boundary;  // "circle", "oval", "sprocket", "irregular" or "unclassified"
   int sprocket_m = 0;    // m* of a sprocket, else 0
   bool boundary_rotating = false;
-  std::string reason;  // why unclassified; empty otherwise
+  std::string reason;  // why unclassified, with the numbers; empty otherwise
 
   // The numbers behind the labels.
   double t_start = 0, t_end = 0;
@@ -85,5 +102,13 @@ struct Classification {
 };
 
 Classification classify(std::span<const ClassifySample> window, const ClassifyThresholds& th = {});
+
+/// The flock label of window means alone (c's polarization, dispersion, boid_tangential and
+/// border_fraction): sets c.flock, and adds to c.reason why it is unclassified.
+void label_flock(Classification& c, const ClassifyThresholds& th);
+
+/// Another analysis rejects the run (e.g. a loop that crosses itself has no inside): flock and
+/// boundary become unclassified, `why` is added to the reason, the numbers stay.
+void mark_unclassified(Classification& c, std::string_view why);
 
 }  // namespace boidloop

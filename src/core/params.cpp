@@ -290,6 +290,10 @@ constexpr std::array kSpecs{
                                     .unit = "R",
                                     .meaning = "band along the loop counted as near the boundary"},
                                    0, kOpen, 10)),
+    key<&Params::gas_polarization>(real({.name = "gas_polarization",
+                                         .table = "analysis",
+                                         .meaning = "gas: polarization below this"},
+                                        0, kClosed, 1)),
     key<&Params::bullet_dispersion>(real({.name = "bullet_dispersion",
                                           .table = "analysis",
                                           .unit = "v0",
@@ -299,11 +303,18 @@ constexpr std::array kSpecs{
                                             .table = "analysis",
                                             .meaning = "bullet: polarization above this"},
                                            0, kClosed, 1)),
+    key<&Params::sloshing_polarization>(
+        real({.name = "sloshing_polarization",
+              .table = "analysis",
+              .meaning = "sloshing: polarization above this (and at least |mean tangential boid "
+                         "velocity|), velocity dispersion at least bullet_dispersion"},
+             0, kClosed, 1)),
     key<&Params::circulating_tangential>(
         real({.name = "circulating_tangential",
               .table = "analysis",
               .unit = "v0",
-              .meaning = "circulating: |mean tangential boid velocity| above this"},
+              .meaning = "circulating: |mean tangential boid velocity| above this and above "
+                         "the polarization"},
              0, kClosed, 1e3)),
     key<&Params::circulating_border>(
         real({.name = "circulating_border",

@@ -58,8 +58,10 @@ struct Params {
   // calibrated in docs/classification.md.
   double window = 10.0;                 // time averages over the last `window` t_R
   double border_band = 0.1;             // R; "near the boundary" for border_fraction
-  double bullet_dispersion = 0.1;       // v0; bullet below this velocity dispersion ...
+  double gas_polarization = 0.3;        // gas below this polarization
+  double bullet_dispersion = 0.2;       // v0; bullet below this velocity dispersion ...
   double bullet_polarization = 0.4;     // ... and above this polarization
+  double sloshing_polarization = 0.5;   // sloshing above this polarization, not jammed
   double circulating_tangential = 0.2;  // v0; circulating above this |mean tangential velocity|
   double circulating_border = 0.25;     // ... with more than this fraction of boids at the loop
   double circle_max = 0.02;             // circle if every A_m/A_0 (m >= 2) is below this

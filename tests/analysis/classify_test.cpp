@@ -5,6 +5,7 @@
 #include <cmath>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "analysis_test_states.hpp"
@@ -187,6 +188,87 @@ TEST(Classify, ThresholdsCanBeMoved) {
   EXPECT_EQ(classify(run(round_shape, rotate), th).flock, "gas");
   th.min_duration = 20;
   EXPECT_EQ(classify(run(round_shape, rotate), th).flock, "unclassified");
+}
+
+// Window means as the flock rules read them.
+Classification means(double polarization, double dispersion, double tangential, double border) {
+  Classification c;
+  c.polarization = polarization, c.dispersion = dispersion;
+  c.boid_tangential = tangential, c.border_fraction = border;
+  return c;
+}
+
+std::string flock_of(Classification c, const ClassifyThresholds& th = {}) {
+  label_flock(c, th);
+  EXPECT_EQ(c.flock == "unclassified", !c.reason.empty()) << c.flock << ": " << c.reason;
+  return c.flock;
+}
+
+TEST(Classify, EachFlockLabelHasItsOwnRule) {
+  // The numbers of docs/classification.md: a gas, the gas that turns at d_align = 0.01, a
+  // circulating flock of Fig. 1(d), one that sloshes while it circulates (i = 9), a bullet at
+  // Table I, the near-bullets of Fig. 2 (dispersion just above 0.1), and the aligned flocks of
+  // the heavy loops that sweep across the loop.
+  EXPECT_EQ(flock_of(means(0.035, 0.989, 0.078, 0.126)), "gas");
+  EXPECT_EQ(flock_of(means(0.028, 0.953, -0.428, 0.164)), "gas");
+  EXPECT_EQ(flock_of(means(0.067, 0.901, -0.814, 0.532)), "circulating");
+  EXPECT_EQ(flock_of(means(0.49, 0.674, -0.594, 0.298)), "circulating");
+  EXPECT_EQ(flock_of(means(0.750, 0.072, 0.056, 0.344)), "bullet");
+  EXPECT_EQ(flock_of(means(0.75, 0.104, 0.02, 0.3)), "bullet");
+  EXPECT_EQ(flock_of(means(0.57, 0.40, 0.15, 0.35)), "sloshing");
+  EXPECT_EQ(flock_of(means(0.62, 0.39, -0.31, 0.44)), "sloshing");
+}
+
+TEST(Classify, AFlockThatFitsNoRuleIsUnclassifiedWithTheNumbers) {
+  // Half aligned, not jammed, not turning: too polarized for a gas, too little for sloshing.
+  Classification c = means(0.4, 0.6, 0.1, 0.2);
+  label_flock(c, {});
+  EXPECT_EQ(c.flock, "unclassified");
+  EXPECT_NE(c.reason.find("no flock rule fits"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("polarization 0.4 (gas < 0.3"), std::string::npos) << c.reason;
+  EXPECT_NE(c.reason.find("dispersion 0.6 (bullet < 0.2)"), std::string::npos) << c.reason;
+  // A jammed flock too slow for a bullet, and a slow aligned flock at the loop.
+  EXPECT_EQ(flock_of(means(0.35, 0.05, 0.0, 0.3)), "unclassified");
+  EXPECT_EQ(flock_of(means(0.45, 0.5, 0.3, 0.4)), "unclassified");
+}
+
+TEST(Classify, AFlockThatFitsTwoRulesIsUnclassifiedAndNamesBoth) {
+  // Jammed and aligned, and turning faster still along the loop: bullet and circulating.
+  Classification c = means(0.8, 0.05, 0.9, 0.5);
+  label_flock(c, {});
+  EXPECT_EQ(c.flock, "unclassified");
+  EXPECT_NE(c.reason.find("several flock rules fit (circulating and bullet)"), std::string::npos)
+      << c.reason;
+  EXPECT_NE(c.reason.find("|boid_tangential| 0.9"), std::string::npos) << c.reason;
+  // Thresholds that overlap make gas and sloshing meet.
+  ClassifyThresholds th;
+  th.gas_polarization = 0.7;
+  EXPECT_EQ(flock_of(means(0.6, 0.4, 0.1, 0.2), th), "unclassified");
+}
+
+TEST(Classify, AnotherAnalysisCanRejectARun) {
+  Classification c = classify(run(round_shape, circulate_forward));
+  ASSERT_EQ(c.flock, "circulating");
+  mark_unclassified(c, "the loop crosses itself");
+  EXPECT_EQ(c.flock, "unclassified");
+  EXPECT_EQ(c.boundary, "unclassified");
+  EXPECT_EQ(c.reason, "the loop crosses itself");
+  EXPECT_GT(c.boid_tangential, 0.8);  // the numbers stay
+  mark_unclassified(c, "second");
+  EXPECT_EQ(c.reason, "the loop crosses itself; second");
+}
+
+TEST(Classify, HalfAlignedSweepingFlockSloshes) {
+  // Every boid moves along +y but a third of them in random directions: aligned, not jammed.
+  const auto sweep = [](State& s) {
+    testing::random_directions(s, 5);
+    for (int i = 0; i < s.n_boids(); i += 3) s.vx[i] = 0, s.vy[i] = 1;
+    for (int i = 1; i < s.n_boids(); i += 3) s.vx[i] = 0, s.vy[i] = 1;
+  };
+  const Classification c = classify(run(round_shape, sweep));
+  EXPECT_EQ(c.flock, "sloshing") << c.reason;
+  EXPECT_GT(c.polarization, 0.5);
+  EXPECT_GT(c.dispersion, 0.2);
 }
 
 TEST(Classify, WindowOfTakesTheLastStretch) {
