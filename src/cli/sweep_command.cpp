@@ -95,6 +95,9 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& o) {
       "A sweep file (see docs/sweeps.md):\n"
       "  [sweep]\n"
       "  replicas = 2            # seeds per point, each derived from seed, point and replica\n"
+      "  starts = [\"rotating\", \"still\"]   # every point from both starts (optional)\n"
+      "  refine = { key = \"alpha_bend\", until_factor = 1.25 }   # bisect where the state\n"
+      "                          # changes, after the grid (optional)\n"
       "  seed = 1\n"
       "  [base.run]\n"
       "  t_max = 20\n"
@@ -114,7 +117,7 @@ CLI::App* add_sweep_command(CLI::App& app, SweepCommandOptions& o) {
       "\n"
       "A sweep killed at any moment loses no finished run with --resume: a run directory counts\n"
       "as done once its summary.json is written (last), rows are appended whole, and the tables\n"
-      "are sorted by point and replica at the end.\n"
+      "are sorted by point and replica at the end, with each point's label fractions.\n"
       "\n"
       "Exit status: 0 every run completed, 1 some run failed (its row says why), 2 bad input.");
   return cmd;

@@ -1,5 +1,6 @@
 #include "sweep/points.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -88,6 +89,7 @@ std::string padded(int value, int largest, std::size_t min_width) {
   return s;
 }
 
+// The grid's `points` set the width, so that a refined point's name has it too (up to 10^4).
 std::string dir_name(int point, int points, int replica, int replicas) {
   std::string name = "p";
   name += padded(point, points - 1, 4);
@@ -104,6 +106,10 @@ std::uint64_t derived_seed(std::uint64_t base, int point, int replica) {
   return rng::bits(base, kSeedStream, counter) & kSeedMask;
 }
 
+int runs_per_point(const SweepSpec& spec) {
+  return spec.replicas * static_cast<int>(std::max<std::size_t>(1, spec.starts.size()));
+}
+
 int point_count(const SweepSpec& spec) {
   if (spec.vary.empty()) return 1;
   if (spec.combine == Combine::zip) return static_cast<int>(spec.vary.front().values.size());
@@ -112,42 +118,62 @@ int point_count(const SweepSpec& spec) {
   return static_cast<int>(n);
 }
 
+namespace {
+
+// The runs of one point, its values of the [vary] keys given.
+void append_point(const SweepSpec& spec, int point, int width, const std::vector<double>& values,
+                  std::vector<RunPoint>& runs) {
+  RunPoint base;
+  base.index = point;
+  base.params = spec.base;
+  if (!spec.trajectories)
+    base.params.gsd_every = 0;
+  else if (base.params.gsd_every == 0)
+    base.params.gsd_every = Params{}.gsd_every;
+  for (std::size_t k = 0; k < spec.vary.size(); ++k) {
+    set_varied(base.params, spec.vary[k].key, values[k]);
+    base.varied.emplace_back(spec.vary[k].key, values[k]);
+  }
+  apply_derived(spec, base);
+  const int per_point = runs_per_point(spec);
+  for (int replica = 0; replica < per_point; ++replica) {
+    RunPoint r = base;
+    r.replica = replica;
+    r.dir_name = dir_name(point, width, replica, per_point);
+    r.params.seed = derived_seed(spec.seed, point, replica);
+    // Replicas 0 .. K-1 from the first start, K .. 2K-1 from the second, ...
+    if (!spec.starts.empty()) set_varied(r.params, "start", spec.starts[replica / spec.replicas]);
+    if (replica % spec.replicas == 0) check_point(spec, r);
+    runs.push_back(std::move(r));
+  }
+}
+
+}  // namespace
+
 std::vector<RunPoint> expand(const SweepSpec& spec) {
   const int points = point_count(spec);
   std::vector<RunPoint> runs;
-  runs.reserve(static_cast<std::size_t>(points) * spec.replicas);
+  runs.reserve(static_cast<std::size_t>(points) * runs_per_point(spec));
   for (int point = 0; point < points; ++point) {
-    RunPoint base;
-    base.index = point;
-    base.params = spec.base;
-    if (!spec.trajectories)
-      base.params.gsd_every = 0;
-    else if (base.params.gsd_every == 0)
-      base.params.gsd_every = Params{}.gsd_every;
     // Mixed radix with the last key fastest, or the same position in every list.
     int rest = point;
-    std::vector<std::size_t> pick(spec.vary.size());
+    std::vector<double> values(spec.vary.size());
     for (std::size_t k = spec.vary.size(); k-- > 0;) {
       const int n = static_cast<int>(spec.vary[k].values.size());
-      pick[k] = spec.combine == Combine::zip ? static_cast<std::size_t>(point)
-                                             : static_cast<std::size_t>(rest % n);
+      const int pick = spec.combine == Combine::zip ? point : rest % n;
+      values[k] = spec.vary[k].values[pick];
       if (spec.combine == Combine::product) rest /= n;
     }
-    for (std::size_t k = 0; k < spec.vary.size(); ++k) {
-      const double v = spec.vary[k].values[pick[k]];
-      set_varied(base.params, spec.vary[k].key, v);
-      base.varied.emplace_back(spec.vary[k].key, v);
-    }
-    apply_derived(spec, base);
-    for (int replica = 0; replica < spec.replicas; ++replica) {
-      RunPoint r = base;
-      r.replica = replica;
-      r.dir_name = dir_name(point, points, replica, spec.replicas);
-      r.params.seed = derived_seed(spec.seed, point, replica);
-      if (replica == 0) check_point(spec, r);
-      runs.push_back(std::move(r));
-    }
+    append_point(spec, point, points, values, runs);
   }
+  return runs;
+}
+
+std::vector<RunPoint> expand_more(const SweepSpec& spec, int first,
+                                  const std::vector<std::vector<double>>& values) {
+  std::vector<RunPoint> runs;
+  for (std::size_t i = 0; i < values.size(); ++i)
+    append_point(spec, first + static_cast<int>(i), point_count(spec), values[i], runs);
   return runs;
 }
 

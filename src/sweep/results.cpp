@@ -3,6 +3,7 @@
 #include <array>
 
 #include "io/summary.hpp"
+#include "sweep/point_stats.hpp"
 
 namespace boidloop::sweep {
 
@@ -14,7 +15,7 @@ struct Column {
 };
 
 // The columns after the point's keys; each is a value of summary.json.
-constexpr std::array<Column, 46> kColumns{{
+constexpr std::array<Column, 47> kColumns{{
     {"status", "/status"},
     {"message", "/message"},
     {"flock", "/analysis/classification/flock"},
@@ -31,6 +32,7 @@ constexpr std::array<Column, 46> kColumns{{
     {"class_dominant_relative", "/analysis/classification/numbers/dominant_relative"},
     {"class_second_relative", "/analysis/classification/numbers/second_relative"},
     {"class_max_escaped", "/analysis/classification/numbers/max_escaped"},
+    {"class_reason", "/analysis/classification/reason"},
     {"window_t_start", "/analysis/window/t_start"},
     {"window_t_end", "/analysis/window/t_end"},
     {"mean_speed", "/analysis/averages/mean_speed"},
@@ -63,6 +65,9 @@ constexpr std::array<Column, 46> kColumns{{
     {"wall_s", "/wall_seconds"},
 }};
 
+// The last columns, steps, t and wall_s, come after the point's columns: wall_s stays last.
+constexpr std::size_t kTail = 3;
+
 // point, replica, dir, seed and the point's keys, from `params` (as summary.json writes them).
 ResultRow head(const SweepSpec& spec, const RunPoint& r, const nlohmann::json& params) {
   ResultRow row;
@@ -70,6 +75,7 @@ ResultRow head(const SweepSpec& spec, const RunPoint& r, const nlohmann::json& p
   row["replica"] = r.replica;
   row["dir"] = r.dir_name;
   row["seed"] = r.params.seed;
+  if (!spec.starts.empty()) row["start"] = get_text(r.params, "start");
   for (const auto& v : spec.vary) row[v.key] = params.value(v.key, nlohmann::json());
   for (const auto& d : spec.derived) row[d.key] = params.value(d.key, nlohmann::json());
   return row;
@@ -96,24 +102,36 @@ std::string csv_cell(const nlohmann::ordered_json& v) {
 
 std::vector<std::string> result_columns(const SweepSpec& spec) {
   std::vector<std::string> cols{"point", "replica", "dir", "seed"};
+  if (!spec.starts.empty()) cols.emplace_back("start");
   for (const auto& v : spec.vary) cols.push_back(v.key);
   for (const auto& d : spec.derived) cols.push_back(d.key);
-  for (const auto& c : kColumns) cols.emplace_back(c.name);
+  for (std::size_t i = 0; i < kColumns.size(); ++i) {
+    if (i == kColumns.size() - kTail)
+      for (auto& c : point_columns()) cols.push_back(std::move(c));
+    cols.emplace_back(kColumns[i].name);
+  }
   return cols;
 }
 
 ResultRow result_row(const SweepSpec& spec, const RunPoint& r, const nlohmann::json& summary) {
   ResultRow row = head(spec, r, summary.value("params", io::params_json(r.params)));
-  for (const auto& c : kColumns) {
-    const nlohmann::json::json_pointer ptr(c.pointer);
-    row[c.name] = summary.contains(ptr) ? summary.at(ptr) : nlohmann::json();
+  for (std::size_t i = 0; i < kColumns.size(); ++i) {
+    // The point's columns are known once all its runs are (point_stats.hpp).
+    if (i == kColumns.size() - kTail)
+      for (const auto& c : point_columns()) row[c] = nullptr;
+    const nlohmann::json::json_pointer ptr(kColumns[i].pointer);
+    row[kColumns[i].name] = summary.contains(ptr) ? summary.at(ptr) : nlohmann::json();
   }
   return row;
 }
 
 ResultRow failed_row(const SweepSpec& spec, const RunPoint& r, const std::string& message) {
   ResultRow row = head(spec, r, io::params_json(r.params));
-  for (const auto& c : kColumns) row[c.name] = nullptr;
+  for (std::size_t i = 0; i < kColumns.size(); ++i) {
+    if (i == kColumns.size() - kTail)
+      for (const auto& c : point_columns()) row[c] = nullptr;
+    row[kColumns[i].name] = nullptr;
+  }
   row["status"] = io::to_string(io::RunStatus::failed);
   row["message"] = message;
   return row;

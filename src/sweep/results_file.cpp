@@ -124,6 +124,31 @@ void ResultsFile::finish(const std::vector<RunKey>& order) {
   std::string text = kind_ == Kind::csv ? header_ : std::string();
   for (const RunKey& k : order)
     if (const auto it = last.find(k); it != last.end()) text += it->second + "\n";
+  replace_with(text);
+}
+
+void ResultsFile::finish_rows(const std::vector<ResultRow>& rows) {
+  std::string text = kind_ == Kind::csv ? header_ : std::string();
+  for (const ResultRow& row : rows) text += kind_ == Kind::csv ? csv_line(row) : jsonl_line(row);
+  replace_with(text);
+  keys_.clear();
+  for (const ResultRow& row : rows)
+    keys_.insert({row["point"].get<int>(), row["replica"].get<int>()});
+}
+
+std::vector<ResultRow> ResultsFile::last_rows(const std::vector<RunKey>& order) const {
+  std::map<RunKey, ResultRow> last;
+  for (const auto& line : lines()) {
+    if (kind_ != Kind::jsonl) throw std::logic_error("last_rows reads JSON lines");
+    last[key_of(line)] = ResultRow::parse(line);
+  }
+  std::vector<ResultRow> out;
+  for (const RunKey& k : order)
+    if (const auto it = last.find(k); it != last.end()) out.push_back(std::move(it->second));
+  return out;
+}
+
+void ResultsFile::replace_with(const std::string& text) {
   const fs::path tmp = io::temporary_name(path_);
   int fd = io::create_temporary(tmp);
   if (fd < 0) system_error(tmp, "write");

@@ -39,6 +39,12 @@ class ResultsFile {
   /// order: the last row written for each key, so that a retried run replaces its earlier row.
   void finish(const std::vector<RunKey>& order);
 
+  /// Rewrites the file the same way with `rows`, in their order.
+  void finish_rows(const std::vector<ResultRow>& rows);
+
+  /// A JSON lines file's rows: the last one of each key of `order`, in that order.
+  std::vector<ResultRow> last_rows(const std::vector<RunKey>& order) const;
+
   /// The rows now in the file, in file order (CSV lines without '\n', or JSON texts).
   std::vector<std::string> lines() const;
 
@@ -46,6 +52,7 @@ class ResultsFile {
 
  private:
   void write_all(const std::string& text);
+  void replace_with(const std::string& text);
   RunKey key_of(const std::string& line) const;
 
   std::filesystem::path path_;

@@ -3,11 +3,13 @@
 #include <sched.h>
 
 #include <chrono>
+#include <cmath>
 #include <condition_variable>
 #include <cstdio>
 #include <deque>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <thread>
@@ -21,7 +23,9 @@
 #include "io/staged_dir.hpp"
 #include "io/text_file.hpp"
 #include "sweep/comm.hpp"
+#include "sweep/point_stats.hpp"
 #include "sweep/points.hpp"
+#include "sweep/refine.hpp"
 #include "sweep/results.hpp"
 #include "sweep/results_file.hpp"
 #include "sweep/run_dir.hpp"
@@ -70,6 +74,21 @@ std::string plan_text(const SweepSpec& spec, const std::vector<RunPoint>& runs) 
                             {"config", hash}});
   }
   return plan.dump(1) + "\n";
+}
+
+// Whether two plans are of one sweep: the same name, and the runs of one begin the other's (a
+// refined sweep's plan grows by a round at a time).
+bool same_sweep(const std::string& a, const std::string& b) {
+  const auto ja = nlohmann::json::parse(a, nullptr, false);
+  const auto jb = nlohmann::json::parse(b, nullptr, false);
+  if (ja.is_discarded() || jb.is_discarded() || !ja.is_object() || !jb.is_object()) return false;
+  if (ja.value("name", nlohmann::json()) != jb.value("name", nlohmann::json())) return false;
+  const auto ra = ja.value("runs", nlohmann::json::array());
+  const auto rb = jb.value("runs", nlohmann::json::array());
+  if (!ra.is_array() || !rb.is_array()) return false;
+  for (std::size_t i = 0; i < std::min(ra.size(), rb.size()); ++i)
+    if (ra[i] != rb[i]) return false;
+  return true;
 }
 
 bool non_empty_dir(const fs::path& dir) {
@@ -124,12 +143,15 @@ Prepared prepare(const SweepSpec& spec, const std::vector<RunPoint>& runs, const
 
   const std::string plan = plan_text(spec, runs);
   const fs::path plan_path = io::SweepFiles(out).plan();
-  if (fs::exists(plan_path, ec) && read_all(plan_path, io::kTableLimit) != plan)
+  const std::string old_plan =
+      fs::exists(plan_path, ec) ? read_all(plan_path, io::kTableLimit) : std::string();
+  if (!old_plan.empty() && !same_sweep(old_plan, plan))
     throw io::ConfigError("--out " + o.out +
                           ": it holds a different sweep (its sweep.json "
                           "differs from the runs of " +
                           spec.source + "); --resume continues only the same sweep");
-  io::write_file_atomic(plan_path, plan);
+  // A plan that a refinement has already extended stays: its rounds come back the same.
+  if (old_plan.size() < plan.size() || old_plan.empty()) io::write_file_atomic(plan_path, plan);
   fs::remove(io::temporary_name(io::SweepFiles(out).results_csv()), ec);
   fs::remove(io::temporary_name(io::SweepFiles(out).results_jsonl()), ec);
   csv = std::make_unique<ResultsFile>(io::SweepFiles(out).results_csv(), ResultsFile::Kind::csv,
@@ -275,12 +297,16 @@ void follow(const Comm& comm, WorkQueue& queue, Outbox& box) {
   }
 }
 
-}  // namespace
+// One round of a sweep: `runs` (the grid, then each round of refinement on top), with the final
+// table's rows on rank 0.
+struct Round {
+  SweepReport report;
+  std::vector<ResultRow> rows;
+};
 
-SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
+Round run_round(const SweepSpec& spec, const std::vector<RunPoint>& runs, const SweepOptions& o) {
   const auto t0 = std::chrono::steady_clock::now();
   const Comm& comm = Comm::world();
-  const std::vector<RunPoint> runs = expand(spec);
 
   std::unique_ptr<ResultsFile> csv, jsonl;
   Prepared prep;
@@ -346,15 +372,19 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
   }
   for (auto& w : workers) w.join();
 
-  SweepReport report;
+  Round round;
+  SweepReport& report = round.report;
   report.total = static_cast<int>(runs.size());
   report.ranks = comm.size();
   std::string counts = "0 0";
   if (comm.rank() == 0) {
     std::vector<RunKey> order;
     for (const auto& r : runs) order.emplace_back(r.index, r.replica);
-    csv->finish(order);
-    jsonl->finish(order);
+    std::vector<ResultRow>& rows = round.rows;
+    rows = jsonl->last_rows(order);
+    add_point_columns(rows);
+    csv->finish_rows(rows);
+    jsonl->finish_rows(rows);
     int failed = 0;
     for (const auto& line : jsonl->lines())
       if (nlohmann::json::parse(line).value("status", "") !=
@@ -367,7 +397,66 @@ SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
   report.done_before = std::stoi(counts.substr(counts.find(' ') + 1));
   report.ran = static_cast<int>(comm.sum(comm.rank() == 0 ? ran : 0));
   report.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  return report;
+  return round;
+}
+
+double round_to_integer(double v) {
+  return std::round(v);
+}
+
+// Rank 0: the values of the points that the next round of refinement adds, from the majority
+// labels of the rows.
+std::vector<std::vector<double>> next_round(const SweepSpec& spec,
+                                            const std::vector<RunPoint>& runs,
+                                            const std::vector<ResultRow>& rows) {
+  std::map<int, std::string> majority;
+  for (const ResultRow& row : rows)
+    if (row["majority"].is_string()) majority[row["point"].get<int>()] = row["majority"];
+  std::vector<LabelledPoint> points;
+  for (const RunPoint& r : runs) {
+    if (r.replica != 0) continue;
+    LabelledPoint p;
+    for (const auto& [key, value] : r.varied) p.values.push_back(value);
+    p.majority = majority[r.index];
+    points.push_back(std::move(p));
+  }
+  int axis = 0;
+  while (spec.vary[axis].key != spec.refine.key) ++axis;
+  const bool integer = find_key(spec.refine.key)->type == KeyType::integer;
+  return refine_round(points, axis, spec.refine.until_factor, integer ? round_to_integer : nullptr);
+}
+
+}  // namespace
+
+SweepReport run_sweep(const SweepSpec& spec, const SweepOptions& o) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const Comm& comm = Comm::world();
+  std::vector<RunPoint> runs = expand(spec);
+  SweepReport total;
+  std::size_t before = 0;  // runs of the earlier rounds
+  for (int round = 0;; ++round) {
+    SweepOptions ro = o;
+    ro.resume = o.resume || round > 0;
+    const Round r = run_round(spec, runs, ro);
+    // Runs of earlier rounds count as done before a later one; only those of an earlier call do.
+    total.done_before += r.report.done_before - static_cast<int>(before);
+    total.ran += r.report.ran;
+    total.failed = r.report.failed;
+    total.ranks = r.report.ranks;
+    total.total = static_cast<int>(runs.size());
+    if (!spec.refine.on()) break;
+    std::string text;
+    if (comm.rank() == 0) text = nlohmann::json(next_round(spec, runs, r.rows)).dump();
+    comm.broadcast(text);
+    const auto values = nlohmann::json::parse(text).get<std::vector<std::vector<double>>>();
+    if (values.empty()) break;
+    before = runs.size();
+    const std::vector<RunPoint> more = expand_more(spec, runs.back().index + 1, values);
+    runs.insert(runs.end(), more.begin(), more.end());
+  }
+  total.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  total.runs = std::move(runs);
+  return total;
 }
 
 }  // namespace boidloop::sweep

@@ -4,7 +4,9 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
+#include "sweep/points.hpp"
 #include "sweep/spec.hpp"
 
 namespace boidloop::sweep {
@@ -27,6 +29,7 @@ struct SweepReport {
   int failed = 0;       // rows of the final table with status "failed"
   int ranks = 1;        // processes that shared the runs (MPI ranks)
   double wall_s = 0;
+  std::vector<RunPoint> runs;  // every run: the grid's, then those refinement added
 };
 
 /// Runs `spec` into o.out: out/<dir_name>/ per run (the files of `boidloop run`), results.csv and

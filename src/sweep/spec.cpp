@@ -25,8 +25,9 @@ namespace fs = std::filesystem;
 using io::ConfigError;
 
 constexpr std::array<std::string_view, 4> kTables{"sweep", "base", "vary", "derived"};
-constexpr std::array<std::string_view, 7> kSweepKeys{
-    "name", "replicas", "seed", "trajectories", "combine", "base", "allow_unstable"};
+constexpr std::array<std::string_view, 9> kSweepKeys{"name", "replicas",       "starts",
+                                                     "seed", "trajectories",   "combine",
+                                                     "base", "allow_unstable", "refine"};
 constexpr auto& kBaseTables = kParamTables;
 constexpr std::array<std::string_view, 4> kVaryForms{"values", "first", "log", "linear"};
 // More values than this in one key, or runs in one sweep, is a typo, not a sweep.
@@ -93,6 +94,74 @@ class SpecReader {
     return static_cast<int>(i->get());
   }
 
+  // [sweep] starts: a list of distinct spellings of the `start` key, as their indices.
+  std::vector<int> starts(const std::string& what, const toml::node& n) const {
+    const toml::array* a = n.as_array();
+    const std::string_view choices = find_key("start")->choices;
+    const std::string allowed = " (the starts are " + str(choices) + ")";
+    if (a == nullptr || a->empty())
+      fail(line_of(n), what + " = " + io::show_value(n) +
+                           ": must be a non-empty list of starts, e.g. [\"rotating\", \"still\"]");
+    std::vector<int> out;
+    for (const toml::node& e : *a) {
+      Params p;
+      const auto* text = e.as_string();
+      if (text == nullptr || set_choice(p, "start", text->get()))
+        fail(line_of(e), what + " holds " + io::show_value(e) + ": not a start" + allowed);
+      const int index = static_cast<int>(get_number(p, "start"));
+      if (std::find(out.begin(), out.end(), index) != out.end())
+        fail(line_of(e), what + " holds " + io::show_value(e) + " twice");
+      out.push_back(index);
+    }
+    return out;
+  }
+
+  // [sweep] refine = { key = "KEY", until_factor = F }; the key is checked against [vary] later.
+  RefineSpec refine(const std::string& what, const toml::node& n) const {
+    const toml::table* t = n.as_table();
+    const std::string form = " (refine = { key = \"d_align\", until_factor = 1.25 })";
+    if (t == nullptr)
+      fail(line_of(n), what + " = " + io::show_value(n) + ": must be a table" + form);
+    RefineSpec r;
+    for (const auto& [k, v] : ordered(*t)) {
+      const std::string name = str(k->str());
+      if (name == "key") {
+        if (!v->is_string())
+          fail(line_of(*v), what + ".key = " + io::show_value(*v) + ": must be a key's name");
+        r.key = v->as_string()->get();
+      } else if (name == "until_factor") {
+        r.until_factor = real(what + ".until_factor", *v);
+        if (!(r.until_factor > 1) || r.until_factor > 1e6)
+          fail(line_of(*v), what + ".until_factor = " + io::show_value(*v) +
+                                ": must be a factor in (1, 1000000]");
+      } else {
+        fail(line_of(*k), "unknown key '" + name + "' in " + what + form);
+      }
+    }
+    if (r.key.empty()) fail(line_of(n), what + " has no key" + form);
+    return r;
+  }
+
+  // The refined key is varied, positive (bisection is in log), and its rows are the other keys'
+  // combinations.
+  void check_refine(const SweepSpec& s) const {
+    if (!s.refine.on()) return;
+    const std::string what = "[sweep] refine.key = \"" + s.refine.key + "\"";
+    const auto it = std::find_if(s.vary.begin(), s.vary.end(),
+                                 [&](const VariedKey& v) { return v.key == s.refine.key; });
+    if (it == s.vary.end()) fail(s.refine_line, what + ": not a [vary] key");
+    if (find_key(s.refine.key)->type == KeyType::choice)
+      fail(s.refine_line, what + ": a choice key has nothing between its values");
+    for (const double v : it->values)
+      if (!(v > 0))
+        fail(it->line, "[vary." + s.refine.key + "] holds " + io::show_real(v) +
+                           ": refinement bisects in log and needs values > 0");
+    if (s.combine == Combine::zip && s.vary.size() > 1)
+      fail(s.refine_line, what +
+                              ": refinement needs combine = \"product\" (rows of the other "
+                              "keys' combinations)");
+  }
+
   double real(const std::string& what, const toml::node& n) const {
     double x = 0;
     if (const auto* f = n.as_floating_point())
@@ -119,6 +188,11 @@ class SpecReader {
       } else if (key == "replicas") {
         if (!v->is_integer()) wrong("an integer >= 1");
         s.replicas = count(what, *v);
+      } else if (key == "starts") {
+        s.starts = starts(what, *v);
+      } else if (key == "refine") {
+        s.refine = refine(what, *v);
+        s.refine_line = line;
       } else if (key == "seed") {
         const auto* i = v->as_integer();
         if (i == nullptr) wrong("an integer");
@@ -142,7 +216,8 @@ class SpecReader {
         base_path = v->as_string()->get();
       } else {
         fail(line, "unknown key '" + key + "' in [sweep]" + did_you_mean(key, kSweepKeys) +
-                       " (the keys are name, replicas, seed, trajectories, combine and base)");
+                       " (the keys are name, replicas, starts, seed, trajectories, combine, base, "
+                       "allow_unstable and refine)");
       }
     }
   }
@@ -173,6 +248,8 @@ class SpecReader {
         if (key == "seed")
           fail(line_of(*k), what + ": a sweep sets each run's seed from [sweep] seed (see " +
                                 "docs/sweeps.md); write seed = N in [sweep]");
+        if (key == "start" && !s.starts.empty())
+          fail(line_of(*k), what + ": [sweep] starts sets the start of every run");
         assign(s.base, *spec, *v, "[base." + tname + "] ");
         s.base_lines[key] = line_of(*k);
       }
@@ -274,6 +351,8 @@ class SpecReader {
         fail(line, what +
                        ": seeds are derived per run from [sweep] seed; use [sweep] replicas "
                        "for several seeds per point");
+      if (key == "start" && !s.starts.empty())
+        fail(line, what + ": [sweep] starts sets the start of every run; vary one or the other");
       const toml::table* t = v->as_table();
       if (t == nullptr)
         fail(line, "[vary] " + key + " = " + io::show_value(*v) + ": must be a table, e.g. " +
@@ -374,7 +453,7 @@ class SpecReader {
   }
 
   void check_sizes(const SweepSpec& s) const {
-    double runs = s.replicas;
+    double runs = s.replicas * static_cast<double>(std::max<std::size_t>(1, s.starts.size()));
     if (s.combine == Combine::zip) {
       for (const auto& v : s.vary)
         if (v.values.size() != s.vary.front().values.size())
@@ -437,6 +516,7 @@ SweepSpec parse_sweep_spec(std::string_view text, const std::string& source) {
   for (const auto& [k, v] : entries)
     if (k->str() == "derived") r.read_derived(*k, *v, s);
   r.check_sizes(s);
+  r.check_refine(s);
   return s;
 }
 

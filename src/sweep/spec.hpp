@@ -1,5 +1,6 @@
 #pragma once
-// Sweep files: TOML with a [sweep] table (name, replicas, seed, trajectories, combine, base), a
+// Sweep files: TOML with a [sweep] table (name, replicas, starts, seed, trajectories, combine,
+// base, allow_unstable), a
 // base config in [base.model], [base.run] and [base.analysis], one [vary.KEY] table per varied key
 // and a [derived] table of expressions (docs/sweeps.md). Every error names the file, line, key
 // and value.
@@ -12,6 +13,7 @@
 
 #include "core/params.hpp"
 #include "sweep/expression.hpp"
+#include "sweep/refine.hpp"
 
 namespace boidloop::sweep {
 
@@ -37,6 +39,11 @@ struct SweepSpec {
   std::string source;  // the sweep file, as named in messages
   std::string name;    // [sweep] name, or the file's stem
   int replicas = 1;
+  /// [sweep] starts: the initial conditions every point runs from (indices of the `start` key's
+  /// choices), each with `replicas` runs; empty: the base's start alone.
+  std::vector<int> starts;
+  RefineSpec refine;  // [sweep] refine: bisect along one varied key after the grid
+  std::uint32_t refine_line = 0;
   std::uint64_t seed = 1;       // base of every run's derived seed (derived_seed)
   bool trajectories = false;    // trajectory.gsd in each run directory
   bool allow_unstable = false;  // run points whose dt breaks a hard stability limit

@@ -44,6 +44,13 @@ const char* kKillSpec =
     "[vary.alpha_bend]\nfirst = 1e-4\nfactor = 10\ncount = 4\n";
 constexpr int kKillRuns = 16;
 
+// Refined along t_max: a window shorter than 5 t_R is unclassified, a longer one is not, so the
+// rounds bisect [1, 16] down to [4.76, 5.19]: 4, 8, 5.66, 4.76, 5.19, one run a round.
+const char* kRefineSpec =
+    "[sweep]\nname = \"refined\"\nseed = 3\nrefine = { key = \"t_max\", until_factor = 1.25 }\n"
+    "[base.model]\nn_boids = 20\nn_nodes = 60\n[vary.t_max]\nvalues = [1, 16]\n";
+constexpr int kRefineRuns = 7;
+
 // The lines of a table without the wall_s column, the one value that differs between equal runs.
 std::vector<std::string> rows_without_wall(const std::string& csv) {
   std::istringstream in(csv);
@@ -80,6 +87,7 @@ class SweepCommand : public CliTest {
     args.insert(args.begin(), "sweep");
     return run(args);
   }
+  void kill_and_resume(const char* text, int runs);
 };
 
 TEST_F(SweepCommand, WritesOneRowPerRun) {
@@ -185,8 +193,11 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& cwd) {
   return rc == 0 ? pid : -1;
 }
 
-TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
-  write("tiny.toml", kKillSpec);
+// Runs the sweep `text` of `runs` runs once whole, then in eight tries each killed by SIGKILL
+// at a random moment and resumed, and compares the two.
+void SweepCommand::kill_and_resume(const char* text, int runs) {
+  write("tiny.toml", text);
+  const std::size_t all = static_cast<std::size_t>(runs);
   const std::vector<std::string> args{"sweep",  "tiny.toml", "--out",    "killed",
                                       "--jobs", "2",         "--resume", "--quiet"};
   // The uninterrupted sweep: the table to reach, and how long a sweep takes.
@@ -202,7 +213,7 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
   // first runs), six once it has finished one more run than the last try left, plus a random
   // part of one run's time (inside a run's files, between a summary and its row, between runs),
   // and the last once every run has its summary (while it writes the final tables, or after).
-  const double per_run = span / kKillRuns;  // two at once: about half a run's time
+  const double per_run = span / runs;  // two at once: about half a run's time
   std::uniform_real_distribution<double> extra(0.0, per_run);
   const auto wait_for = [&](std::size_t target) {
     const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
@@ -216,8 +227,8 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
     ASSERT_GT(pid, 0);
     const std::size_t done = finished.size();
     const std::size_t target = attempt == 0   ? 0
-                               : attempt == 7 ? kKillRuns
-                                              : std::min<std::size_t>(done + 1, kKillRuns - 1);
+                               : attempt == 7 ? all
+                                              : std::min<std::size_t>(done + 1, all - 1);
     wait_for(target);
     std::this_thread::sleep_for(std::chrono::duration<double>(extra(rng) / (attempt == 7 ? 4 : 1)));
     ::kill(pid, SIGKILL);
@@ -230,7 +241,7 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
       const auto [it, fresh] = finished.emplace(name, text);
       EXPECT_EQ(it->second, text) << name << " was run again after it had finished";
     }
-    killed_mid_sweep += was_killed && finished.size() > done && finished.size() < kKillRuns;
+    killed_mid_sweep += was_killed && finished.size() > done && finished.size() < all;
   }
   EXPECT_GE(kills, 5) << "the sweep ended before it could be killed 5 times";
   EXPECT_GE(killed_mid_sweep, 4) << "too few kills fell between the first and the last run";
@@ -255,11 +266,19 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
     keys.emplace(j["point"].get<int>(), j["replica"].get<int>());
     ++n;
   }
-  EXPECT_EQ(n, kKillRuns);
-  EXPECT_EQ(keys.size(), static_cast<std::size_t>(kKillRuns));
-  EXPECT_EQ(finished_runs(out("killed")).size(), static_cast<std::size_t>(kKillRuns));
+  EXPECT_EQ(n, runs);
+  EXPECT_EQ(keys.size(), all);
+  EXPECT_EQ(finished_runs(out("killed")).size(), all);
   for (const auto& name : testing::partial_outputs(out("killed")))
     EXPECT_FALSE(name.ends_with(".tmp")) << name << " left behind";
+}
+
+TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
+  kill_and_resume(kKillSpec, kKillRuns);
+}
+
+TEST_F(SweepCommand, ARefinedSweepKilledAndResumedLosesAndDoublesNothing) {
+  kill_and_resume(kRefineSpec, kRefineRuns);
 }
 
 // ---- Acceptance: two MPI ranks give the single-process table ----

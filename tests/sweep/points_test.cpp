@@ -72,6 +72,27 @@ TEST(SweepPoints, ReplicasPointMajorWithDerivedSeeds) {
   EXPECT_EQ(runs[4].dir_name, "p0001-r1");
 }
 
+TEST(SweepPoints, StartsRunEveryPointFromEachStartWithItsOwnSeeds) {
+  const auto spec = parse_sweep_spec(
+      "[sweep]\nreplicas = 2\nstarts = [\"rotating\", \"still\"]\n[vary.n_boids]\n"
+      "values = [10, 20]\n",
+      "s.toml");
+  EXPECT_EQ(runs_per_point(spec), 4);
+  const auto runs = expand(spec);
+  ASSERT_EQ(runs.size(), 8u);
+  std::set<std::uint64_t> seeds;
+  for (int i = 0; i < 8; ++i) {
+    EXPECT_EQ(runs[i].index, i / 4);
+    EXPECT_EQ(runs[i].replica, i % 4);
+    EXPECT_EQ(runs[i].params.start, i % 4 < 2 ? Start::rotating : Start::still) << i;
+    EXPECT_EQ(runs[i].params.seed, derived_seed(1, i / 4, i % 4));
+    seeds.insert(runs[i].params.seed);
+  }
+  EXPECT_EQ(seeds.size(), 8u);
+  EXPECT_EQ(runs[7].dir_name, "p0001-r3");
+  EXPECT_EQ(runs_per_point(parse_sweep_spec("[sweep]\nreplicas = 3\n", "s.toml")), 3);
+}
+
 TEST(SweepPoints, DerivedSeedsDependOnBasePointAndReplicaOnly) {
   EXPECT_EQ(derived_seed(1, 2, 3), derived_seed(1, 2, 3));
   EXPECT_NE(derived_seed(1, 2, 3), derived_seed(2, 2, 3));

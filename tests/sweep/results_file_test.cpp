@@ -125,5 +125,22 @@ TEST_F(ResultsFileTest, FinishSortsAndKeepsTheLastRowPerRun) {
   EXPECT_EQ(f.lines().size(), 4u);
 }
 
+TEST_F(ResultsFileTest, LastRowsThenFinishRowsWriteTheGivenRows) {
+  const fs::path p = dir_ / "results.jsonl";
+  ResultsFile f(p, ResultsFile::Kind::jsonl, "");
+  f.append(row(1, 0));
+  f.append(row(0, 0, "failed"));
+  f.append(row(0, 0));
+  std::vector<ResultRow> rows = f.last_rows({{0, 0}, {0, 1}, {1, 0}});
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0], row(0, 0));
+  EXPECT_EQ(rows[1], row(1, 0));
+  rows[1]["status"] = "amended";
+  f.finish_rows(rows);
+  EXPECT_EQ(read(p), jsonl_line(rows[0]) + jsonl_line(rows[1]));
+  EXPECT_TRUE(f.has({1, 0}));
+  EXPECT_FALSE(fs::exists(dir_ / "results.jsonl.tmp"));
+}
+
 }  // namespace
 }  // namespace boidloop::sweep

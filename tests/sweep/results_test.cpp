@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -52,9 +53,26 @@ TEST(SweepResults, ColumnsStartWithThePointsKeys) {
   EXPECT_EQ(cols[5], "d_repel");
   EXPECT_EQ(cols[6], "status");
   EXPECT_EQ(cols.back(), "wall_s");
+  EXPECT_EQ(cols[cols.size() - 4], "bistable");
+  EXPECT_EQ(std::find(cols.begin(), cols.end(), "start"), cols.end());  // no [sweep] starts
   for (const char* c : {"flock", "boundary", "class_polarization", "polarization", "dominant_m",
                         "gamma_3_7", "gamma_10_20", "mean_speed"})
     EXPECT_NE(std::find(cols.begin(), cols.end(), c), cols.end()) << c;
+}
+
+TEST(SweepResults, StartsAddTheStartColumn) {
+  const SweepSpec spec = parse_sweep_spec(
+      "[sweep]\nstarts = [\"still\", \"rotating\"]\n[vary.n_boids]\n"
+      "values = [10]\n",
+      "s.toml");
+  const auto cols = result_columns(spec);
+  ASSERT_GE(cols.size(), 6u);
+  EXPECT_EQ(cols[4], "start");
+  EXPECT_EQ(cols[5], "n_boids");
+  const auto runs = expand(spec);
+  EXPECT_EQ(result_row(spec, runs[0], summary_of(runs[0]))["start"], "still");
+  EXPECT_EQ(failed_row(spec, runs[1], "x")["start"], "rotating");
+  EXPECT_TRUE(result_row(spec, runs[0], summary_of(runs[0]))["frac_gas"].is_null());
 }
 
 TEST(SweepResults, RowFromSummary) {

@@ -187,6 +187,55 @@ TEST(SweepSpec, SeedsAreTheSweepsToSet) {
                        {"s.toml:1", "[vary.seed]", "replicas"}));
 }
 
+TEST(SweepSpec, StartsAreDistinctSpellingsOfStart) {
+  const SweepSpec s = parse("[sweep]\nreplicas = 4\nstarts = [\"rotating\", \"still\"]\n");
+  EXPECT_EQ(s.replicas, 4);
+  ASSERT_EQ(s.starts.size(), 2u);
+  EXPECT_EQ(s.starts[0], static_cast<int>(Start::rotating));
+  EXPECT_EQ(s.starts[1], static_cast<int>(Start::still));
+  EXPECT_TRUE(parse("").starts.empty());
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nstarts = [\"spinning\"]\n"),
+                       {"s.toml:2", "[sweep] starts", "\"spinning\"", "rotating|still"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nstarts = [\"still\", \"still\"]\n"), {"twice"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nstarts = []\n"), {"non-empty list"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nstarts = \"still\"\n"), {"non-empty list"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nstarts = [\"still\"]\n[vary.start]\nvalues = "
+                                "[\"rotating\"]\n"),
+                       {"s.toml:3", "[vary.start]", "[sweep] starts"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nstarts = [\"still\"]\n[base.run]\nstart = \"still\"\n"),
+                       {"s.toml:4", "[base.run] start", "[sweep] starts"}));
+}
+
+TEST(SweepSpec, RefineNamesAPositiveVariedKey) {
+  const SweepSpec s = parse(
+      "[sweep]\nrefine = { key = \"d_align\", until_factor = 1.5 }\n[vary.d_align]\n"
+      "values = [0.01, 1]\n");
+  EXPECT_EQ(s.refine.key, "d_align");
+  EXPECT_EQ(s.refine.until_factor, 1.5);
+  EXPECT_FALSE(parse("").refine.on());
+  EXPECT_EQ(parse("[sweep]\nrefine = { key = \"d_align\" }\n[vary.d_align]\nvalues = [1, 2]\n")
+                .refine.until_factor,
+            1.25);
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nrefine = { key = \"d_align\" }\n"),
+                       {"s.toml:2", "refine.key = \"d_align\"", "not a [vary] key"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nrefine = { key = \"inner_radius\" }\n"
+                                "[vary.inner_radius]\nvalues = [0, 0.5]\n"),
+                       {"s.toml:3", "[vary.inner_radius]", "values > 0"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nrefine = { key = \"d_align\", until_factor = 1 }\n"),
+                       {"s.toml:2", "until_factor = 1", "(1, 1000000]"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nrefine = { key = \"start\" }\n[vary.start]\n"
+                                "values = [\"still\"]\n"),
+                       {"choice key"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nrefine = { until_factor = 2 }\n"), {"has no key"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nrefine = { key = \"d_align\", by = 2 }\n"),
+                       {"unknown key 'by'"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nrefine = \"d_align\"\n"), {"must be a table"}));
+  EXPECT_TRUE(Mentions(
+      error_of("[sweep]\ncombine = \"zip\"\nrefine = { key = \"d_align\" }\n[vary.d_align]\n"
+               "values = [1, 2]\n[vary.d_repel]\nvalues = [0.1, 0.2]\n"),
+      {"combine = \"product\""}));
+}
+
 TEST(SweepSpec, DerivedKeyErrors) {
   EXPECT_TRUE(Mentions(error_of("[derived]\nd_repel = \"0.1 * sqrt(n_boid / 400)\"\n"),
                        {"s.toml:2", "[derived] d_repel", "unknown key 'n_boid'", "'n_boids'"}));
