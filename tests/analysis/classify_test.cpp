@@ -219,6 +219,17 @@ TEST(Classify, EachFlockLabelHasItsOwnRule) {
   EXPECT_EQ(flock_of(means(0.62, 0.39, -0.31, 0.44)), "sloshing");
 }
 
+TEST(Classify, TheAlignedFlocksOnceCalledGasAreNot) {
+  // The four runs of Fig. 2 that the rule "neither bullet nor circulating is gas" called gas
+  // (docs/reproduction.md, polarization and dispersion of each): d_repel = 0.4 at d_align = 3.3,
+  // 800 boids at d_align = 1.3 (jammed, just above the old bullet_dispersion of 0.1), and mass
+  // ratio 18 and 32 at d_align = 1.44 (aligned, sweeping across the loop).
+  EXPECT_EQ(flock_of(means(0.75, 0.104, 0.03, 0.3)), "bullet");
+  EXPECT_EQ(flock_of(means(0.75, 0.117, 0.03, 0.3)), "bullet");
+  EXPECT_EQ(flock_of(means(0.57, 0.40, 0.15, 0.35)), "sloshing");
+  EXPECT_EQ(flock_of(means(0.59, 0.41, 0.15, 0.35)), "sloshing");
+}
+
 TEST(Classify, AFlockThatFitsNoRuleIsUnclassifiedWithTheNumbers) {
   // Half aligned, not jammed, not turning: too polarized for a gas, too little for sloshing.
   Classification c = means(0.4, 0.6, 0.1, 0.2);
