@@ -1,6 +1,6 @@
 """The numbers of docs/reproduction.md from the tables that `boidloop paper all` writes: Fig. 1's
-labels and corrugation indices per series, Fig. 2's states per grid row, Fig. 3's crossings and
-Fig. 4's growth rates, as Markdown.
+labels and corrugation indices per series, Fig. 2's label fractions per grid row and its transitions,
+Fig. 3's crossings, Fig. 4's growth rates and the scalings' fits, as Markdown.
 
     /usr/bin/python3 scripts/paper/summarize.py DIR
 """
@@ -10,7 +10,7 @@ import sys
 
 from paper_plot import number, read_table
 
-SHORT = {"gas": "G", "circulating": "C", "bullet": "B", "unclassified": "?"}
+SHORT = {"gas": "G", "circulating": "C", "bullet": "B", "sloshing": "S", "unclassified": "?"}
 
 
 def fig1(out):
@@ -24,19 +24,78 @@ def fig1(out):
     print()
 
 
+LABELS = ["gas", "circulating", "bullet", "sloshing", "unclassified"]
+
+
+def fractions(r):
+    """A point's label fractions, e.g. "C 0.75, B 0.25" (labels with no run left out)."""
+    parts = []
+    for label in LABELS:
+        f = number(r[f"frac_{label}"]) if r[f"frac_{label}"] not in ("", "nan") else 0.0
+        if f > 0:
+            parts.append(f"{SHORT[label]} {f:.2g}")
+    return ", ".join(parts)
+
+
 def fig2(out):
-    print("### Fig. 2 (G gas, C circulating, B bullet, ? unclassified)\n")
+    print("### Fig. 2 (G gas, C circulating, B bullet, S sloshing, ? unclassified; "
+          "fractions of each point's runs, * bistable)\n")
     for panel in ("fig2a", "fig2b", "fig2c"):
         rows = read_table(f"{out}/fig2/{panel}.csv")
-        xs = sorted({number(r["x"]) for r in rows})
-        ys = sorted({number(r["y"]) for r in rows})
-        state = {(number(r["x"]), number(r["y"])): r["flock"] for r in rows}
-        print(f"{panel}: {rows[0]['y_key']} (rows) by d_align (columns)\n")
+        grid = [r for r in rows if r["refined"] == "0"]
+        xs = sorted({number(r["x"]) for r in grid})
+        ys = sorted({number(r["y"]) for r in grid})
+        cell = {(number(r["x"]), number(r["y"])): r for r in grid}
+        runs = sorted({r["runs"] for r in rows})
+        print(f"{panel}: {rows[0]['y_key']} (rows) by d_align (columns), "
+              f"{'/'.join(runs)} runs a point, {len(rows) - len(grid)} points added by "
+              "refinement\n")
         print("| | " + " | ".join(f"{x:.3g}" for x in xs) + " |")
         print("|---" * (len(xs) + 1) + "|")
         for y in ys:
-            print(f"| {y:.3g} | " + " | ".join(SHORT.get(state[(x, y)], "?") for x in xs) + " |")
+            cells = []
+            for x in xs:
+                r = cell[(x, y)]
+                cells.append(fractions(r) + (" *" if r["bistable"] == "1" else ""))
+            print(f"| {y:.3g} | " + " | ".join(cells) + " |")
         print()
+        moves = read_table(f"{out}/fig2/{panel}_transitions.csv")
+        print(f"{panel} transitions along d_align (majority labels either side)\n")
+        print(f"| {rows[0]['y_key']} | below | above | d_align from | to | factor |")
+        print("|---|---|---|---|---|---|")
+        for m in moves:
+            print(f"| {number(m['y']):.3g} | {m['below']} | {m['above']} | "
+                  f"{number(m['x_lo']):.4g} | {number(m['x_hi']):.4g} | "
+                  f"{number(m['factor']):.3g} |")
+        print()
+        odd = [r for r in rows if r["bistable"] == "1"]
+        if odd:
+            print("bistable points: " + "; ".join(
+                f"d_align {number(r['x']):.3g}, {r['y_key']} {number(r['y']):.3g} "
+                f"({fractions(r)})" for r in odd) + "\n")
+
+
+def scaling(out):
+    if not os.path.isfile(f"{out}/scaling/fits.csv"):
+        return
+    print("### Scalings of the transitions\n")
+    print("| transition | against | value | d_align from | to |")
+    print("|---|---|---|---|---|")
+    for r in read_table(f"{out}/scaling/transitions.csv"):
+        print(f"| {r['kind']} | {r['key']} | {number(r['value']):.4g} | "
+              f"{number(r['d_align_lo']):.4g} | {number(r['d_align_hi']):.4g} |")
+    print()
+    print("| transition | against | points | exponent | 95 % interval | paper | contains it |")
+    print("|---|---|---|---|---|---|---|")
+    for r in read_table(f"{out}/scaling/fits.csv"):
+        if r["exponent"] == "nan":
+            print(f"| {r['kind']} | {r['key']} | {r['n']} | no fit: {r['reason']} | | | |")
+            continue
+        paper = "" if r["paper_exponent"] == "nan" else r["paper_exponent"]
+        print(f"| {r['kind']} | {r['key']} | {r['n']} | {number(r['exponent']):.3f} ± "
+              f"{number(r['exponent_err']):.3f} | [{number(r['exponent_lo']):.3f}, "
+              f"{number(r['exponent_hi']):.3f}] | {paper} | {r['contains_paper']} |")
+    print()
 
 
 def fig3(out):
@@ -69,7 +128,7 @@ def fig4(out):
 
 
 def main(out):
-    for part in (fig1, fig2, fig3, fig4):
+    for part in (fig1, fig2, fig3, fig4, scaling):
         part(out)
 
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 namespace boidloop {
 
@@ -65,26 +66,22 @@ std::vector<std::string> flock_matches(const Classification& c, const ClassifyTh
 
 // The numbers every flock rule reads, with the thresholds they are compared with.
 std::string flock_numbers(const Classification& c, const ClassifyThresholds& th) {
-  std::string s = "polarization ";
-  s += text(c.polarization);
-  s += " (gas < ";
-  s += text(th.gas_polarization);
-  s += ", bullet > ";
-  s += text(th.bullet_polarization);
-  s += ", sloshing > ";
-  s += text(th.sloshing_polarization);
-  s += "), dispersion ";
-  s += text(c.dispersion);
-  s += " (bullet < ";
-  s += text(th.bullet_dispersion);
-  s += "), |boid_tangential| ";
-  s += text(std::fabs(c.boid_tangential));
-  s += " (circulating > ";
-  s += text(th.circulating_tangential);
-  s += " and > polarization), border_fraction ";
-  s += text(c.border_fraction);
-  s += " (circulating > ";
-  s += text(th.circulating_border);
+  const std::pair<const char*, double> parts[] = {
+      {"polarization ", c.polarization},
+      {" (gas < ", th.gas_polarization},
+      {", bullet > ", th.bullet_polarization},
+      {", sloshing > ", th.sloshing_polarization},
+      {"), dispersion ", c.dispersion},
+      {" (bullet < ", th.bullet_dispersion},
+      {"), |boid_tangential| ", std::fabs(c.boid_tangential)},
+      {" (circulating > ", th.circulating_tangential},
+      {" and > polarization), border_fraction ", c.border_fraction},
+      {" (circulating > ", th.circulating_border}};
+  std::string s;
+  for (const auto& [words, value] : parts) {
+    s += words;
+    s += text(value);
+  }
   s += ")";
   return s;
 }

@@ -1,5 +1,6 @@
 #include "cli/paper_command.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +12,7 @@
 #include "cli/paper_fig2.hpp"
 #include "cli/paper_fig3.hpp"
 #include "cli/paper_fig4.hpp"
+#include "cli/paper_scaling.hpp"
 #include "cli/progress.hpp"
 
 namespace boidloop::cli {
@@ -24,11 +26,13 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "configs/paper/, Table II), then draw it as PNG beside the data it plots. fig1: the "
       "5 x 11 montage of the Table II series; fig2: the steady-state diagrams (a)-(c); fig3: the "
       "phase velocities of Eq. (24) (theory, no runs); fig4: the growth of the boundary modes "
-      "with fitted rates and the delta_lag of Eq. (31). Finished runs in DIR/runs/ are reused, so "
+      "with fitted rates and the delta_lag of Eq. (31); scaling: the transition lines of Fig. 2 "
+      "against N_boids and the mass ratio, fitted as power laws. Finished runs in DIR/runs/ are "
+      "reused, so "
       "an interrupted call continues where it stopped.");
-  cmd->add_option("figure", o.figure, "fig1, fig2, fig3, fig4, or all four")
+  cmd->add_option("figure", o.figure, "fig1, fig2, fig3, fig4, scaling, or all five")
       ->required()
-      ->check(CLI::IsMember({"fig1", "fig2", "fig3", "fig4", "all"}))
+      ->check(CLI::IsMember({"fig1", "fig2", "fig3", "fig4", "scaling", "all"}))
       ->type_name("FIGURE");
   cmd->add_option("--out,-o", o.out,
                   "output directory: DIR/figN/ gets figN.png and its CSV tables, DIR/runs/ the "
@@ -60,10 +64,11 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
 }
 
 std::vector<std::string> paper_figures(const std::string& figure) {
-  if (figure == "all") return {"fig1", "fig2", "fig3", "fig4"};
-  if (figure == "fig1" || figure == "fig2" || figure == "fig3" || figure == "fig4") return {figure};
+  const std::vector<std::string> all{"fig1", "fig2", "fig3", "fig4", "scaling"};
+  if (figure == "all") return all;
+  if (std::find(all.begin(), all.end(), figure) != all.end()) return {figure};
   throw std::invalid_argument("paper: unknown figure '" + figure +
-                              "'; use fig1, fig2, fig3, fig4 or all");
+                              "'; use fig1, fig2, fig3, fig4, scaling or all");
 }
 
 namespace {
@@ -72,6 +77,7 @@ void make_figure(const std::string& fig, const PaperContext& ctx) {
   if (fig == "fig1") return make_fig1(ctx);
   if (fig == "fig2") return make_fig2(ctx);
   if (fig == "fig3") return make_fig3(ctx);
+  if (fig == "scaling") return make_scaling(ctx);
   make_fig4(ctx);
 }
 

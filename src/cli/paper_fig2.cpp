@@ -1,6 +1,5 @@
 #include "cli/paper_fig2.hpp"
 
-#include <cmath>
 #include <filesystem>
 #include <stdexcept>
 
@@ -12,40 +11,67 @@ std::vector<std::string> fig2_panels() {
   return {"fig2a", "fig2b", "fig2c"};
 }
 
-namespace {
-
-double number_or_nan(const nlohmann::json& numbers, const char* key) {
-  const auto it = numbers.find(key);
-  return it != numbers.end() && it->is_number() ? it->get<double>() : std::nan("");
-}
-
-}  // namespace
-
-CsvTable fig2_table(const std::string& panel, const std::vector<PresetRun>& runs) {
-  CsvTable t({"panel", "x_key", "y_key", "x", "y", "flock", "boundary", "polarization",
-              "dispersion", "boid_tangential", "border_fraction", "dir"});
-  for (const PresetRun& run : runs) {
+void check_fig2_shape(const std::string& panel, const std::vector<PresetRun>& runs) {
+  for (const PresetRun& run : runs)
     if (run.varied.size() != 2 || run.varied[1].first != "d_align")
       throw std::invalid_argument(panel + ": a Fig. 2 preset varies two keys, d_align the second");
-    const RunRecord& r = run.record;
-    const auto& [y_key, y] = run.varied[0];
-    t.add({panel, "d_align", y_key, csv_number(run.varied[1].second), csv_number(y), r.flock,
-           r.boundary, csv_number(number_or_nan(r.numbers, "polarization")),
-           csv_number(number_or_nan(r.numbers, "dispersion")),
-           csv_number(number_or_nan(r.numbers, "boid_tangential")),
-           csv_number(number_or_nan(r.numbers, "border_fraction")), r.dir.string()});
+}
+
+CsvTable fig2_table(const std::string& panel, const std::vector<PresetPoint>& points) {
+  std::vector<std::string> header{"panel", "x_key", "y_key", "x", "y", "refined", "runs"};
+  for (const auto& label : kFlockLabels)
+    for (const char* suffix : {"", "_lo", "_hi"}) {
+      std::string column = "frac_";
+      column += label;
+      column += suffix;
+      header.push_back(std::move(column));
+    }
+  for (const char* c : {"majority", "bistable", "polarization", "dispersion", "boid_tangential",
+                        "border_fraction", "dir"})
+    header.emplace_back(c);
+  CsvTable t(header);
+  for (const PresetPoint& p : points) {
+    std::vector<std::string> row{panel,
+                                 "d_align",
+                                 p.varied.at(0).first,
+                                 csv_number(p.varied.at(1).second),
+                                 csv_number(p.varied.at(0).second),
+                                 p.refined ? "1" : "0",
+                                 std::to_string(p.runs)};
+    for (std::size_t i = 0; i < kFlockLabels.size(); ++i)
+      for (const double v : {p.fraction[i], p.lo[i], p.hi[i]}) row.push_back(csv_number(v));
+    for (std::string cell : {p.majority, std::string(p.bistable ? "1" : "0"),
+                             csv_number(p.polarization), csv_number(p.dispersion),
+                             csv_number(p.boid_tangential), csv_number(p.border_fraction), p.dir})
+      row.push_back(std::move(cell));
+    t.add(std::move(row));
   }
+  return t;
+}
+
+CsvTable fig2_transitions(const std::string& panel, const std::vector<PresetPoint>& points) {
+  CsvTable t({"panel", "y_key", "y", "below", "above", "x_lo", "x_hi", "factor"});
+  const std::string y_key = points.empty() ? "" : points.front().varied.at(0).first;
+  for (const sweep::Bracket& b : preset_brackets(points, "d_align"))
+    t.add({panel, y_key, csv_number(b.row.at(0)), b.below, b.above, csv_number(b.lo),
+           csv_number(b.hi), csv_number(b.hi / b.lo)});
   return t;
 }
 
 void make_fig2(const PaperContext& ctx) {
   const fs::path dir = ctx.figure_dir("fig2");
-  std::vector<CsvTable> tables;
-  for (const std::string& panel : fig2_panels())
-    tables.push_back(fig2_table(panel, run_preset(ctx, panel)));
+  std::vector<std::pair<CsvTable, CsvTable>> tables;
+  for (const std::string& panel : fig2_panels()) {
+    const std::vector<PresetRun> runs = run_preset(ctx, panel);
+    check_fig2_shape(panel, runs);
+    const std::vector<PresetPoint> points = preset_points(runs);
+    tables.emplace_back(fig2_table(panel, points), fig2_transitions(panel, points));
+  }
   fs::create_directories(dir);
-  for (std::size_t i = 0; i < tables.size(); ++i)
-    tables[i].write(dir / (fig2_panels()[i] + ".csv"));
+  for (std::size_t i = 0; i < tables.size(); ++i) {
+    tables[i].first.write(dir / (fig2_panels()[i] + ".csv"));
+    tables[i].second.write(dir / (fig2_panels()[i] + "_transitions.csv"));
+  }
   run_plot_script(ctx.tools, "plot_fig2.py", {dir.string()});
 }
 

@@ -38,20 +38,21 @@ std::vector<PresetRun> run_preset(const PaperContext& ctx, const std::string& na
   so.quiet = ctx.quiet;
   std::optional<ProgressBar> bar;
   so.progress = [&](int done, int todo) {
-    if (!bar) bar.emplace(todo, name + " runs", !ctx.quiet);
+    if (!bar || done == 0) bar.emplace(todo, name + " runs", !ctx.quiet);  // each round anew
     bar->update(done);
     if (done == todo) bar->finish(done);
   };
-  sweep::run_sweep(spec, so);
+  const sweep::SweepReport report = sweep::run_sweep(spec, so);
 
   std::vector<PresetRun> runs;
-  for (const sweep::RunPoint& point : sweep::expand(spec)) {
+  for (const sweep::RunPoint& point : report.runs) {
     const fs::path dir = out / point.dir_name;
     if (!sweep::run_dir_complete(dir)) throw PaperError(failure_message(dir));
     PresetRun run;
     run.index = point.index;
     run.replica = point.replica;
     run.varied = point.varied;
+    run.refined = point.index >= sweep::point_count(spec);
     try {
       run.record = read_run_record(dir);
     } catch (const std::runtime_error& e) {

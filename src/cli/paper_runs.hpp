@@ -1,6 +1,7 @@
 #pragma once
 // The runs behind a figure: one preset sweep of configs/paper/ run into DIR/runs/<name>/ with
-// resume on, so that finished runs are reused, then read back in the sweep's order.
+// resume on, so that finished runs are reused, then read back in the sweep's order (the grid's
+// runs, then those its refinement added).
 
 #include <string>
 #include <vector>
@@ -14,6 +15,7 @@ struct PresetRun {
   int index = 0;    // the point's position in the sweep (first varied key slowest)
   int replica = 0;  // 0-based
   std::vector<std::pair<std::string, double>> varied;  // the varied keys and their values
+  bool refined = false;  // a point that refinement added after the grid
   RunRecord record;
 };
 

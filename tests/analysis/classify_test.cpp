@@ -219,6 +219,14 @@ TEST(Classify, EachFlockLabelHasItsOwnRule) {
   EXPECT_EQ(flock_of(means(0.62, 0.39, -0.31, 0.44)), "sloshing");
 }
 
+// The window means labelled, which must leave the flock unclassified.
+Classification unclassified_flock(Classification c, const ClassifyThresholds& th = {}) {
+  label_flock(c, th);
+  EXPECT_EQ(c.flock, "unclassified");
+  EXPECT_FALSE(c.reason.empty());
+  return c;
+}
+
 TEST(Classify, TheAlignedFlocksOnceCalledGasAreNot) {
   // The four runs of Fig. 2 that the rule "neither bullet nor circulating is gas" called gas
   // (docs/reproduction.md, polarization and dispersion of each): d_repel = 0.4 at d_align = 3.3,
@@ -232,29 +240,25 @@ TEST(Classify, TheAlignedFlocksOnceCalledGasAreNot) {
 
 TEST(Classify, AFlockThatFitsNoRuleIsUnclassifiedWithTheNumbers) {
   // Half aligned, not jammed, not turning: too polarized for a gas, too little for sloshing.
-  Classification c = means(0.4, 0.6, 0.1, 0.2);
-  label_flock(c, {});
-  EXPECT_EQ(c.flock, "unclassified");
+  const Classification c = unclassified_flock(means(0.4, 0.6, 0.1, 0.2));
   EXPECT_NE(c.reason.find("no flock rule fits"), std::string::npos) << c.reason;
   EXPECT_NE(c.reason.find("polarization 0.4 (gas < 0.3"), std::string::npos) << c.reason;
   EXPECT_NE(c.reason.find("dispersion 0.6 (bullet < 0.2)"), std::string::npos) << c.reason;
   // A jammed flock too slow for a bullet, and a slow aligned flock at the loop.
-  EXPECT_EQ(flock_of(means(0.35, 0.05, 0.0, 0.3)), "unclassified");
-  EXPECT_EQ(flock_of(means(0.45, 0.5, 0.3, 0.4)), "unclassified");
+  unclassified_flock(means(0.35, 0.05, 0.0, 0.3));
+  unclassified_flock(means(0.45, 0.5, 0.3, 0.4));
 }
 
 TEST(Classify, AFlockThatFitsTwoRulesIsUnclassifiedAndNamesBoth) {
   // Jammed and aligned, and turning faster still along the loop: bullet and circulating.
-  Classification c = means(0.8, 0.05, 0.9, 0.5);
-  label_flock(c, {});
-  EXPECT_EQ(c.flock, "unclassified");
+  const Classification c = unclassified_flock(means(0.8, 0.05, 0.9, 0.5));
   EXPECT_NE(c.reason.find("several flock rules fit (circulating and bullet)"), std::string::npos)
       << c.reason;
   EXPECT_NE(c.reason.find("|boid_tangential| 0.9"), std::string::npos) << c.reason;
   // Thresholds that overlap make gas and sloshing meet.
   ClassifyThresholds th;
   th.gas_polarization = 0.7;
-  EXPECT_EQ(flock_of(means(0.6, 0.4, 0.1, 0.2), th), "unclassified");
+  unclassified_flock(means(0.6, 0.4, 0.1, 0.2), th);
 }
 
 TEST(Classify, AnotherAnalysisCanRejectARun) {

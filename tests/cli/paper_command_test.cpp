@@ -16,8 +16,10 @@ namespace {
 using testing::CliTest;
 using testing::contains;
 
-TEST(PaperCommand, AllIsTheFourFiguresInOrder) {
-  EXPECT_EQ(paper_figures("all"), (std::vector<std::string>{"fig1", "fig2", "fig3", "fig4"}));
+TEST(PaperCommand, AllIsTheFourFiguresAndTheScalingsInOrder) {
+  EXPECT_EQ(paper_figures("all"),
+            (std::vector<std::string>{"fig1", "fig2", "fig3", "fig4", "scaling"}));
+  EXPECT_EQ(paper_figures("scaling"), (std::vector<std::string>{"scaling"}));
   EXPECT_EQ(paper_figures("fig2"), (std::vector<std::string>{"fig2"}));
   EXPECT_THROW(paper_figures("fig5"), std::invalid_argument);
 }

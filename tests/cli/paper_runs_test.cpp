@@ -68,8 +68,14 @@ TEST(PaperPresets, Fig2GridsSpanTheRangesOfTableII) {
     EXPECT_EQ(*std::max_element(y.begin(), y.end()), g.hi) << g.name;
     EXPECT_NEAR(x.front(), 0.01, 1e-12) << g.name;
     EXPECT_NEAR(x.back(), g.align_hi, 1e-12) << g.name;
-    EXPECT_GE(x.size(), 8u) << g.name;
-    EXPECT_TRUE(spec.base.start == Start::still) << g.name;
+    // A coarse grid, refined along d_align, from both starts with at least 4 runs a point.
+    EXPECT_GE(x.size(), 5u) << g.name;
+    EXPECT_EQ(spec.refine.key, "d_align") << g.name;
+    EXPECT_LE(spec.refine.until_factor, 1.5) << g.name;
+    EXPECT_EQ(spec.starts,
+              (std::vector<int>{static_cast<int>(Start::rotating), static_cast<int>(Start::still)}))
+        << g.name;
+    EXPECT_GE(sweep::runs_per_point(spec), 4) << g.name;
   }
 }
 
@@ -94,8 +100,8 @@ TEST(PaperPresets, Fig4HasTheFiveSetsOfFig3) {
 
 // Each quick preset is a subset of its full one: the same series, fewer values, shorter runs.
 TEST(PaperPresets, QuickPresetsAreReducedVersionsOfTheFullOnes) {
-  for (const char* name :
-       {"fig1a", "fig1b", "fig1c", "fig1d", "fig1e", "fig2a", "fig2b", "fig2c", "fig4"}) {
+  for (const char* name : {"fig1a", "fig1b", "fig1c", "fig1d", "fig1e", "fig2a", "fig2b", "fig2c",
+                           "fig4", "scaling_n", "scaling_mass"}) {
     const sweep::SweepSpec full = sweep::read_sweep_spec(preset(name).string());
     const sweep::SweepSpec quick = sweep::read_sweep_spec(preset(name, true).string());
     EXPECT_EQ(quick.name, full.name);
@@ -106,6 +112,25 @@ TEST(PaperPresets, QuickPresetsAreReducedVersionsOfTheFullOnes) {
     EXPECT_LT(quick.base.t_max, full.base.t_max) << name;
     EXPECT_TRUE(quick.base.start == full.base.start) << name;
     EXPECT_EQ(quick.base.d_repel, full.base.d_repel) << name;
+    EXPECT_EQ(quick.starts, full.starts) << name;
+    EXPECT_EQ(quick.refine.key, full.refine.key) << name;
+  }
+}
+
+TEST(PaperPresets, ScalingsSpanAFactor64InNBoidsAndAreRefined) {
+  const sweep::SweepSpec n = sweep::read_sweep_spec(preset("scaling_n").string());
+  ASSERT_EQ(n.vary.size(), 2u);
+  EXPECT_EQ(n.vary[0].key, "n_boids");
+  const auto& boids = n.vary[0].values;
+  EXPECT_EQ(
+      *std::max_element(boids.begin(), boids.end()) / *std::min_element(boids.begin(), boids.end()),
+      64);
+  const sweep::SweepSpec m = sweep::read_sweep_spec(preset("scaling_mass").string());
+  EXPECT_EQ(m.vary[0].key, "mass_ratio");
+  for (const sweep::SweepSpec* s : {&n, &m}) {
+    EXPECT_EQ(s->vary[1].key, "d_align");
+    EXPECT_EQ(s->refine.key, "d_align");
+    EXPECT_EQ(s->base.t_max, 50);
   }
 }
 

@@ -45,11 +45,11 @@ const char* kKillSpec =
 constexpr int kKillRuns = 16;
 
 // Refined along t_max: a window shorter than 5 t_R is unclassified, a longer one is not, so the
-// rounds bisect [1, 16] down to [4.76, 5.19]: 4, 8, 5.66, 4.76, 5.19, one run a round.
+// rounds bisect [1, 16] down to [4.76, 5.66]: 4, 8, 5.66, 4.76, one run a round.
 const char* kRefineSpec =
     "[sweep]\nname = \"refined\"\nseed = 3\nrefine = { key = \"t_max\", until_factor = 1.25 }\n"
-    "[base.model]\nn_boids = 20\nn_nodes = 60\n[vary.t_max]\nvalues = [1, 16]\n";
-constexpr int kRefineRuns = 7;
+    "[base.model]\nn_boids = 40\n[vary.t_max]\nvalues = [1, 16]\n";
+constexpr int kRefineRuns = 6;
 
 // The lines of a table without the wall_s column, the one value that differs between equal runs.
 std::vector<std::string> rows_without_wall(const std::string& csv) {

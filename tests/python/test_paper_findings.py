@@ -1,6 +1,7 @@
 """The paper's findings, checked on the data that `boidloop paper all` writes (the --quick run in
 CI; the full run for docs/reproduction.md): Fig. 1(a), (c) corrugation trends, Fig. 2 states
-along d_align, Fig. 3 curves equal to Eq. (24), Fig. 4 growth rates.
+along d_align with their label fractions and transition brackets, no aligned flock called a gas
+in any run, Fig. 3 curves equal to Eq. (24), Fig. 4 growth rates, the scalings' fits.
 
 BOIDLOOP_PAPER_OUT names the --out folder of that run:
 
@@ -30,7 +31,7 @@ def table(name):
         return list(csv.DictReader(f))
 
 
-@pytest.mark.parametrize("fig", ["fig1", "fig2", "fig3", "fig4"])
+@pytest.mark.parametrize("fig", ["fig1", "fig2", "fig3", "fig4", "scaling"])
 def test_every_figure_is_a_png(fig):
     png = out_dir() / fig / f"{fig}.png"
     assert png.is_file(), f"{png} is missing"
@@ -62,12 +63,16 @@ def test_fig1c_corrugation_shortens_as_the_mass_ratio_rises():
 TABLE_I = {"fig2a": 0.1, "fig2b": 10.0, "fig2c": 400.0}
 
 
+LABELS = ["gas", "circulating", "bullet", "sloshing", "unclassified"]
+
+
 def grid(panel):
-    rows = table(f"fig2/{panel}.csv")
+    """The grid's points (refined ones left out) and their majority labels."""
+    rows = [r for r in table(f"fig2/{panel}.csv") if r["refined"] == "0"]
     xs = sorted({float(r["x"]) for r in rows})
     ys = sorted({float(r["y"]) for r in rows})
     assert len(xs) >= 3, f"{panel}: fewer than three d_align values"
-    state = {(float(r["x"]), float(r["y"])): r["flock"] for r in rows}
+    state = {(float(r["x"]), float(r["y"])): r["majority"] for r in rows}
     return rows[0]["y_key"], xs, ys, state
 
 
@@ -86,13 +91,79 @@ def test_fig2_gas_then_circulating_then_bullet_along_d_align(panel):
 
 @pytest.mark.parametrize("panel", ["fig2a", "fig2b", "fig2c"])
 def test_fig2_most_of_each_end_column_is_gas_or_bullet(panel):
-    # Over the whole grid: most runs at the smallest d_align are gas, most at the largest bullet
-    # (docs/reproduction.md names the rows that are not).
+    # Over the whole grid: at most points of the smallest d_align gas is a majority label (alone,
+    # or tied with the other start's state), at most of the largest bullet (docs/reproduction.md
+    # names the rows that are not).
     y_key, xs, ys, state = grid(panel)
     first = [state[(xs[0], y)] for y in ys]
     last = [state[(xs[-1], y)] for y in ys]
-    assert 2 * first.count("gas") > len(ys), f"{panel}, d_align = {xs[0]}: {first}"
-    assert 2 * last.count("bullet") > len(ys), f"{panel}, d_align = {xs[-1]}: {last}"
+    assert 2 * sum("gas" in m.split("/") for m in first) > len(ys), f"{panel}: {first}"
+    assert 2 * sum("bullet" in m.split("/") for m in last) > len(ys), f"{panel}: {last}"
+
+
+@pytest.mark.parametrize("panel", ["fig2a", "fig2b", "fig2c"])
+def test_fig2_fractions_of_every_point_sum_to_one_within_their_intervals(panel):
+    for r in table(f"fig2/{panel}.csv"):
+        assert int(r["runs"]) >= 2, r  # both starts
+        fracs = [float(r[f"frac_{label}"]) for label in LABELS]
+        assert sum(fracs) == pytest.approx(1.0, abs=1e-9), r
+        for label in LABELS:
+            lo, f, hi = (float(r[f"frac_{label}{s}"]) for s in ("_lo", "", "_hi"))
+            assert 0 <= lo <= f <= hi <= 1, (label, r)
+
+
+@pytest.mark.parametrize("panel", ["fig2a", "fig2b", "fig2c"])
+def test_fig2_refinement_brackets_every_change(panel):
+    # Every change of majority label along d_align lies between neighbours at most the preset's
+    # until_factor apart (5 in the quick presets, of 2 runs a point; 1.5 in the full ones).
+    rows = table(f"fig2/{panel}.csv")
+    factor = 5.0 if all(r["runs"] == "2" for r in rows) else 1.5
+    moves = table(f"fig2/{panel}_transitions.csv")
+    assert moves, f"{panel}: no transition"
+    for m in moves:
+        assert float(m["factor"]) <= factor * (1 + 1e-9), m
+    assert any(r["refined"] == "1" for r in rows), f"{panel}: refinement added no point"
+
+
+def results_tables():
+    runs = out_dir() / "runs-quick"
+    if not runs.is_dir():
+        runs = out_dir() / "runs"
+    tables = sorted(runs.glob("*/results.csv"))
+    assert tables, f"no results.csv under {runs}"
+    return tables
+
+
+def test_no_run_with_an_aligned_flock_is_called_a_gas():
+    # A gas is disordered: every run labelled gas, in every sweep of the call, has a window
+    # polarization of at most 0.3 (the classifier's gas_polarization).
+    for path in results_tables():
+        with open(path, newline="") as f:
+            for r in csv.DictReader(f):
+                if r["flock"] == "gas":
+                    assert float(r["class_polarization"]) <= 0.3, (path.parent.name, r["dir"])
+
+
+def test_every_sweep_table_has_the_point_columns():
+    for path in results_tables():
+        with open(path, newline="") as f:
+            rows = list(csv.DictReader(f))
+        for r in rows:
+            assert r["majority"] != "" and int(r["point_runs"]) >= 1, (path, r["dir"])
+            assert r["flock"] in LABELS, (path, r["dir"], r["flock"])
+            if r["flock"] == "unclassified":
+                assert r["class_reason"], (path, r["dir"])
+
+
+def test_scaling_fits_have_an_exponent_and_an_interval():
+    fits = {r["kind"]: r for r in table("scaling/fits.csv")}
+    assert set(fits) == {"gas_circulating", "circulating_bullet"}
+    for kind, r in fits.items():
+        assert int(r["n"]) >= 3, r
+        lo, b, hi = float(r["exponent_lo"]), float(r["exponent"]), float(r["exponent_hi"])
+        assert lo < b < hi, r
+    # The paper: d_align of the gas/circulating line falls as N_boids grows.
+    assert float(fits["gas_circulating"]["exponent"]) < 0, fits["gas_circulating"]
 
 
 def eq24_phase_velocity(mass_ratio, alpha_bend, beta, k):
