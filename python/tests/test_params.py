@@ -144,6 +144,8 @@ def _inside_and_outside(key):
         good = good + 1 if good == key["default"] else good
     else:
         good = 0.5 * (lo + hi) if hi != float("inf") else lo + 1
+        if good == key["default"]:
+            good = 0.5 * (good + hi) if hi != float("inf") else good + 1
     step = 1 if integer else 0.5
     bad = [lo - step if key["min_inclusive"] else lo]
     if hi != float("inf"):

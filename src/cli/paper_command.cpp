@@ -53,8 +53,7 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
   cmd->footer(
       "Examples:\n"
       "  boidloop paper fig3 --out paper                  theory only: paper/fig3/fig3.png\n"
-      "  boidloop paper all --out paper --jobs 2          every figure (196 runs, 8 min on 2 "
-      "cores)\n"
+      "  boidloop paper all --out paper --jobs 2          every figure and the scalings\n"
       "  boidloop paper all --out /tmp/p --quick          the CI version\n"
       "Plots are drawn by scripts/paper/plot_figN.py with Debian's /usr/bin/python3 and "
       "matplotlib ($BOIDLOOP_PYTHON names another python). docs/reproduction.md compares every "

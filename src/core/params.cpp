@@ -306,15 +306,13 @@ constexpr std::array kSpecs{
     key<&Params::sloshing_polarization>(
         real({.name = "sloshing_polarization",
               .table = "analysis",
-              .meaning = "sloshing: polarization above this (and at least |mean tangential boid "
-                         "velocity|), velocity dispersion at least bullet_dispersion"},
+              .meaning = "sloshing: polarization above this, not jammed"},
              0, kClosed, 1)),
     key<&Params::circulating_tangential>(
         real({.name = "circulating_tangential",
               .table = "analysis",
               .unit = "v0",
-              .meaning = "circulating: |mean tangential boid velocity| above this and above "
-                         "the polarization"},
+              .meaning = "circulating: |mean tangential boid velocity| above this"},
              0, kClosed, 1e3)),
     key<&Params::circulating_border>(
         real({.name = "circulating_border",

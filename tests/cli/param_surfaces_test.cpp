@@ -54,7 +54,9 @@ std::string inside(const KeySpec& s) {
     const double v = s.min + 1;
     return text_of(s, v == s.get(Params{}) ? v + 1 : v);
   }
-  return text_of(s, std::isfinite(s.max) ? 0.5 * (s.min + s.max) : s.min + 1);
+  const double v = std::isfinite(s.max) ? 0.5 * (s.min + s.max) : s.min + 1;
+  if (v != s.get(Params{})) return text_of(s, v);
+  return text_of(s, std::isfinite(s.max) ? 0.5 * (v + s.max) : v + 1);
 }
 
 // Values just outside the range: below the lower end and above a finite upper end.

@@ -45,11 +45,12 @@ const char* kKillSpec =
 constexpr int kKillRuns = 16;
 
 // Refined along t_max: a window shorter than 5 t_R is unclassified, a longer one is not, so the
-// rounds bisect [1, 16] down to [4.76, 5.66]: 4, 8, 5.66, 4.76, one run a round.
+// rounds bisect [1, 16] down to [4.76, 5.66]: 4, 8, 5.66, 4.76, one point (two runs) a round.
 const char* kRefineSpec =
-    "[sweep]\nname = \"refined\"\nseed = 3\nrefine = { key = \"t_max\", until_factor = 1.25 }\n"
+    "[sweep]\nname = \"refined\"\nseed = 3\nreplicas = 2\n"
+    "refine = { key = \"t_max\", until_factor = 1.25 }\n"
     "[base.model]\nn_boids = 40\n[vary.t_max]\nvalues = [1, 16]\n";
-constexpr int kRefineRuns = 6;
+constexpr int kRefineRuns = 12;
 
 // The lines of a table without the wall_s column, the one value that differs between equal runs.
 std::vector<std::string> rows_without_wall(const std::string& csv) {
@@ -87,7 +88,7 @@ class SweepCommand : public CliTest {
     args.insert(args.begin(), "sweep");
     return run(args);
   }
-  void kill_and_resume(const char* text, int runs);
+  void kill_and_resume(const char* text, int runs, int min_mid_sweep);
 };
 
 TEST_F(SweepCommand, WritesOneRowPerRun) {
@@ -194,8 +195,9 @@ pid_t spawn(const std::vector<std::string>& args, const fs::path& cwd) {
 }
 
 // Runs the sweep `text` of `runs` runs once whole, then in eight tries each killed by SIGKILL
-// at a random moment and resumed, and compares the two.
-void SweepCommand::kill_and_resume(const char* text, int runs) {
+// at a random moment and resumed, and compares the two; at least `min_mid_sweep` kills must fall
+// between the first and the last run.
+void SweepCommand::kill_and_resume(const char* text, int runs, int min_mid_sweep) {
   write("tiny.toml", text);
   const std::size_t all = static_cast<std::size_t>(runs);
   const std::vector<std::string> args{"sweep",  "tiny.toml", "--out",    "killed",
@@ -244,7 +246,8 @@ void SweepCommand::kill_and_resume(const char* text, int runs) {
     killed_mid_sweep += was_killed && finished.size() > done && finished.size() < all;
   }
   EXPECT_GE(kills, 5) << "the sweep ended before it could be killed 5 times";
-  EXPECT_GE(killed_mid_sweep, 4) << "too few kills fell between the first and the last run";
+  EXPECT_GE(killed_mid_sweep, min_mid_sweep)
+      << "too few kills fell between the first and the last run";
 
   const CliResult last = run(args);
   ASSERT_EQ(last.exit_code, 0) << last;
@@ -274,11 +277,13 @@ void SweepCommand::kill_and_resume(const char* text, int runs) {
 }
 
 TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
-  kill_and_resume(kKillSpec, kKillRuns);
+  kill_and_resume(kKillSpec, kKillRuns, 4);
 }
 
 TEST_F(SweepCommand, ARefinedSweepKilledAndResumedLosesAndDoublesNothing) {
-  kill_and_resume(kRefineSpec, kRefineRuns);
+  // Its runs end two at a time, a round after the other: five moments between the first and
+  // the last.
+  kill_and_resume(kRefineSpec, kRefineRuns, 3);
 }
 
 // ---- Acceptance: two MPI ranks give the single-process table ----

@@ -176,7 +176,8 @@ TEST(Params, TheSurfacesOfTheTableNameNoKey) {
       {"src/io/config_value.hpp", {}},
       {"src/io/params_json.cpp", {}},
       {"src/cli/info_command.cpp", {}},
-      {"src/sweep/spec.cpp", {"seed"}},  // a sweep sets each run's seed from [sweep] seed
+      // A sweep sets each run's seed from [sweep] seed, and its start from [sweep] starts.
+      {"src/sweep/spec.cpp", {"seed", "start"}},
       {"python/src/params_bindings.cpp", {}},
       {"web/src/bindings.cpp", {"seed"}},           // reset(seed): the Run panel's seed
       {"web/page/controls.js", {"seed", "start"}},  // the Run panel sets these two
