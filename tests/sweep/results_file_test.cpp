@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <random>
 #include <string>
 
@@ -35,6 +36,13 @@ class ResultsFileTest : public ::testing::Test {
   void append_raw(const fs::path& p, const std::string& text) const {
     std::ofstream(p, std::ios::binary | std::ios::app) << text;
   }
+  // results.jsonl with `rows` appended in order.
+  std::unique_ptr<ResultsFile> jsonl_of(std::initializer_list<ResultRow> rows) const {
+    auto f = std::make_unique<ResultsFile>(dir_ / "results.jsonl", ResultsFile::Kind::jsonl, "");
+    for (const ResultRow& r : rows) f->append(r);
+    return f;
+  }
+
   ResultRow row(int point, int replica, const std::string& status = "completed") const {
     ResultRow r = failed_row(spec_, runs_[point * 2 + replica], "");
     r["status"] = status;
@@ -113,11 +121,9 @@ TEST_F(ResultsFileTest, GarbageLineIsNamed) {
 
 TEST_F(ResultsFileTest, FinishSortsAndKeepsTheLastRowPerRun) {
   const fs::path p = dir_ / "results.jsonl";
-  ResultsFile f(p, ResultsFile::Kind::jsonl, "");
-  f.append(row(1, 1));
-  f.append(row(0, 0, "failed"));
-  f.append(row(1, 0));
-  f.append(row(0, 0));  // the retry replaces the failed row
+  // The retry of (0, 0) replaces its failed row.
+  const auto file = jsonl_of({row(1, 1), row(0, 0, "failed"), row(1, 0), row(0, 0)});
+  ResultsFile& f = *file;
   f.finish({{0, 0}, {0, 1}, {1, 0}, {1, 1}});
   EXPECT_EQ(read(p), jsonl_line(row(0, 0)) + jsonl_line(row(1, 0)) + jsonl_line(row(1, 1)));
   EXPECT_FALSE(fs::exists(dir_ / "results.jsonl.tmp"));
@@ -127,10 +133,8 @@ TEST_F(ResultsFileTest, FinishSortsAndKeepsTheLastRowPerRun) {
 
 TEST_F(ResultsFileTest, LastRowsThenFinishRowsWriteTheGivenRows) {
   const fs::path p = dir_ / "results.jsonl";
-  ResultsFile f(p, ResultsFile::Kind::jsonl, "");
-  f.append(row(1, 0));
-  f.append(row(0, 0, "failed"));
-  f.append(row(0, 0));
+  const auto file = jsonl_of({row(1, 0), row(0, 0, "failed"), row(0, 0)});
+  ResultsFile& f = *file;
   std::vector<ResultRow> rows = f.last_rows({{0, 0}, {0, 1}, {1, 0}});
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0], row(0, 0));
