@@ -354,6 +354,10 @@ constexpr std::array kSpecs{
                                     .unit = "R",
                                     .meaning = "band along the loop counted as near the boundary"},
                                    0, kOpen, 10)),
+    key<&Params::gas_polarization>(real({.name = "gas_polarization",
+                                         .table = "analysis",
+                                         .meaning = "gas: polarization below this"},
+                                        0, kClosed, 1)),
     key<&Params::bullet_dispersion>(real({.name = "bullet_dispersion",
                                           .table = "analysis",
                                           .unit = "v0",
@@ -363,6 +367,11 @@ constexpr std::array kSpecs{
                                             .table = "analysis",
                                             .meaning = "bullet: polarization above this"},
                                            0, kClosed, 1)),
+    key<&Params::sloshing_polarization>(
+        real({.name = "sloshing_polarization",
+              .table = "analysis",
+              .meaning = "sloshing: polarization above this, not jammed"},
+             0, kClosed, 1)),
     key<&Params::circulating_tangential>(
         real({.name = "circulating_tangential",
               .table = "analysis",
