@@ -353,6 +353,9 @@ class SpecReader {
                        "for several seeds per point");
       if (key == "start" && !s.starts.empty())
         fail(line, what + ": [sweep] starts sets the start of every run; vary one or the other");
+      if (spec->type == KeyType::text)
+        fail(line, what + ": " + key + " is a text (a profile along the loop): set it in [base." +
+                       str(spec->table) + "], one sweep per profile; it cannot be varied");
       const toml::table* t = v->as_table();
       if (t == nullptr)
         fail(line, "[vary] " + key + " = " + io::show_value(*v) + ": must be a table, e.g. " +
@@ -411,7 +414,7 @@ class SpecReader {
       const KeySpec* spec = find_key(key);
       if (spec == nullptr)
         fail(line, "unknown key '" + key + "' in [derived]" + key_suggestion(key));
-      if (spec->type == KeyType::choice || key == "seed")
+      if (spec->type == KeyType::choice || spec->type == KeyType::text || key == "seed")
         fail(line, what + ": " + key + " cannot be derived (only numeric keys other than seed)");
       const auto* text = v->as_string();
       if (text == nullptr)
@@ -433,9 +436,9 @@ class SpecReader {
         if (used == nullptr)
           fail(line, what + " = " + io::show_value(*v) + ": unknown key '" + name +
                          "' in the expression" + key_suggestion(name));
-        if (used->type == KeyType::choice)
-          fail(line,
-               what + " = " + io::show_value(*v) + ": '" + name + "' is a choice, not a number");
+        if (used->type == KeyType::choice || used->type == KeyType::text)
+          fail(line, what + " = " + io::show_value(*v) + ": '" + name + "' is a " +
+                         (used->type == KeyType::choice ? "choice" : "text") + ", not a number");
         if (name == key)
           fail(line, what + " = " + io::show_value(*v) + ": " + key + " cannot depend on itself");
       }

@@ -248,6 +248,18 @@ TEST(SweepSpec, DerivedKeyErrors) {
   EXPECT_TRUE(Mentions(error_of("[derived]\nd_repel = \"d_align\"\nd_align = \"0.2\"\n"),
                        {"s.toml:2", "uses d_align, which is derived after it"}));
   EXPECT_TRUE(Mentions(error_of("[derived]\nstart = \"1\"\n"), {"s.toml:2", "cannot be derived"}));
+  EXPECT_TRUE(
+      Mentions(error_of("[derived]\nmass_profile = \"1\"\n"), {"s.toml:2", "cannot be derived"}));
+  EXPECT_TRUE(Mentions(error_of("[derived]\nd_repel = \"mass_profile\"\n"),
+                       {"s.toml:2", "'mass_profile' is a text, not a number"}));
+}
+
+TEST(SweepSpec, AProfileIsSetInTheBaseAndNotVaried) {
+  const SweepSpec spec =
+      parse_sweep_spec("[base.model]\nalpha_bend_profile = \"1 - 0.9*(s < 0.25)\"\n", "s.toml");
+  EXPECT_EQ(spec.base.alpha_bend_profile, "1 - 0.9*(s < 0.25)");
+  EXPECT_TRUE(Mentions(error_of("[vary.mass_profile]\nvalues = [\"1\", \"s\"]\n"),
+                       {"s.toml:1", "set it in [base.model]", "cannot be varied"}));
 }
 
 TEST(SweepSpec, MalformedTomlAndMissingFile) {
