@@ -75,6 +75,12 @@ if(BOIDLOOP_APPS)
   set_tests_properties(paper_quick_run PROPERTIES
     FIXTURES_REQUIRED paper_quick_empty FIXTURES_SETUP paper_quick_data TIMEOUT 600
     ENVIRONMENT "BOIDLOOP_PYTHON=${BOIDLOOP_PYTHON}")
+  add_test(NAME paper_soft_quarter_quick
+           COMMAND $<TARGET_FILE:boidloop> paper soft_quarter --quick --quiet --out
+                   ${paper_quick_dir})
+  set_tests_properties(paper_soft_quarter_quick PROPERTIES
+    FIXTURES_REQUIRED paper_quick_data TIMEOUT 300
+    ENVIRONMENT "BOIDLOOP_PYTHON=${BOIDLOOP_PYTHON}")
   add_test(NAME paper_findings
            COMMAND ${BOIDLOOP_PYTHON} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python/test_paper_findings.py)

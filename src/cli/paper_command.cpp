@@ -13,6 +13,7 @@
 #include "cli/paper_fig3.hpp"
 #include "cli/paper_fig4.hpp"
 #include "cli/paper_scaling.hpp"
+#include "cli/paper_soft_quarter.hpp"
 #include "cli/paper_theory.hpp"
 #include "cli/progress.hpp"
 
@@ -31,12 +32,17 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "against N_boids and the mass ratio, fitted as power laws; theory: Sec. III C measured mode "
       "by "
       "mode (wave speeds, tension, the swim pressure's beta and delta, growth against the "
-      "discrete loop's solver; not part of all). Finished runs in DIR/runs/ are "
+      "discrete loop's solver; not part of all); soft_quarter: a loop soft on one quarter beside "
+      "the "
+      "uniform one, the corrugation along the loop over time (docs/studies/soft_quarter.md; not "
+      "part of all). Finished runs in DIR/runs/ are "
       "reused, so "
       "an interrupted call continues where it stopped.");
-  cmd->add_option("figure", o.figure, "fig1, fig2, fig3, fig4, scaling, all five, or theory")
+  cmd->add_option("figure", o.figure,
+                  "fig1, fig2, fig3, fig4, scaling, all five, theory or soft_quarter")
       ->required()
-      ->check(CLI::IsMember({"fig1", "fig2", "fig3", "fig4", "scaling", "all", "theory"}))
+      ->check(CLI::IsMember(
+          {"fig1", "fig2", "fig3", "fig4", "scaling", "all", "theory", "soft_quarter"}))
       ->type_name("FIGURE");
   cmd->add_option("--out,-o", o.out,
                   "output directory: DIR/figN/ gets figN.png and its CSV tables, DIR/runs/ the "
@@ -60,6 +66,7 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "  boidloop paper all --out paper --jobs 2          every figure and the scalings\n"
       "  boidloop paper all --out /tmp/p --quick          the CI version\n"
       "  boidloop paper theory --out paper --jobs 2       Sec. III C mode by mode (40 runs)\n"
+      "  boidloop paper soft_quarter --out paper          a loop soft on one quarter (8 runs)\n"
       "Plots are drawn by scripts/paper/plot_figN.py with Debian's /usr/bin/python3 and "
       "matplotlib ($BOIDLOOP_PYTHON names another python). docs/reproduction.md compares every "
       "figure with the paper. Exit status: 0 done, 1 a run, python or a plot failed, 2 bad "
@@ -70,9 +77,12 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
 std::vector<std::string> paper_figures(const std::string& figure) {
   const std::vector<std::string> all{"fig1", "fig2", "fig3", "fig4", "scaling"};
   if (figure == "all") return all;
-  if (figure == "theory" || std::find(all.begin(), all.end(), figure) != all.end()) return {figure};
-  throw std::invalid_argument("paper: unknown figure '" + figure +
-                              "'; use fig1, fig2, fig3, fig4, scaling, all or theory");
+  if (figure == "theory" || figure == "soft_quarter" ||
+      std::find(all.begin(), all.end(), figure) != all.end())
+    return {figure};
+  throw std::invalid_argument(
+      "paper: unknown figure '" + figure +
+      "'; use fig1, fig2, fig3, fig4, scaling, all, theory or soft_quarter");
 }
 
 namespace {
@@ -82,6 +92,7 @@ void make_figure(const std::string& fig, const PaperContext& ctx) {
   if (fig == "fig2") return make_fig2(ctx);
   if (fig == "fig3") return make_fig3(ctx);
   if (fig == "theory") return make_theory(ctx);
+  if (fig == "soft_quarter") return make_soft_quarter(ctx);
   if (fig == "scaling") return make_scaling(ctx);
   make_fig4(ctx);
 }
