@@ -47,8 +47,8 @@ struct Params {
   std::string alpha_bend_profile;  // factor on alpha_bend at node i, s = i/N_nodes
   std::string mass_profile;        // factor on m_node at node i, normalised to mean 1
   std::string k_spring_profile;    // factor on k_s of spring i -> i+1, s = (i + 1/2)/N_nodes
-  double d_self_repel = 0.0;                // d / R: node-node self-repulsion length; 0: off
-  double f_self_repel = 1.5;                // F R / (M_boids v0^2): its strength
+  double d_self_repel = 0.0;       // d / R: node-node self-repulsion length; 0: off
+  double f_self_repel = 1.5;       // F R / (M_boids v0^2): its strength
 
   // [run]
   double dt = 0.005;    // dt / t_R
