@@ -75,12 +75,17 @@ if(BOIDLOOP_APPS)
   set_tests_properties(paper_quick_run PROPERTIES
     FIXTURES_REQUIRED paper_quick_empty FIXTURES_SETUP paper_quick_data TIMEOUT 600
     ENVIRONMENT "BOIDLOOP_PYTHON=${BOIDLOOP_PYTHON}")
-  add_test(NAME paper_soft_quarter_quick
-           COMMAND $<TARGET_FILE:boidloop> paper soft_quarter --quick --quiet --out
-                   ${paper_quick_dir})
-  set_tests_properties(paper_soft_quarter_quick PROPERTIES
-    FIXTURES_REQUIRED paper_quick_data TIMEOUT 300
-    ENVIRONMENT "BOIDLOOP_PYTHON=${BOIDLOOP_PYTHON}")
+  # The studies beyond the paper, --quick, in a directory of their own.
+  set(studies_quick_dir ${CMAKE_CURRENT_BINARY_DIR}/studies_quick)
+  add_test(NAME studies_quick_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${studies_quick_dir})
+  set_tests_properties(studies_quick_clean PROPERTIES FIXTURES_SETUP studies_quick_empty)
+  foreach(study soft_quarter locomotion)
+    add_test(NAME paper_${study}_quick
+             COMMAND $<TARGET_FILE:boidloop> paper ${study} --quick --quiet --out ${studies_quick_dir})
+    set_tests_properties(paper_${study}_quick PROPERTIES
+      FIXTURES_REQUIRED studies_quick_empty TIMEOUT 300 RESOURCE_LOCK studies_quick
+      ENVIRONMENT "BOIDLOOP_PYTHON=${BOIDLOOP_PYTHON}")
+  endforeach()
   add_test(NAME paper_findings
            COMMAND ${BOIDLOOP_PYTHON} -m pytest -q -p no:cacheprovider
                    ${CMAKE_CURRENT_SOURCE_DIR}/python/test_paper_findings.py)

@@ -12,6 +12,7 @@
 #include "cli/paper_fig2.hpp"
 #include "cli/paper_fig3.hpp"
 #include "cli/paper_fig4.hpp"
+#include "cli/paper_locomotion.hpp"
 #include "cli/paper_scaling.hpp"
 #include "cli/paper_soft_quarter.hpp"
 #include "cli/paper_theory.hpp"
@@ -34,15 +35,16 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "mode (wave speeds, tension, the swim pressure's beta and delta, growth against the "
       "discrete loop's solver; not part of all); soft_quarter: a loop soft on one quarter beside "
       "the "
-      "uniform one, the corrugation along the loop over time (docs/studies/soft_quarter.md; not "
-      "part of all). Finished runs in DIR/runs/ are "
+      "uniform one, the corrugation along the loop over time (docs/studies/soft_quarter.md); "
+      "locomotion: the loop as a swimmer, the centroid's MSD for circulating, bullet and noisy "
+      "flocks (docs/studies/locomotion.md); neither is part of all. Finished runs in DIR/runs/ are "
       "reused, so "
       "an interrupted call continues where it stopped.");
   cmd->add_option("figure", o.figure,
-                  "fig1, fig2, fig3, fig4, scaling, all five, theory or soft_quarter")
+                  "fig1, fig2, fig3, fig4, scaling, all five, theory, soft_quarter or locomotion")
       ->required()
-      ->check(CLI::IsMember(
-          {"fig1", "fig2", "fig3", "fig4", "scaling", "all", "theory", "soft_quarter"}))
+      ->check(CLI::IsMember({"fig1", "fig2", "fig3", "fig4", "scaling", "all", "theory",
+                             "soft_quarter", "locomotion"}))
       ->type_name("FIGURE");
   cmd->add_option("--out,-o", o.out,
                   "output directory: DIR/figN/ gets figN.png and its CSV tables, DIR/runs/ the "
@@ -67,6 +69,7 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "  boidloop paper all --out /tmp/p --quick          the CI version\n"
       "  boidloop paper theory --out paper --jobs 2       Sec. III C mode by mode (40 runs)\n"
       "  boidloop paper soft_quarter --out paper          a loop soft on one quarter (8 runs)\n"
+      "  boidloop paper locomotion --out paper --jobs 2   the loop as a swimmer (12 runs)\n"
       "Plots are drawn by scripts/paper/plot_figN.py with Debian's /usr/bin/python3 and "
       "matplotlib ($BOIDLOOP_PYTHON names another python). docs/reproduction.md compares every "
       "figure with the paper. Exit status: 0 done, 1 a run, python or a plot failed, 2 bad "
@@ -77,12 +80,12 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
 std::vector<std::string> paper_figures(const std::string& figure) {
   const std::vector<std::string> all{"fig1", "fig2", "fig3", "fig4", "scaling"};
   if (figure == "all") return all;
-  if (figure == "theory" || figure == "soft_quarter" ||
+  if (figure == "theory" || figure == "soft_quarter" || figure == "locomotion" ||
       std::find(all.begin(), all.end(), figure) != all.end())
     return {figure};
   throw std::invalid_argument(
       "paper: unknown figure '" + figure +
-      "'; use fig1, fig2, fig3, fig4, scaling, all, theory or soft_quarter");
+      "'; use fig1, fig2, fig3, fig4, scaling, all, theory, soft_quarter or locomotion");
 }
 
 namespace {
@@ -93,6 +96,7 @@ void make_figure(const std::string& fig, const PaperContext& ctx) {
   if (fig == "fig3") return make_fig3(ctx);
   if (fig == "theory") return make_theory(ctx);
   if (fig == "soft_quarter") return make_soft_quarter(ctx);
+  if (fig == "locomotion") return make_locomotion(ctx);
   if (fig == "scaling") return make_scaling(ctx);
   make_fig4(ctx);
 }

@@ -89,6 +89,7 @@ RunRecord read_run_record(const fs::path& dir) {
   r.band_10_20 = number_or_nan(a, "band_10_20");
   r.growth_3_7 = growth_of(at(j, {"analysis", "growth_3_7"}, file));
   r.growth_10_20 = growth_of(at(j, {"analysis", "growth_10_20"}, file));
+  r.locomotion = a.value("locomotion", nlohmann::json::object());
   r.curvature = dominant_curvature_mode(files.read_final_state());
   return r;
 }

@@ -33,7 +33,8 @@ struct RunRecord {
   double dominant_relative = 0;
   double band_3_7 = 0, band_10_20 = 0;  // window means of the Fig. 4 band sums
   GrowthRecord growth_3_7, growth_10_20;
-  CurvatureMode curvature;  // of the final loop
+  CurvatureMode curvature;    // of the final loop
+  nlohmann::json locomotion;  // summary.json's analysis.locomotion (the centroid's MSD and fit)
   double param(const std::string& key) const;
 };
 

@@ -23,6 +23,7 @@ TEST(PaperCommand, AllIsTheFourFiguresAndTheScalingsInOrder) {
   EXPECT_EQ(paper_figures("fig2"), (std::vector<std::string>{"fig2"}));
   EXPECT_EQ(paper_figures("theory"), (std::vector<std::string>{"theory"}));
   EXPECT_EQ(paper_figures("soft_quarter"), (std::vector<std::string>{"soft_quarter"}));
+  EXPECT_EQ(paper_figures("locomotion"), (std::vector<std::string>{"locomotion"}));
   EXPECT_THROW(paper_figures("fig5"), std::invalid_argument);
 }
 
