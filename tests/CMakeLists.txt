@@ -79,7 +79,7 @@ if(BOIDLOOP_APPS)
   set(studies_quick_dir ${CMAKE_CURRENT_BINARY_DIR}/studies_quick)
   add_test(NAME studies_quick_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${studies_quick_dir})
   set_tests_properties(studies_quick_clean PROPERTIES FIXTURES_SETUP studies_quick_empty)
-  foreach(study soft_quarter locomotion)
+  foreach(study soft_quarter locomotion noise)
     add_test(NAME paper_${study}_quick
              COMMAND $<TARGET_FILE:boidloop> paper ${study} --quick --quiet --out ${studies_quick_dir})
     set_tests_properties(paper_${study}_quick PROPERTIES

@@ -37,6 +37,31 @@ def fractions(r):
     return ", ".join(parts)
 
 
+def counts(r):
+    """A point's runs by label, e.g. "C3 B1" (labels with no run left out)."""
+    n = int(r["runs"])
+    parts = []
+    for label in LABELS:
+        cell = r[f"frac_{label}"]
+        k = round(number(cell) * n) if cell not in ("", "nan") else 0
+        if k > 0:
+            parts.append(f"{SHORT[label]}{k}")
+    return " ".join(parts)
+
+
+def points_by_row(rows, y_name):
+    """Every point of a diagram, grid and refined, row by row along d_align: "0.0144 G2 C2 r *"
+    (r: added by refinement, *: bistable)."""
+    print(f"| {y_name} | d_align: states |")
+    print("|---|---|")
+    for y in sorted({number(r["y"]) for r in rows}):
+        row = sorted((r for r in rows if number(r["y"]) == y), key=lambda r: number(r["x"]))
+        cells = [f"{number(r['x']):.3g} {counts(r)}" + (" r" if r["refined"] == "1" else "")
+                 + (" *" if r["bistable"] == "1" else "") for r in row]
+        print(f"| {y:.3g} | " + " · ".join(cells) + " |")
+    print()
+
+
 def fig2(out):
     print("### Fig. 2 (G gas, C circulating, B bullet, S sloshing, ? unclassified; "
           "fractions of each point's runs, * bistable)\n")
@@ -59,6 +84,7 @@ def fig2(out):
                 cells.append(fractions(r) + (" *" if r["bistable"] == "1" else ""))
             print(f"| {y:.3g} | " + " | ".join(cells) + " |")
         print()
+        points_by_row(rows, rows[0]["y_key"])
         moves = read_table(f"{out}/fig2/{panel}_transitions.csv")
         print(f"{panel} transitions along d_align (majority labels either side)\n")
         print(f"| {rows[0]['y_key']} | below | above | d_align from | to | factor |")

@@ -33,13 +33,14 @@ Params resolve_params(const ConfigOptions& o) {
     if (err || static_cast<std::uint64_t>(get_number(p, "seed")) != seed)
       throw io::ConfigError("--seed " + text + ": must be " + describe_range(*find_key("seed")));
   }
-  if (auto err = validate(p)) throw io::ConfigError(*err);
-  // The file's profiles were evaluated when it was read: one that fails now was set, or had its
-  // n_nodes changed, by --set.
+  // The file was validated, and its profiles evaluated, when it was read: what fails now was set
+  // (or had its n_nodes changed) by --set or --seed.
+  const std::string by = o.sets.empty() ? "--seed: " : "--set: ";
+  if (auto err = validate(p)) throw io::ConfigError(by + *err);
   try {
     io::loop_profile(p);
   } catch (const io::ConfigError& e) {
-    throw io::ConfigError(std::string("--set: ") + e.what());
+    throw io::ConfigError(by + e.what());
   }
   return p;
 }

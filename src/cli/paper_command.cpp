@@ -13,6 +13,7 @@
 #include "cli/paper_fig3.hpp"
 #include "cli/paper_fig4.hpp"
 #include "cli/paper_locomotion.hpp"
+#include "cli/paper_noise.hpp"
 #include "cli/paper_scaling.hpp"
 #include "cli/paper_soft_quarter.hpp"
 #include "cli/paper_theory.hpp"
@@ -37,14 +38,16 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "the "
       "uniform one, the corrugation along the loop over time (docs/studies/soft_quarter.md); "
       "locomotion: the loop as a swimmer, the centroid's MSD for circulating, bullet and noisy "
-      "flocks (docs/studies/locomotion.md); neither is part of all. Finished runs in DIR/runs/ are "
-      "reused, so "
-      "an interrupted call continues where it stopped.");
-  cmd->add_option("figure", o.figure,
-                  "fig1, fig2, fig3, fig4, scaling, all five, theory, soft_quarter or locomotion")
+      "flocks (docs/studies/locomotion.md); noise: the state diagram over rotational noise by "
+      "d_align at two densities (docs/studies/noise.md); none of the four is part of all. "
+      "Finished runs in DIR/runs/ are reused, so an interrupted call continues where it "
+      "stopped.");
+  cmd->add_option(
+         "figure", o.figure,
+         "fig1, fig2, fig3, fig4, scaling, all five, theory, soft_quarter, locomotion or noise")
       ->required()
       ->check(CLI::IsMember({"fig1", "fig2", "fig3", "fig4", "scaling", "all", "theory",
-                             "soft_quarter", "locomotion"}))
+                             "soft_quarter", "locomotion", "noise"}))
       ->type_name("FIGURE");
   cmd->add_option("--out,-o", o.out,
                   "output directory: DIR/figN/ gets figN.png and its CSV tables, DIR/runs/ the "
@@ -70,6 +73,8 @@ CLI::App* add_paper_command(CLI::App& app, PaperOptions& o) {
       "  boidloop paper theory --out paper --jobs 2       Sec. III C mode by mode (40 runs)\n"
       "  boidloop paper soft_quarter --out paper          a loop soft on one quarter (8 runs)\n"
       "  boidloop paper locomotion --out paper --jobs 2   the loop as a swimmer (12 runs)\n"
+      "  boidloop paper noise --out paper --jobs 2        noise against alignment (about 500 "
+      "runs)\n"
       "Plots are drawn by scripts/paper/plot_figN.py with Debian's /usr/bin/python3 and "
       "matplotlib ($BOIDLOOP_PYTHON names another python). docs/reproduction.md compares every "
       "figure with the paper. Exit status: 0 done, 1 a run, python or a plot failed, 2 bad "
@@ -81,11 +86,11 @@ std::vector<std::string> paper_figures(const std::string& figure) {
   const std::vector<std::string> all{"fig1", "fig2", "fig3", "fig4", "scaling"};
   if (figure == "all") return all;
   if (figure == "theory" || figure == "soft_quarter" || figure == "locomotion" ||
-      std::find(all.begin(), all.end(), figure) != all.end())
+      figure == "noise" || std::find(all.begin(), all.end(), figure) != all.end())
     return {figure};
   throw std::invalid_argument(
       "paper: unknown figure '" + figure +
-      "'; use fig1, fig2, fig3, fig4, scaling, all, theory, soft_quarter or locomotion");
+      "'; use fig1, fig2, fig3, fig4, scaling, all, theory, soft_quarter, locomotion or noise");
 }
 
 namespace {
@@ -97,6 +102,7 @@ void make_figure(const std::string& fig, const PaperContext& ctx) {
   if (fig == "theory") return make_theory(ctx);
   if (fig == "soft_quarter") return make_soft_quarter(ctx);
   if (fig == "locomotion") return make_locomotion(ctx);
+  if (fig == "noise") return make_noise(ctx);
   if (fig == "scaling") return make_scaling(ctx);
   make_fig4(ctx);
 }

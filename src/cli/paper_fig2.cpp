@@ -1,7 +1,10 @@
 #include "cli/paper_fig2.hpp"
 
 #include <filesystem>
-#include <stdexcept>
+
+#include "cli/paper_points.hpp"
+#include "cli/paper_runs.hpp"
+#include "cli/state_diagram.hpp"
 
 namespace boidloop::cli {
 
@@ -11,61 +14,14 @@ std::vector<std::string> fig2_panels() {
   return {"fig2a", "fig2b", "fig2c"};
 }
 
-void check_fig2_shape(const std::string& panel, const std::vector<PresetRun>& runs) {
-  for (const PresetRun& run : runs)
-    if (run.varied.size() != 2 || run.varied[1].first != "d_align")
-      throw std::invalid_argument(panel + ": a Fig. 2 preset varies two keys, d_align the second");
-}
-
-CsvTable fig2_table(const std::string& panel, const std::vector<PresetPoint>& points) {
-  std::vector<std::string> header{"panel", "x_key", "y_key", "x", "y", "refined", "runs"};
-  for (const auto& label : kFlockLabels)
-    for (const char* suffix : {"", "_lo", "_hi"}) {
-      std::string column = "frac_";
-      column += label;
-      column += suffix;
-      header.push_back(std::move(column));
-    }
-  for (const char* c : {"majority", "bistable", "polarization", "dispersion", "boid_tangential",
-                        "border_fraction", "dir"})
-    header.emplace_back(c);
-  CsvTable t(header);
-  for (const PresetPoint& p : points) {
-    std::vector<std::string> row{panel,
-                                 "d_align",
-                                 p.varied.at(0).first,
-                                 csv_number(p.varied.at(1).second),
-                                 csv_number(p.varied.at(0).second),
-                                 p.refined ? "1" : "0",
-                                 std::to_string(p.runs)};
-    for (std::size_t i = 0; i < kFlockLabels.size(); ++i)
-      for (const double v : {p.fraction[i], p.lo[i], p.hi[i]}) row.push_back(csv_number(v));
-    for (std::string cell : {p.majority, std::string(p.bistable ? "1" : "0"),
-                             csv_number(p.polarization), csv_number(p.dispersion),
-                             csv_number(p.boid_tangential), csv_number(p.border_fraction), p.dir})
-      row.push_back(std::move(cell));
-    t.add(std::move(row));
-  }
-  return t;
-}
-
-CsvTable fig2_transitions(const std::string& panel, const std::vector<PresetPoint>& points) {
-  CsvTable t({"panel", "y_key", "y", "below", "above", "x_lo", "x_hi", "factor"});
-  const std::string y_key = points.empty() ? "" : points.front().varied.at(0).first;
-  for (const sweep::Bracket& b : preset_brackets(points, "d_align"))
-    t.add({panel, y_key, csv_number(b.row.at(0)), b.below, b.above, csv_number(b.lo),
-           csv_number(b.hi), csv_number(b.hi / b.lo)});
-  return t;
-}
-
 void make_fig2(const PaperContext& ctx) {
   const fs::path dir = ctx.figure_dir("fig2");
   std::vector<std::pair<CsvTable, CsvTable>> tables;
   for (const std::string& panel : fig2_panels()) {
     const std::vector<PresetRun> runs = run_preset(ctx, panel);
-    check_fig2_shape(panel, runs);
+    check_diagram_shape(panel, runs);
     const std::vector<PresetPoint> points = preset_points(runs);
-    tables.emplace_back(fig2_table(panel, points), fig2_transitions(panel, points));
+    tables.emplace_back(diagram_table(panel, points), diagram_transitions(panel, points));
   }
   fs::create_directories(dir);
   for (std::size_t i = 0; i < tables.size(); ++i) {

@@ -8,6 +8,7 @@
 #include <type_traits>
 
 #include "core/number_text.hpp"
+#include "core/params_toml.hpp"
 
 namespace boidloop {
 
@@ -421,28 +422,6 @@ bool valid_text(std::string_view v) {
   return std::all_of(v.begin(), v.end(), [](char c) { return c >= 0x20 && c <= 0x7e; });
 }
 
-// `v` as a TOML basic string, as a message shows a text value (clip_text cuts it later): `"` and
-// `\` escaped, a control character as \u00XX, so that every surface shows the same text.
-std::string quote(std::string_view v) {
-  static constexpr char kHex[] = "0123456789abcdef";
-  std::string out(1, '"');
-  for (const char c : v) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20 || u == 0x7f) {
-      out += "\\u00";
-      out += kHex[u >> 4];
-      out += kHex[u & 15];
-    } else {
-      out += c;
-    }
-  }
-  out += '"';
-  return out;
-}
-
 // The shortest text that reads back as the same double.
 std::string format_number(double v) {
   return shortest_text(v);
@@ -587,7 +566,7 @@ std::optional<std::string> set_number(Params& p, std::string_view name, double v
 std::optional<std::string> set_choice(Params& p, std::string_view name, std::string_view value) {
   const KeySpec* s = find_key(name);
   if (s == nullptr) return "unknown key '" + std::string(name) + "'";
-  const std::string quoted = quote(value);
+  const std::string quoted = toml_string(value);
   if (s->type != KeyType::choice) return range_error(*s, quoted);
   const std::vector<std::string_view> choices = choice_list(*s);
   const auto it = std::find(choices.begin(), choices.end(), value);
@@ -599,8 +578,8 @@ std::optional<std::string> set_choice(Params& p, std::string_view name, std::str
 std::optional<std::string> set_text(Params& p, std::string_view name, std::string_view value) {
   const KeySpec* s = find_key(name);
   if (s == nullptr) return "unknown key '" + std::string(name) + "'";
-  if (s->type != KeyType::text) return range_error(*s, quote(value));
-  if (!valid_text(value)) return range_error(*s, quote(value));
+  if (s->type != KeyType::text) return range_error(*s, toml_string(value));
+  if (!valid_text(value)) return range_error(*s, toml_string(value));
   s->set_string(p, value);
   return std::nullopt;
 }
@@ -609,7 +588,7 @@ std::optional<std::string> validate(const Params& p) {
   for (const auto& s : kSpecs) {
     if (s.type == KeyType::choice) continue;  // an enum holds only its choices
     if (s.type == KeyType::text) {
-      if (!valid_text(s.get_string(p))) return range_error(s, quote(s.get_string(p)));
+      if (!valid_text(s.get_string(p))) return range_error(s, toml_string(s.get_string(p)));
       continue;
     }
     if (!in_range(s, s.get(p))) return range_error(s, get_text(p, s));

@@ -13,19 +13,27 @@ std::string toml_real(double v) {
   return s;
 }
 
-namespace {
-
-// A TOML basic string: a text key holds printable ASCII only (validate), so `"` and `\` are the
-// only characters to escape.
 std::string toml_string(std::string_view text) {
-  std::string quoted(1, '"');
+  static constexpr char kHex[] = "0123456789abcdef";
+  std::string out(1, '"');
   for (const char c : text) {
-    if (c == '"' || c == '\\') quoted += '\\';
-    quoted += c;
+    const auto u = static_cast<unsigned char>(c);
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += c;
+    } else if (u < 0x20 || u == 0x7f) {
+      out += "\\u00";
+      out += kHex[u >> 4];
+      out += kHex[u & 15];
+    } else {
+      out += c;
+    }
   }
-  quoted += '"';
-  return quoted;
+  out += '"';
+  return out;
 }
+
+namespace {
 
 // The value of one key as TOML spells it. Choice spellings are plain words, so quoting them needs
 // no escapes.

@@ -4,6 +4,7 @@
 // export write the same text. No parser here: reading TOML is io/config's job.
 
 #include <string>
+#include <string_view>
 
 #include "core/params.hpp"
 
@@ -18,5 +19,9 @@ std::string params_toml(const Params& p);
 /// A real as a TOML float: the shortest round-trip text, with ".0" when it would read as an
 /// integer ("0.2", "1e-05", "20.0", "inf").
 std::string toml_real(double v);
+
+/// `text` as a TOML basic string: in double quotes, `"` and `\` escaped, a control character as
+/// \u00XX. Every surface that shows a text value (TOML, messages, --json) spells it this way.
+std::string toml_string(std::string_view text);
 
 }  // namespace boidloop

@@ -4,9 +4,6 @@
 #include "core/params_toml.hpp"
 
 #include <algorithm>
-#include <array>
-#include <charconv>
-#include <cstdio>
 #include <sstream>
 
 namespace boidloop::io {
@@ -15,28 +12,10 @@ std::string show_real(double v) {
   return toml_real(v);
 }
 
-std::string toml_quoted(std::string_view s) {
-  std::string out = "\"";
-  for (const char c : s) {
-    const auto u = static_cast<unsigned char>(c);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += c;
-    } else if (u < 0x20 || u == 0x7f) {
-      std::array<char, 8> buf{};
-      std::snprintf(buf.data(), buf.size(), "\\u%04x", u);
-      out += buf.data();
-    } else {
-      out += c;
-    }
-  }
-  return out + "\"";
-}
-
 std::string show_value(const toml::node& n) {
   if (const auto* v = n.as_floating_point()) return show_real(v->get());
   if (const auto* v = n.as_integer()) return std::to_string(v->get());
-  if (const auto* v = n.as_string()) return clip_text(toml_quoted(v->get()));
+  if (const auto* v = n.as_string()) return clip_text(toml_string(v->get()));
   if (const auto* v = n.as_boolean()) return v->get() ? "true" : "false";
   if (n.is_table()) return "{...}";
   std::ostringstream os;

@@ -12,9 +12,6 @@ namespace boidloop::io {
 /// an exponent, so that TOML reads it back as a float ("0.2", "1e-05", "20.0").
 std::string show_real(double v);
 
-/// A string in TOML's double quotes, with quotes, backslashes and control characters escaped.
-std::string toml_quoted(std::string_view s);
-
 /// Any TOML value on one line, as it would be written ("{...}" for a table).
 std::string show_value(const toml::node& n);
 

@@ -24,6 +24,7 @@ TEST(PaperCommand, AllIsTheFourFiguresAndTheScalingsInOrder) {
   EXPECT_EQ(paper_figures("theory"), (std::vector<std::string>{"theory"}));
   EXPECT_EQ(paper_figures("soft_quarter"), (std::vector<std::string>{"soft_quarter"}));
   EXPECT_EQ(paper_figures("locomotion"), (std::vector<std::string>{"locomotion"}));
+  EXPECT_EQ(paper_figures("noise"), (std::vector<std::string>{"noise"}));
   EXPECT_THROW(paper_figures("fig5"), std::invalid_argument);
 }
 

@@ -42,6 +42,13 @@ TEST(TomlReal, ReadsBackAsTheSameDouble) {
   }
 }
 
+TEST(TomlString, QuotesAndEscapesQuotesBackslashesAndControlCharacters) {
+  EXPECT_EQ(toml_string("gas"), "\"gas\"");
+  EXPECT_EQ(toml_string("a\"b\\c"), "\"a\\\"b\\\\c\"");
+  EXPECT_EQ(toml_string("tab\there\x7f"), "\"tab\\u0009here\\u007f\"");
+  EXPECT_EQ(toml_string("1 - 0.9*(s < 0.25)"), "\"1 - 0.9*(s < 0.25)\"");  // no escape needed
+}
+
 TEST(ParamsToml, PutsEveryKeyInItsTableWithItsSymbolAndMeaning) {
   const std::string text = params_toml(Params{});
   const auto model = text.find("[model]\n");

@@ -19,12 +19,6 @@ TEST(TomlText, RealsReadBackAsTheSameFloat) {
   }
 }
 
-TEST(TomlText, StringsAreQuotedAndEscaped) {
-  EXPECT_EQ(toml_quoted("gas"), "\"gas\"");
-  EXPECT_EQ(toml_quoted("a\"b\\c"), "\"a\\\"b\\\\c\"");
-  EXPECT_EQ(toml_quoted("tab\there"), "\"tab\\u0009here\"");
-}
-
 TEST(TomlText, ValuesOnOneLine) {
   const auto t = toml::parse(R"(r = 2.0
 i = 7

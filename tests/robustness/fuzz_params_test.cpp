@@ -21,6 +21,7 @@
 #include <vector>
 
 #include "cli/cli_test_support.hpp"
+#include "cli/config_options.hpp"
 #include "core/checks.hpp"
 #include "core/errors.hpp"
 #include "core/memory_estimate.hpp"
@@ -247,15 +248,9 @@ TEST(FuzzParams, SetAssignmentsAreAcceptedValidOrRefusedNamingTheKey) {
         name.find_first_not_of(" \t") != std::string::npos && name == std::string(k.name))
       names.push_back(name);
     try_one(assignment, names, tally, [&] {
-      Params p;
-      io::apply_override(p, assignment);
-      if (auto err = validate(p)) throw io::ConfigError("--set: " + *err);
-      try {  // as `boidloop run` evaluates a profile after the last --set
-        io::loop_profile(p);
-      } catch (const io::ConfigError& e) {
-        throw io::ConfigError(std::string("--set: ") + e.what());
-      }
-      return p;
+      cli::ConfigOptions o;  // as `boidloop run` reads its command line
+      o.sets = {assignment};
+      return cli::resolve_params(o);
     });
   }
   report("--set", tally, std::chrono::duration<double>(Clock::now() - t0).count());
