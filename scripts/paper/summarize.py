@@ -1,6 +1,6 @@
 """The numbers of docs/reproduction.md from the tables that `boidloop paper all` writes: Fig. 1's
 labels and corrugation indices per series, Fig. 2's label fractions per grid row and its transitions,
-Fig. 3's crossings, Fig. 4's growth rates and the scalings' fits, as Markdown.
+Fig. 3's crossings, Fig. 4's growth rates, the scalings' fits and the noise study, as Markdown.
 
     /usr/bin/python3 scripts/paper/summarize.py DIR
 """
@@ -153,8 +153,26 @@ def fig4(out):
     print()
 
 
+def noise(out):
+    """The noise study (docs/studies/noise.md), when DIR/noise/ holds it."""
+    if not os.path.isfile(f"{out}/noise/lines.csv"):
+        return
+    print("### Noise (`boidloop paper noise`)\n")
+    for name in ("noise", "noise_sparse"):
+        rows = read_table(f"{out}/noise/{name}.csv")
+        print(f"{name}: {rows[0]['y_key']} (rows) by d_align\n")
+        points_by_row(rows, "D_r t_R")
+    print("| preset | D_r t_R | D_r t_R / density | line | d_align from | to |")
+    print("|---|---|---|---|---|---|")
+    for r in read_table(f"{out}/noise/lines.csv"):
+        print(f"| {r['preset']} | {number(r['noise_rot']):.3g} | "
+              f"{number(r['noise_per_density']):.3g} | {r['line']} | "
+              f"{number(r['d_align_lo']):.2g} | {number(r['d_align_hi']):.2g} |")
+    print()
+
+
 def main(out):
-    for part in (fig1, fig2, fig3, fig4, scaling):
+    for part in (fig1, fig2, fig3, fig4, scaling, noise):
         part(out)
 
 
