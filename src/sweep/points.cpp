@@ -47,9 +47,13 @@ std::uint32_t line_of(const SweepSpec& spec, std::string_view key) {
   return it == spec.base_lines.end() ? 0 : it->second;
 }
 
-void set_varied(Params& p, const std::string& key, double value) {
+void set_varied(Params& p, const VariedKey& v, double value) {
   // Each value was checked against the key's range (a choice: its spellings) when read.
-  find_key(key)->set(p, value);
+  const KeySpec& spec = *find_key(v.key);
+  if (spec.type == KeyType::text)
+    spec.set_string(p, v.texts.at(static_cast<std::size_t>(value)));
+  else
+    spec.set(p, value);
 }
 
 void apply_derived(const SweepSpec& spec, RunPoint& r) {
@@ -140,7 +144,7 @@ void append_point(const SweepSpec& spec, int point, int width, const std::vector
   else if (base.params.gsd_every == 0)
     base.params.gsd_every = Params{}.gsd_every;
   for (std::size_t k = 0; k < spec.vary.size(); ++k) {
-    set_varied(base.params, spec.vary[k].key, values[k]);
+    set_varied(base.params, spec.vary[k], values[k]);
     base.varied.emplace_back(spec.vary[k].key, values[k]);
   }
   apply_derived(spec, base);
@@ -151,7 +155,8 @@ void append_point(const SweepSpec& spec, int point, int width, const std::vector
     r.dir_name = dir_name(point, width, replica, per_point);
     r.params.seed = derived_seed(spec.seed, point, replica);
     // Replicas 0 .. K-1 from the first start, K .. 2K-1 from the second, ...
-    if (!spec.starts.empty()) set_varied(r.params, "start", spec.starts[replica / spec.replicas]);
+    if (!spec.starts.empty())
+      find_key("start")->set(r.params, spec.starts[replica / spec.replicas]);
     if (replica % spec.replicas == 0) check_point(spec, r);
     runs.push_back(std::move(r));
   }

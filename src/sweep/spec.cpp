@@ -150,8 +150,10 @@ class SpecReader {
     const auto it = std::find_if(s.vary.begin(), s.vary.end(),
                                  [&](const VariedKey& v) { return v.key == s.refine.key; });
     if (it == s.vary.end()) fail(s.refine_line, what + ": not a [vary] key");
-    if (find_key(s.refine.key)->type == KeyType::choice)
-      fail(s.refine_line, what + ": a choice key has nothing between its values");
+    const KeyType type = find_key(s.refine.key)->type;
+    if (type == KeyType::choice || type == KeyType::text)
+      fail(s.refine_line, what + ": a " + (type == KeyType::choice ? "choice" : "text") +
+                              " key has nothing between its values");
     for (const double v : it->values)
       if (!(v > 0))
         fail(it->line, "[vary." + s.refine.key + "] holds " + io::show_real(v) +
@@ -320,6 +322,25 @@ class SpecReader {
     return out;
   }
 
+  // A text key's list: each value a string or a list of numbers, as [base.*] takes it; whether a
+  // profile evaluates on the point's loop is checked point by point.
+  std::vector<std::string> texts(const std::string& what, const toml::node& node,
+                                 const KeySpec& spec) const {
+    const toml::array* a = node.as_array();
+    if (a == nullptr || a->empty())
+      fail(line_of(node), what + " values = " + io::show_value(node) +
+                              ": must be a non-empty list of texts, e.g. [\"1\", \"s\"]");
+    if (static_cast<double>(a->size()) > kMaxCount)
+      fail(line_of(node), what + " values: more than 1000000 values");
+    std::vector<std::string> out;
+    for (const toml::node& v : *a) {
+      Params scratch;
+      assign(scratch, spec, v, what + " value: ");
+      out.push_back(spec.get_string(scratch));
+    }
+    return out;
+  }
+
   // A list form: numbers (integers for integer keys) or, for a choice key, its spellings.
   std::vector<double> list(const std::string& what, const toml::node& node,
                            const KeySpec& spec) const {
@@ -353,9 +374,6 @@ class SpecReader {
                        "for several seeds per point");
       if (key == "start" && !s.starts.empty())
         fail(line, what + ": [sweep] starts sets the start of every run; vary one or the other");
-      if (spec->type == KeyType::text)
-        fail(line, what + ": " + key + " is a text (a profile along the loop): set it in [base." +
-                       str(spec->table) + "], one sweep per profile; it cannot be varied");
       const toml::table* t = v->as_table();
       if (t == nullptr)
         fail(line, "[vary] " + key + " = " + io::show_value(*v) + ": must be a table, e.g. " +
@@ -380,14 +398,23 @@ class SpecReader {
                        (forms.empty() ? std::string()
                                       : "; found " + str(forms[0]) + " and " + str(forms[1])));
       }
-      VariedKey vk2{key, {}, line};
+      VariedKey vk2{key, {}, line, {}};
       if (forms[0] == "values") {
         for (auto&& [fk, fv] : *t)
           if (fk.str() != "values")
             fail(line_of(fk),
                  "unknown key '" + str(fk.str()) + "' in " + what + " (a list has only values)");
-        vk2.values = list(what, *t->get("values"), *spec);
+        if (spec->type == KeyType::text) {
+          vk2.texts = texts(what, *t->get("values"), *spec);
+          for (std::size_t i = 0; i < vk2.texts.size(); ++i)
+            vk2.values.push_back(static_cast<double>(i));
+        } else {
+          vk2.values = list(what, *t->get("values"), *spec);
+        }
       } else {
+        if (spec->type == KeyType::text)
+          fail(line, what + ": " + key + " is a text (a profile along the loop); give its values " +
+                         "as a list, e.g. values = [\"1\", \"1 - 0.9*(s < 0.25)\"]");
         if (spec->type == KeyType::choice)
           fail(line, what + ": " + key + " is a choice (" + describe_range(*spec) +
                          "); give its values as a list");
@@ -396,7 +423,8 @@ class SpecReader {
       // Each value in the key's own range; cross-key rules are checked per point.
       for (const double x : vk2.values) {
         Params scratch;
-        if (spec->type == KeyType::choice) continue;  // spellings were checked by list()
+        if (spec->type != KeyType::real && spec->type != KeyType::integer)
+          continue;  // spellings and texts were checked by list() and texts()
         if (auto err = set_number(scratch, key, x)) fail(line, what + ": value " + *err);
       }
       for (const auto& other : s.vary)

@@ -18,11 +18,12 @@
 namespace boidloop::sweep {
 
 /// One [vary.KEY] table: the values of KEY in order (a choice key's values are the indices of its
-/// choices, as get_number() gives them).
+/// choices, as get_number() gives them; a text key's, the indices of `texts`).
 struct VariedKey {
   std::string key;
   std::vector<double> values;
-  std::uint32_t line = 0;  // of the [vary.KEY] header
+  std::uint32_t line = 0;          // of the [vary.KEY] header
+  std::vector<std::string> texts;  // a text key's values (profiles), in order
 };
 
 /// One [derived] entry: KEY = "expression over the point's keys".

@@ -117,6 +117,25 @@ TEST_F(SweepCommand, EachRunIsTheRunOfItsConfig) {
   EXPECT_DOUBLE_EQ(b["params"]["alpha_bend"].get<double>(), 1e-1);
 }
 
+TEST_F(SweepCommand, AVariedProfileIsEachRunsProfileAndAColumnOfResults) {
+  write("profiles.toml",
+        "[sweep]\nname = \"profiles\"\nseed = 3\n"
+        "[base.model]\nn_boids = 20\nn_nodes = 6\n[base.run]\nt_max = 0.2\n"
+        "[vary.alpha_bend_profile]\nvalues = [\"1\", [1, 0.1, 1, 1, 1, 1]]\n");
+  const CliResult r = sweep({"profiles.toml", "--out", "out", "--quiet"});
+  ASSERT_EQ(r.exit_code, 0) << r;
+  // The list holds commas, so its cell is quoted.
+  const std::string results = read("out/results.csv");
+  EXPECT_TRUE(contains(results, ",\"1, 0.1, 1, 1, 1, 1\",")) << results;
+  EXPECT_EQ(read_json("out/p0001-r0/summary.json")["params"]["alpha_bend_profile"],
+            "1, 0.1, 1, 1, 1, 1");
+  // Its config.toml repeats the run: the same profile, the same bits.
+  const CliResult again = run({"run", "out/p0001-r0/config.toml", "--out", "again", "--quiet"});
+  ASSERT_EQ(again.exit_code, 0) << again;
+  EXPECT_EQ(read("again/final_state.csv"), read("out/p0001-r0/final_state.csv"));
+  EXPECT_NE(read("out/p0000-r0/final_state.csv"), read("out/p0001-r0/final_state.csv"));
+}
+
 TEST_F(SweepCommand, ProgressLinesWhenNotATerminal) {
   write("tiny.toml", kSpec);
   const CliResult r = sweep({"tiny.toml", "--out", "out", "--jobs", "1"});

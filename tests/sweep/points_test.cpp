@@ -126,6 +126,23 @@ TEST(SweepPoints, ChoiceKeysAndTrajectories) {
   EXPECT_EQ(with_default[0].params.gsd_every, Params{}.gsd_every);
 }
 
+TEST(SweepPoints, AVariedProfileIsEachPointsTextAndIsEvaluatedOnItsLoop) {
+  const auto runs = runs_of(
+      "[vary.alpha_bend_profile]\nvalues = [\"1\", \"1 - 0.9*(s < 0.25)\"]\n"
+      "[vary.n_boids]\nvalues = [10, 20]\n");
+  ASSERT_EQ(runs.size(), 4u);
+  EXPECT_EQ(runs[0].params.alpha_bend_profile, "1");
+  EXPECT_EQ(runs[3].params.alpha_bend_profile, "1 - 0.9*(s < 0.25)");
+  EXPECT_EQ(runs[3].varied[0].first, "alpha_bend_profile");
+  EXPECT_EQ(runs[3].varied[0].second, 1.0);  // the text's index
+  // A list of per-node factors that does not fit a point's loop: the file, the line, the point.
+  const std::string err = error_of(
+      "[vary.n_nodes]\nvalues = [5, 6]\n[vary.mass_profile]\nvalues = [[1, 2, 2, 1, 1]]\n");
+  EXPECT_NE(err.find("s.toml:3"), std::string::npos) << err;
+  EXPECT_NE(err.find("point 1"), std::string::npos) << err;
+  EXPECT_NE(err.find("mass_profile"), std::string::npos) << err;
+}
+
 TEST(SweepPoints, NoVariedKeyIsOnePoint) {
   const auto runs = runs_of("[sweep]\nreplicas = 2\n");
   ASSERT_EQ(runs.size(), 2u);

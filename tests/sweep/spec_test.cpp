@@ -254,12 +254,25 @@ TEST(SweepSpec, DerivedKeyErrors) {
                        {"s.toml:2", "'mass_profile' is a text, not a number"}));
 }
 
-TEST(SweepSpec, AProfileIsSetInTheBaseAndNotVaried) {
+TEST(SweepSpec, AProfileIsSetInTheBaseOrVariedAsAListOfTexts) {
   const SweepSpec spec =
       parse_sweep_spec("[base.model]\nalpha_bend_profile = \"1 - 0.9*(s < 0.25)\"\n", "s.toml");
   EXPECT_EQ(spec.base.alpha_bend_profile, "1 - 0.9*(s < 0.25)");
-  EXPECT_TRUE(Mentions(error_of("[vary.mass_profile]\nvalues = [\"1\", \"s\"]\n"),
-                       {"s.toml:1", "set it in [base.model]", "cannot be varied"}));
+  const SweepSpec varied = parse(
+      "[base.model]\nn_nodes = 5\n[vary.mass_profile]\nvalues = [\"1\", \"1 + s\", [1, 2, 2, "
+      "1, 1]]\n");
+  ASSERT_EQ(varied.vary.size(), 1u);
+  EXPECT_EQ(varied.vary[0].texts, (std::vector<std::string>{"1", "1 + s", "1, 2, 2, 1, 1"}));
+  EXPECT_EQ(varied.vary[0].values, (std::vector<double>{0, 1, 2}));  // indices of the texts
+  EXPECT_TRUE(Mentions(error_of("[vary.mass_profile]\nlog = { min = 1, max = 2, count = 2 }\n"),
+                       {"s.toml:1", "mass_profile is a text", "give its values as a list"}));
+  EXPECT_TRUE(Mentions(error_of("[vary.mass_profile]\nvalues = [2]\n"),
+                       {"s.toml:2", "[vary.mass_profile] value"}));
+  EXPECT_TRUE(Mentions(error_of("[vary.mass_profile]\nvalues = []\n"),
+                       {"s.toml:2", "non-empty list of texts"}));
+  EXPECT_TRUE(Mentions(error_of("[sweep]\nrefine = { key = \"mass_profile\", until_factor = 2 }\n"
+                                "[vary.mass_profile]\nvalues = [\"1\", \"s\"]\n"),
+                       {"refine.key", "a text key has nothing between"}));
 }
 
 TEST(SweepSpec, MalformedTomlAndMissingFile) {
