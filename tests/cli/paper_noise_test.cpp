@@ -34,10 +34,10 @@ TEST(PaperNoise, EachRowGivesWhereTheGasEndsAndWhereTheBulletStarts) {
   // Quiet row: gas, circulating, bullet along d_align. Noisy row: gas up to 0.2, then a
   // sloshing flock, no bullet. Loudest row: gas everywhere, so no line at all.
   const std::vector<PresetRun> runs{
-      noise_run(0, 0, 0.01, "gas"),     noise_run(1, 0, 0.2, "circulating"),
-      noise_run(2, 0, 1.3, "bullet"),   noise_run(3, 0.8, 0.01, "gas"),
-      noise_run(4, 0.8, 0.2, "gas"),    noise_run(5, 0.8, 1.3, "sloshing"),
-      noise_run(6, 3, 0.01, "gas"),     noise_run(7, 3, 0.2, "gas"),
+      noise_run(0, 0, 0.01, "gas"),   noise_run(1, 0, 0.2, "circulating"),
+      noise_run(2, 0, 1.3, "bullet"), noise_run(3, 0.8, 0.01, "gas"),
+      noise_run(4, 0.8, 0.2, "gas"),  noise_run(5, 0.8, 1.3, "sloshing"),
+      noise_run(6, 3, 0.01, "gas"),   noise_run(7, 3, 0.2, "gas"),
       noise_run(8, 3, 1.3, "gas")};
   CsvTable t({"preset", "n_boids", "density", "noise_rot", "noise_per_density", "line",
               "d_align_lo", "d_align_hi"});
