@@ -21,8 +21,19 @@ namespace {
 
 constexpr std::string_view kLogPrefix = "log/";
 constexpr std::string_view kOwnLogPrefix = "log/boidloop/";
-constexpr std::string_view kPositionDouble = "log/boidloop/position_double";
-constexpr std::string_view kVelocityDouble = "log/boidloop/velocity_double";
+constexpr std::string_view kParticleLogPrefix = "log/particles/";
+constexpr std::string_view kPositionDouble = "log/particles/position_double";
+constexpr std::string_view kVelocityDouble = "log/particles/velocity_double";
+// Where files written before the exact copies were per-particle properties keep them.
+constexpr std::string_view kOldPositionDouble = "log/boidloop/position_double";
+constexpr std::string_view kOldVelocityDouble = "log/boidloop/velocity_double";
+
+// Whether a log chunk is an observable of the frame: not boidloop's own (time, origin) and not a
+// per-particle quantity (one with a single particle is 1x1 too).
+bool observable_log(std::string_view name) {
+  return name.starts_with(kLogPrefix) && !name.starts_with(kOwnLogPrefix) &&
+         !name.starts_with(kParticleLogPrefix);
+}
 
 constexpr std::array<std::string_view, 2> kParticleTypes{"boid", "node"};
 constexpr std::array<std::string_view, 1> kBondTypes{"spring"};
@@ -62,8 +73,7 @@ std::vector<std::string> frame0_log_names(const std::string& path) {
   if (r.n_frames() == 0) return names;
   for (const GsdChunkInfo* c : r.chunks(0)) {
     const std::string& name = r.name_of(*c);
-    if (name.starts_with(kLogPrefix) && !name.starts_with(kOwnLogPrefix) && c->n * c->m == 1)
-      names.push_back(name.substr(kLogPrefix.size()));
+    if (observable_log(name) && c->n * c->m == 1) names.push_back(name.substr(kLogPrefix.size()));
   }
   return names;
 }
@@ -100,6 +110,11 @@ struct FrameOut {
   }
 
   std::size_t particles() const { return nb + nn; }
+  // Particle i's mass: m_boid, else node i - nb's (m_node, or its own along a profiled loop).
+  double mass(std::size_t i) const {
+    if (i < nb) return options.boid_mass;
+    return options.node_masses.size() == nn ? options.node_masses[i - nb] : options.node_mass;
+  }
   std::size_t bonds() const { return nn >= 2 ? nn : 0; }
   bool boid(std::size_t i) const { return i < nb; }
   // Particle i: boid i, else node i - nb.
@@ -197,8 +212,8 @@ struct ChunkSpec {
   Rows per = Rows::fixed;
   std::uint64_t rows = 1;  // for Rows::fixed and Rows::names
   std::uint32_t cols = 1;
-  // Writes row i of the chunk.
-  void (*write_row)(const FrameOut&, std::size_t i, ChunkBytes&);
+  // Writes row i of the chunk; nullptr: read from older files, not written.
+  void (*write_row)(const FrameOut&, std::size_t i, ChunkBytes&) = nullptr;
   // Reads the chunk, already checked against its size; nullptr: not read back.
   void (*read)(FrameIn&, const GsdChunkInfo&) = nullptr;
   // Read only when the frame has particles (as every per-particle chunk is).
@@ -223,7 +238,7 @@ struct ChunkSpec {
 constexpr std::uint32_t kParticleTypesWidth = names_width(kParticleTypes);
 constexpr std::uint32_t kBondTypesWidth = names_width(kBondTypes);
 
-constexpr std::array<ChunkSpec, 18> kChunks{{
+constexpr std::array<ChunkSpec, 21> kChunks{{
     // configuration/
     {.name = "configuration/step",
      .type = GsdType::uint64,
@@ -282,6 +297,10 @@ constexpr std::array<ChunkSpec, 18> kChunks{{
      .write_row = [](const FrameOut& f, std::size_t i,
                      ChunkBytes& b) { b.integer(f.boid(i) ? 0 : 1); },
      .read = [](FrameIn& f, const GsdChunkInfo& c) { f.typeids = f.file.read_integers(c); }},
+    {.name = "particles/mass",
+     .type = GsdType::float32,
+     .per = Rows::particles,
+     .write_row = [](const FrameOut& f, std::size_t i, ChunkBytes& b) { b.number(f.mass(i)); }},
     {.name = "particles/diameter",
      .type = GsdType::float32,
      .per = Rows::particles,
@@ -352,7 +371,7 @@ constexpr std::array<ChunkSpec, 18> kChunks{{
            b.integer(f.nb + (i + 1) % f.nn);
          }},
 
-    // log/boidloop/: the time, the origin of the float positions, and the exact State
+    // log/boidloop/: the time and the origin of the float positions
     {.name = "log/boidloop/time",
      .type = GsdType::float64,
      .write_row = [](const FrameOut& f, std::size_t, ChunkBytes& b) { b.number(f.t); },
@@ -371,6 +390,7 @@ constexpr std::array<ChunkSpec, 18> kChunks{{
            f.ox = v[0];
            f.oy = v[1];
          }},
+    // log/particles/: the exact State, as per-particle quantities (OVITO loads them as properties)
     {.name = kPositionDouble,
      .type = GsdType::float64,
      .per = Rows::particles,
@@ -391,12 +411,33 @@ constexpr std::array<ChunkSpec, 18> kChunks{{
            b.number(f.vy(i));
          },
      .read = [](FrameIn& f, const GsdChunkInfo& c) { f.velocity = f.columns(c, true); }},
+    // Read only: the exact State of older files.
+    {.name = kOldPositionDouble,
+     .type = GsdType::float64,
+     .per = Rows::particles,
+     .cols = 2,
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.position = f.columns(c, true); },
+     .unless = kPositionDouble},
+    {.name = kOldVelocityDouble,
+     .type = GsdType::float64,
+     .per = Rows::particles,
+     .cols = 2,
+     .read = [](FrameIn& f, const GsdChunkInfo& c) { f.velocity = f.columns(c, true); },
+     .unless = kVelocityDouble},
 }};
 
 }  // namespace
 
 // ---------------------------------------------------------------------------------------------
 // Writer
+
+GsdWriterOptions gsd_writer_options(const Model& model) {
+  GsdWriterOptions o;
+  o.boid_mass = model.m_boid;
+  o.node_mass = model.m_node;
+  o.node_masses = model.m_nodes;
+  return o;
+}
 
 GsdWriter::GsdWriter(const std::string& path, bool append, GsdWriterOptions options)
     : options_(options),
@@ -409,8 +450,9 @@ void GsdWriter::write_frame(const State& s, double t, const GsdLog& log) {
   for (const auto& [name, value] : log) {
     if (name.empty() || name.find('\0') != std::string::npos)
       throw std::invalid_argument("GSD log name '" + name + "': empty or with a 0 byte");
-    if (name.starts_with(kOwnLogPrefix.substr(kLogPrefix.size())))
-      throw std::invalid_argument("GSD log name '" + name + "': boidloop/ is reserved");
+    if (!observable_log(std::string(kLogPrefix) + name))
+      throw std::invalid_argument("GSD log name '" + name +
+                                  "': boidloop/ and particles/ are reserved");
     if (!seen.insert(name).second)
       throw std::invalid_argument("GSD log name '" + name + "' given twice");
     if (file_.n_frames() > 0 &&
@@ -423,6 +465,7 @@ void GsdWriter::write_frame(const State& s, double t, const GsdLog& log) {
   const FrameOut frame(s, t, options_);
   ChunkBytes b(GsdType::uint8);
   for (const ChunkSpec& c : kChunks) {
+    if (c.write_row == nullptr) continue;  // read from older files only
     const std::uint64_t rows = c.rows_in(frame);
     if (rows == 0) continue;
     b.retype(c.type);
@@ -577,7 +620,7 @@ GsdFrame GsdReader::read_frame(std::int64_t frame_spec) const {
 
   for (const GsdChunkInfo* c : file_.chunks(in.frame)) {
     const std::string& name = file_.name_of(*c);
-    if (!name.starts_with(kLogPrefix) || name.starts_with(kOwnLogPrefix)) continue;
+    if (!observable_log(name)) continue;
     if (c->n * c->m != 1 || c->type == GsdType::character) continue;
     in.out.log.emplace_back(name.substr(kLogPrefix.size()), file_.read_doubles(*c).front());
   }

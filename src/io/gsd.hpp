@@ -9,6 +9,8 @@
 //   particles/N                     uint32  1x1  N = n_boids + n_nodes
 //   particles/types                 int8    2x5  "boid", "node"
 //   particles/typeid                uint32  Nx1  0 for boids, 1 for nodes
+//   particles/mass                  float   Nx1  GsdWriterOptions::boid_mass, node_mass (or
+//                                                node_masses, one per node)
 //   particles/diameter              float   Nx1  GsdWriterOptions::boid_diameter, node_diameter
 //   particles/position              float   Nx3  (x - cx, y - cy, 0)
 //   particles/orientation           float   Nx4  boids (cos a/2, 0, 0, sin a/2) with heading
@@ -21,10 +23,13 @@
 //                                                indices n_boids + i
 //   log/boidloop/time               float64 1x1  the time t given to write_frame
 //   log/boidloop/origin             float64 1x2  (cx, cy)
-//   log/boidloop/position_double    float64 Nx2  (x, y) exactly, not shifted
-//   log/boidloop/velocity_double    float64 Nx2  (vx, vy) exactly
+//   log/particles/position_double   float64 Nx2  (x, y) exactly, not shifted
+//   log/particles/velocity_double   float64 Nx2  (vx, vy) exactly
 //   log/<name>                      float64 1x1  the caller's observables
-// Per-particle and per-bond chunks are left out when there are no particles or no bonds.
+// Per-particle and per-bond chunks are left out when there are no particles or no bonds. The
+// exact copies are per-particle quantities (log/particles/*) because that is where OVITO and
+// gsd.hoomd look for per-particle properties beyond the schema's; files written before kept them
+// as log/boidloop/position_double and velocity_double, which the reader still takes.
 //
 // Log names: the first frame of a file fixes them. A later frame may leave some out (they are
 // written as NaN) but may not add new ones, because gsd.hoomd (2.7) cannot read a frame that
@@ -43,6 +48,7 @@
 #include <utility>
 #include <vector>
 
+#include "core/model.hpp"
 #include "core/state.hpp"
 #include "io/gsd_file.hpp"
 
@@ -52,10 +58,17 @@ inline constexpr std::string_view kGsdSchema = "hoomd";
 inline constexpr std::uint32_t kGsdSchemaVersion = gsd_version(1, 4);
 
 struct GsdWriterOptions {
-  double min_box = 0.0;         // the box edge is at least this
-  float boid_diameter = 0.05f;  // particles/diameter, for viewers
+  double min_box = 0.0;  // the box edge is at least this
+  // particles/mass: the schema's default is 1 for every particle, which is not the model's.
+  double boid_mass = 1.0;                // Model::m_boid = 1 / N_boids
+  double node_mass = 1.0;                // Model::m_node = mass_ratio / N_nodes
+  std::vector<double> node_masses = {};  // one per node where the loop varies (Model::m_nodes)
+  float boid_diameter = 0.05f;           // particles/diameter, for viewers
   float node_diameter = 0.03f;
 };
+
+/// The options of a run's trajectory: the particles' masses of `model`.
+GsdWriterOptions gsd_writer_options(const Model& model);
 
 /// Observables of one frame: name (written as "log/<name>") and value.
 using GsdLog = std::vector<std::pair<std::string, double>>;
@@ -70,8 +83,13 @@ class GsdWriter {
   explicit GsdWriter(const std::string& path, bool append = false, GsdWriterOptions options = {});
 
   /// Writes `s` at time `t` with the observables `log` (names non-empty, unique, without 0 bytes,
-  /// not starting with "boidloop/", and after the file's first frame among that frame's names).
+  /// not starting with "boidloop/" or "particles/", and after the file's first frame among that
+  /// frame's names).
   void write_frame(const State& s, double t, const GsdLog& log = {});
+
+  /// The log names of the file's first frame, once it has one (empty before): those a later frame
+  /// may give.
+  const std::vector<std::string>& log_names() const { return log_names_; }
 
   std::int64_t n_frames() const { return file_.n_frames(); }
   const std::string& path() const { return file_.path(); }
@@ -92,7 +110,7 @@ struct GsdFrame {
   double time = 0.0;   // log/boidloop/time; NaN when the frame has none
   bool exact = false;  // positions and velocities came from the float64 chunks
   double box = 0.0;    // configuration/box L_x
-  GsdLog log;          // scalar log/<name> chunks other than log/boidloop/*, in name-list order
+  GsdLog log;  // scalar log/<name> chunks but log/boidloop/* and log/particles/*, name-list order
 };
 
 /// Reads trajectories written by GsdWriter, and HOOMD files whose particle types are "boid" and

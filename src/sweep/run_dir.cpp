@@ -14,6 +14,7 @@
 #include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
+#include "io/frame_log.hpp"
 #include "io/gsd.hpp"
 #include "io/loop_profile.hpp"
 #include "io/modes_csv.hpp"
@@ -34,37 +35,24 @@ struct Simulated {
   State last_good;  // the state written as final_state.csv and checkpoint.bin
 };
 
-constexpr const char* kModeLogFirst = "modes/loop_rotation";
-
-// The frame's observables, and its complex boundary modes as modes/re_M and modes/im_M (left out
-// when `with_modes` is false: a trajectory continued from frames written without them).
-io::GsdLog frame_log(const Observables& o, const ModeSample& modes, bool with_modes) {
-  io::GsdLog log = {{"mean_speed", o.mean_speed},
-                    {"polarization", o.polarization},
-                    {"boid_tangential", o.boid_tangential},
-                    {"node_tangential", o.node_tangential},
-                    {"perimeter", o.perimeter},
-                    {"area", o.area},
-                    {"escaped", static_cast<double>(o.escaped)}};
-  if (!with_modes) return log;
-  log.emplace_back(kModeLogFirst, modes.rotation);
-  for (std::size_t m = 1; m < modes.c.size(); ++m) {
-    const std::string n = std::to_string(m);
-    std::string re = "modes/re_", im = "modes/im_";
-    re += n;
-    im += n;
-    log.emplace_back(re, modes.c[m].real());
-    log.emplace_back(im, modes.c[m].imag());
-  }
+// The frame's log (io/frame_log.hpp), kept to the names of the file's first frame once it has
+// one: a trajectory continued from frames written with fewer observables goes on with those.
+io::GsdLog trajectory_log(const ClassifySample& sample, const ModeSample& modes,
+                          const io::GsdWriter& gsd) {
+  io::GsdLog log = io::frame_log(sample, modes);
+  if (gsd.n_frames() == 0) return log;
+  const std::vector<std::string>& names = gsd.log_names();
+  std::erase_if(log, [&](const auto& e) {
+    return std::find(names.begin(), names.end(), e.first) == names.end();
+  });
   return log;
 }
 
 // Copies the frames of `from` before step `first` that the run which did not stop would have
 // written (multiples of gsd_every) into `gsd`, when `from` ends at the start state bit for bit;
-// false, copying nothing, when it does not (another run's file, or none). `with_modes` tells
-// whether the copied frames log the modes (a file written before they were logged does not).
+// false, copying nothing, when it does not (another run's file, or none).
 bool copy_prior_frames(const std::string& from, const State& start, const Params& p,
-                       io::GsdWriter& gsd, bool& with_modes) {
+                       io::GsdWriter& gsd) {
   std::error_code ec;
   if (from.empty() || !fs::is_regular_file(from, ec)) return false;
   const io::GsdReader in(from);
@@ -74,16 +62,10 @@ bool copy_prior_frames(const std::string& from, const State& start, const Params
       end.vy != start.vy || end.nx != start.nx || end.ny != start.ny || end.ux != start.ux ||
       end.uy != start.uy)
     return false;
-  bool first = true;
   for (std::int64_t k = 0; k + 1 < in.n_frames(); ++k) {
     const io::GsdFrame f = in.read_frame(k);
-    if (f.state.step < start.step && f.state.step % p.gsd_every == 0) {
-      if (first)
-        with_modes = std::any_of(f.log.begin(), f.log.end(),
-                                 [](const auto& e) { return e.first == kModeLogFirst; });
-      first = false;
+    if (f.state.step < start.step && f.state.step % p.gsd_every == 0)
       gsd.write_frame(f.state, f.time, f.log);
-    }
   }
   return true;
 }
@@ -133,7 +115,7 @@ void append_mode_history(ModeSeries& ms, const TimeSeries& ts, const std::string
 // uninterrupted one would have. A run without a past also records its first step; one with a
 // past (`continued`, `frames_continued`) has it already where the grid has it.
 Simulated simulate(Simulation& sim, TimeSeries& ts, ModeSeries& ms, io::GsdWriter* gsd,
-                   bool continued, bool frames_continued, bool log_modes, const RunDirOptions& o) {
+                   bool continued, bool frames_continued, const RunDirOptions& o) {
   const Params& p = sim.params();
   const std::int64_t end = steps_for(p.t_max, p.dt);
   const std::int64_t first = sim.step_count();
@@ -152,7 +134,7 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, ModeSeries& ms, io::GsdWrite
     r.last_good = s;
     if (frame)
       gsd->write_frame(s, sim.time(),
-                       frame_log(ts.samples().back().obs, ms.samples().back(), log_modes));
+                       trajectory_log(ts.samples().back(), ms.samples().back(), *gsd));
     if (o.progress) o.progress(s.step - first);
   };
   r.last_good = sim.state();  // until a sample replaces it (a restart may not record its start)
@@ -210,15 +192,15 @@ RunDirResult run_in_dir(const fs::path& target, const Params& p, std::optional<S
   TimeSeries ts(ObserveOptions{p.border_band});
   append_history(ts, o.history, first, p);
   std::optional<io::GsdWriter> gsd;
-  bool frames_continued = false, log_modes = true;
+  bool frames_continued = false;
   if (p.gsd_every > 0) {
-    gsd.emplace(files.trajectory().string());
-    frames_continued = copy_prior_frames(o.history_trajectory, sim.state(), p, *gsd, log_modes);
+    gsd.emplace(files.trajectory().string(), false, io::gsd_writer_options(sim.model()));
+    frames_continued = copy_prior_frames(o.history_trajectory, sim.state(), p, *gsd);
   }
   ModeSeries ms;  // a checkpoint keeps no modes: the history's come from the stopped run's file
   append_mode_history(ms, ts, o.history_trajectory, first);
-  Simulated r = simulate(sim, ts, ms, gsd ? &*gsd : nullptr, !o.history.empty(), frames_continued,
-                         log_modes, o);
+  Simulated r =
+      simulate(sim, ts, ms, gsd ? &*gsd : nullptr, !o.history.empty(), frames_continued, o);
   if (gsd) gsd->close();
   r.info.init = o.init;
   RunDirResult out;

@@ -121,7 +121,7 @@ void expect_frame(const GsdReader& r, std::int64_t f) {
 }
 
 TEST_F(Gsd, RoundTripsManyFramesExactly) {
-  const GsdReader r(make("t.gsd", 60));  // 60 x 22 chunks: the index grows several times
+  const GsdReader r(make("t.gsd", 60));  // 60 x 21 chunks: the index grows several times
   ASSERT_EQ(r.n_frames(), 60);
   EXPECT_EQ(r.incomplete_frames(), 0);
   EXPECT_EQ(r.file().schema(), "hoomd");
@@ -199,9 +199,95 @@ TEST_F(Gsd, WritesTheHoomdChunks) {
     EXPECT_EQ(group[2 * i + 1], static_cast<std::int64_t>(nb + (i + 1) % nn));
   }
   EXPECT_EQ(file.read_integers(*get("bonds/typeid")), std::vector<std::int64_t>(nn, 0));
-  EXPECT_EQ(get("log/boidloop/position_double")->type, GsdType::float64);
-  EXPECT_EQ(get("log/boidloop/position_double")->m, 2u);
+  // The exact doubles, as per-particle quantities: (x, y) and (vx, vy) of each particle.
+  const auto exact_pos = file.read_doubles(*get("log/particles/position_double"));
+  const auto exact_vel = file.read_doubles(*get("log/particles/velocity_double"));
+  EXPECT_EQ(get("log/particles/position_double")->type, GsdType::float64);
+  EXPECT_EQ(get("log/particles/position_double")->n, n);
+  EXPECT_EQ(get("log/particles/position_double")->m, 2u);
+  ASSERT_EQ(exact_pos.size(), 2 * n);
+  ASSERT_EQ(exact_vel.size(), 2 * n);
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(exact_pos[2 * i], i < nb ? s.x[i] : s.nx[i - nb]);
+    EXPECT_EQ(exact_pos[2 * i + 1], i < nb ? s.y[i] : s.ny[i - nb]);
+    EXPECT_EQ(exact_vel[2 * i], i < nb ? s.vx[i] : s.ux[i - nb]);
+    EXPECT_EQ(exact_vel[2 * i + 1], i < nb ? s.vy[i] : s.uy[i - nb]);
+  }
+  EXPECT_EQ(file.find(f, "log/boidloop/position_double"), nullptr);  // one copy only
+  // Without masses given, the schema's default.
+  EXPECT_EQ(file.read_doubles(*get("particles/mass")), std::vector<double>(n, 1.0));
+  EXPECT_EQ(get("particles/mass")->type, GsdType::float32);
   EXPECT_EQ(file.read_doubles(*get("log/energy")), std::vector<double>{1.5 * 2 + 0.1});
+}
+
+// particles/mass: every particle had mass 1 in OVITO, the schema's default; the model's boids
+// weigh 1/N_boids and its nodes mass_ratio/N_nodes each (Table I: 0.0025 and 0.0667).
+TEST_F(Gsd, WritesTheModelsMasses) {
+  Params p;  // Table I: 400 boids, 150 nodes, mass ratio 10
+  const GsdWriterOptions table1 = gsd_writer_options(derive(p));
+  EXPECT_EQ(table1.boid_mass, 1.0 / 400);
+  EXPECT_EQ(table1.node_mass, 10.0 / 150);
+  EXPECT_TRUE(table1.node_masses.empty());
+  {
+    GsdWriterOptions o;
+    o.boid_mass = 0.0025;
+    o.node_mass = 10.0 / 23;
+    GsdWriter w(path("uniform.gsd"), false, o);
+    w.write_frame(make_state(0), 0);
+    o.node_masses.assign(23, 0.0);
+    for (int i = 0; i < 23; ++i) o.node_masses[i] = 0.01 * (i + 1);
+    GsdWriter v(path("profiled.gsd"), false, o);
+    v.write_frame(make_state(0), 0);
+  }
+  const auto masses = [&](const std::string& name) {
+    const GsdFileReader f(path(name));
+    return f.read_doubles(*f.find(0, "particles/mass"));
+  };
+  const auto uniform = masses("uniform.gsd");
+  ASSERT_EQ(uniform.size(), 60u);
+  for (std::size_t i = 0; i < 60; ++i)
+    EXPECT_EQ(uniform[i], static_cast<float>(i < 37 ? 0.0025 : 10.0 / 23)) << i;
+  const auto profiled = masses("profiled.gsd");
+  ASSERT_EQ(profiled.size(), 60u);
+  for (std::size_t i = 37; i < 60; ++i)
+    EXPECT_EQ(profiled[i], static_cast<float>(0.01 * static_cast<double>(i - 36))) << i;
+}
+
+// Files written when the exact doubles were log/boidloop/position_double and velocity_double
+// still read back to the bit.
+TEST_F(Gsd, ReadsTheExactDoublesOfOlderFiles) {
+  const State s = make_state(4, 3, 2);
+  const auto f64 = [](const std::vector<double>& a, const std::vector<double>& b,
+                      const std::vector<double>& c, const std::vector<double>& d) {
+    std::string bytes;
+    const auto put = [&](double v) {
+      const auto u = std::bit_cast<std::uint64_t>(v);
+      for (int i = 0; i < 8; ++i) bytes.push_back(static_cast<char>(u >> (8 * i)));
+    };
+    for (std::size_t i = 0; i < a.size(); ++i) put(a[i]), put(b[i]);
+    for (std::size_t i = 0; i < c.size(); ++i) put(c[i]), put(d[i]);
+    return bytes;
+  };
+  const auto p = path("old.gsd");
+  {
+    GsdFileWriter w(p, false, "boidloop", "hoomd", gsd_version(1, 4));
+    w.write_chunk("configuration/step", GsdType::uint64, 1, 1,
+                  std::string("\x28\0\0\0\0\0\0\0", 8));
+    w.write_chunk("configuration/dimensions", GsdType::uint8, 1, 1, "\2");
+    w.write_chunk("particles/N", GsdType::uint32, 1, 1, std::string("\5\0\0\0", 4));
+    w.write_chunk("particles/types", GsdType::int8, 2, 5, std::string("boid\0node\0", 10));
+    w.write_chunk("particles/typeid", GsdType::uint32, 5, 1,
+                  std::string("\0\0\0\0\0\0\0\0\0\0\0\0\1\0\0\0\1\0\0\0", 20));
+    w.write_chunk("log/boidloop/position_double", GsdType::float64, 5, 2,
+                  f64(s.x, s.y, s.nx, s.ny));
+    w.write_chunk("log/boidloop/velocity_double", GsdType::float64, 5, 2,
+                  f64(s.vx, s.vy, s.ux, s.uy));
+    w.end_frame();
+  }
+  const GsdFrame got = GsdReader(p).read_frame(0);
+  EXPECT_TRUE(got.exact);
+  EXPECT_EQ(got.state, s);
+  EXPECT_TRUE(got.log.empty());
 }
 
 TEST_F(Gsd, BoxHoldsEveryParticleAndMinBox) {
@@ -353,6 +439,7 @@ TEST_F(Gsd, RejectsBadLogNamesAndStates) {
   const State s = make_state(0);
   EXPECT_THROW(w.write_frame(s, 0, {{"", 1}}), std::invalid_argument);
   EXPECT_THROW(w.write_frame(s, 0, {{"boidloop/time", 1}}), std::invalid_argument);
+  EXPECT_THROW(w.write_frame(s, 0, {{"particles/mass", 1}}), std::invalid_argument);
   EXPECT_THROW(w.write_frame(s, 0, {{"a", 1}, {"a", 2}}), std::invalid_argument);
   State bad = s;
   bad.vx.pop_back();

@@ -73,6 +73,27 @@ TEST(TimeseriesCsv, EveryRowHasTheHeadersColumnsAndReadsBackExactly) {
   EXPECT_FALSE(std::getline(in, line)) << "an extra line: " << line;
 }
 
+// The header is built from the same list as the rows, so the two cannot disagree.
+TEST(TimeseriesCsv, TheHeaderNamesTheSampleColumns) {
+  const auto columns = csv_fields(timeseries_header());
+  const auto values = sample_columns(ClassifySample{});
+  ASSERT_EQ(columns.size(), values.size() + 2);
+  for (std::size_t k = 0; k < values.size(); ++k) EXPECT_EQ(columns[k + 2], values[k].name);
+}
+
+// A count stays an integer however large: the shortest form of 100000.0 is "1e+05".
+TEST(TimeseriesCsv, CountsAreWrittenAsIntegers) {
+  TimeSeries ts;
+  ClassifySample s;
+  s.obs.escaped = 100000;
+  ts.append(s);
+  std::stringstream in(timeseries_to_csv(ts));
+  std::string line;
+  std::getline(in, line);
+  std::getline(in, line);
+  EXPECT_EQ(csv_fields(line)[12], "100000");
+}
+
 TEST(TimeseriesCsv, StepsAndTimesFollowTheSamples) {
   const TimeSeries ts = series();
   ASSERT_EQ(ts.samples().size(), 2u);

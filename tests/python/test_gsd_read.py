@@ -92,6 +92,7 @@ def test_particles(trajectory, expected):
         assert p.velocity.shape == (n, 3) and p.velocity.dtype == numpy.float32
         assert p.orientation.shape == (n, 4)
         assert numpy.all(p.diameter > 0)
+        assert p.mass.dtype == numpy.float32 and numpy.all(p.mass == 1)  # no masses given
 
         exact = positions(e)
         origin = exact[nb:].mean(axis=0)
@@ -125,12 +126,13 @@ def test_bonds_close_the_loop(trajectory, expected):
 def test_exact_copies_and_logs(trajectory, expected):
     for i, e in enumerate(expected):
         log = trajectory[i].log
-        pos = numpy.asarray(log["boidloop/position_double"])
-        vel = numpy.asarray(log["boidloop/velocity_double"])
+        pos = numpy.asarray(log["particles/position_double"])
+        vel = numpy.asarray(log["particles/velocity_double"])
         assert pos.dtype == numpy.float64 and vel.dtype == numpy.float64
         assert numpy.array_equal(pos, positions(e)), f"frame {i}: positions not bit-exact"
         assert numpy.array_equal(vel, velocities(e)), f"frame {i}: velocities not bit-exact"
         assert float(numpy.asarray(log["boidloop/time"]).reshape(-1)[0]) == e["time"]
+        assert not any(k.startswith("boidloop/") and k.endswith("_double") for k in log)
         assert set(e["log"]) == {"energy", "polar_order", "extra"}
         for name, value in e["log"].items():
             got = numpy.asarray(log[name])

@@ -12,7 +12,11 @@
 #include <string>
 #include <vector>
 
+#include "analysis/classify.hpp"
 #include "core/errors.hpp"
+#include "io/checkpoint.hpp"
+#include "io/frame_log.hpp"
+#include "io/gsd.hpp"
 
 namespace boidloop::sweep {
 namespace {
@@ -63,11 +67,55 @@ TEST_F(RunDirTest, WritesTheFilesOfRun) {
   for (std::size_t i = 1; i < progress.size(); ++i) EXPECT_GT(progress[i], progress[i - 1]);
 }
 
+// The trajectory's frames hold the model's masses and log every observable of timeseries.csv and
+// the boundary modes (io/frame_log.hpp).
 TEST_F(RunDirTest, TrajectoryWhenAsked) {
   Params p = tiny();
   p.gsd_every = 10;
   run_in_dir(dir_, p, std::nullopt, {});
-  EXPECT_TRUE(fs::is_regular_file(dir_ / "trajectory.gsd"));
+  ASSERT_TRUE(fs::is_regular_file(dir_ / "trajectory.gsd"));
+  const io::GsdReader r((dir_ / "trajectory.gsd").string());
+  ASSERT_EQ(r.n_frames(), 3);  // steps 0, 10, 20
+  const State last = r.read_state(-1);
+  const io::GsdLog want = io::frame_log(make_sample(last, 0.1), ModeSample{});
+  const io::GsdLog got = r.read_frame(-1).log;
+  ASSERT_EQ(got.size(), 21 + 1 + 2 * 40u);
+  for (std::size_t k = 0; k < 21; ++k) EXPECT_EQ(got[k], want[k]) << got[k].first;
+  const auto mass = r.file().read_doubles(*r.file().find(2, "particles/mass"));
+  ASSERT_EQ(mass.size(), 80u);
+  EXPECT_EQ(mass.front(), static_cast<float>(1.0 / 20));
+  EXPECT_EQ(mass.back(), static_cast<float>(10.0 / 60));
+}
+
+// A restart beside a trajectory written when frames logged fewer observables goes on logging
+// those: a GSD file's first frame fixes its log names.
+TEST_F(RunDirTest, ATrajectoryWithFewerObservablesGoesOnWithThem) {
+  Params p = tiny();
+  p.gsd_every = 10;
+  p.t_max = 0.05;  // 10 steps
+  const fs::path first = dir_ / "first", old = dir_ / "old.gsd";
+  run_in_dir(first, p, std::nullopt, {});
+  {
+    const io::GsdReader in((first / "trajectory.gsd").string());
+    io::GsdWriter out(old.string());
+    for (std::int64_t k = 0; k < in.n_frames(); ++k) {
+      const io::GsdFrame f = in.read_frame(k);
+      out.write_frame(f.state, f.time, {{"mean_speed", 1.0}, {"area", 2.0}});
+    }
+  }
+  const io::Checkpoint c = io::read_checkpoint((first / "checkpoint.bin").string());
+  RunDirOptions o;
+  o.history = c.samples;
+  o.history_trajectory = old.string();
+  p.t_max = 0.1;
+  run_in_dir(dir_ / "more", p, c.state, o);
+  const io::GsdReader r((dir_ / "more" / "trajectory.gsd").string());
+  ASSERT_EQ(r.n_frames(), 3);
+  EXPECT_EQ(r.read_frame(0).log, (io::GsdLog{{"mean_speed", 1.0}, {"area", 2.0}}));
+  const io::GsdLog last = r.read_frame(2).log;
+  ASSERT_EQ(last.size(), 2u);
+  EXPECT_EQ(last[0].first, "mean_speed");
+  EXPECT_EQ(last[0].second, observe(r.read_state(2)).mean_speed);
 }
 
 TEST_F(RunDirTest, SameBitsWhateverTheThreads) {

@@ -1,0 +1,15 @@
+#pragma once
+// The observables a trajectory frame logs (log/<name> in trajectory.gsd): every column of
+// timeseries.csv after step and t, under the same name and with the same value, then the complex
+// boundary modes of modes.csv as modes/loop_rotation, modes/re_M and modes/im_M (M = 1..m_max).
+
+#include "analysis/classify.hpp"
+#include "analysis/mode_series.hpp"
+#include "io/gsd.hpp"
+
+namespace boidloop::io {
+
+/// The log of the frame whose time-series sample is `s` and whose modes are `modes`.
+GsdLog frame_log(const ClassifySample& s, const ModeSample& modes);
+
+}  // namespace boidloop::io
