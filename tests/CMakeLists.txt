@@ -49,6 +49,25 @@ if(BOIDLOOP_APPS)
     TIMEOUT 300)
 endif()
 
+# `cmake --install` of this build into a folder of the build: the command, its man page and its
+# bash completion, each naming every command.
+if(TARGET boidloop)
+  add_test(NAME cli_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/install_check.sh ${CMAKE_COMMAND}
+                   ${CMAKE_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/install_check)
+  set_tests_properties(cli_install PROPERTIES TIMEOUT 120)
+endif()
+
+# The trajectory of `boidloop run` as gsd.hoomd reads it, each field against the run's CSVs.
+if(BOIDLOOP_APPS)
+  add_test(NAME python_gsd_run
+           COMMAND ${BOIDLOOP_PYTHON} -m pytest -q -p no:cacheprovider
+                   ${CMAKE_CURRENT_SOURCE_DIR}/python/test_run_trajectory.py)
+  set_tests_properties(python_gsd_run PROPERTIES
+    ENVIRONMENT "BOIDLOOP_EXE=$<TARGET_FILE:boidloop>;PYTHONDONTWRITEBYTECODE=1;OMP_NUM_THREADS=2;OMP_WAIT_POLICY=passive"
+    TIMEOUT 300)
+endif()
+
 # The Python module's pytest suite (python/tests): boidloop imported from the build tree, the
 # boidloop command for the reference run its states are compared with, and this build tree for
 # the pip install test. Passive OpenMP waits: idle OpenMP threads otherwise spin after each

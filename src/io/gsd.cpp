@@ -24,7 +24,7 @@ constexpr std::string_view kOwnLogPrefix = "log/boidloop/";
 constexpr std::string_view kParticleLogPrefix = "log/particles/";
 constexpr std::string_view kPositionDouble = "log/particles/position_double";
 constexpr std::string_view kVelocityDouble = "log/particles/velocity_double";
-// Where files written before the exact copies were per-particle properties keep them.
+// Where older files keep the exact copies; the reader still takes them.
 constexpr std::string_view kOldPositionDouble = "log/boidloop/position_double";
 constexpr std::string_view kOldVelocityDouble = "log/boidloop/velocity_double";
 

@@ -28,8 +28,8 @@
 //   log/<name>                      float64 1x1  the caller's observables
 // Per-particle and per-bond chunks are left out when there are no particles or no bonds. The
 // exact copies are per-particle quantities (log/particles/*) because that is where OVITO and
-// gsd.hoomd look for per-particle properties beyond the schema's; files written before kept them
-// as log/boidloop/position_double and velocity_double, which the reader still takes.
+// gsd.hoomd look for per-particle properties beyond the schema's; older files hold them as
+// log/boidloop/position_double and velocity_double, which the reader still takes.
 //
 // Log names: the first frame of a file fixes them. A later frame may leave some out (they are
 // written as NaN) but may not add new ones, because gsd.hoomd (2.7) cannot read a frame that

@@ -419,6 +419,66 @@ TEST_F(RunCommand, NoWarnSilencesOneWarningAndRefusesAnUnknownOne) {
   expect_bad_input(bad, {"--no-warn A11", "did you mean A10?"}, out());
 }
 
+// A warning's line: "  A8: ...".
+std::string indented(const std::string& id) {
+  std::string line = "  ";
+  line += id;
+  line += ':';
+  return line;
+}
+
+// Several at once, as a comma list or the option repeated; a name that is no warning is refused
+// with the list of those there are.
+TEST_F(RunCommand, NoWarnTakesAListAndNamesTheWarningsThereAre) {
+  // A loop of soft springs breaks A8 (springs far from rest) beside Table I's A10.
+  const auto soft = [&](std::vector<std::string> no_warn, const std::string& name) {
+    std::vector<std::string> args = {"run", "--set", "t_max=0.05", "--set", "k_spring=1"};
+    args.insert(args.end(), no_warn.begin(), no_warn.end());
+    args.insert(args.end(), {"--out", path(name).string()});
+    const auto r = run(args);
+    EXPECT_EQ(r.exit_code, 0) << r;
+    return r.err;
+  };
+  const std::string loud = soft({}, "loud");
+  EXPECT_TRUE(contains(loud, indented("A8")) && contains(loud, indented("A10"))) << loud;
+  const std::string one = soft({"--no-warn", "A10"}, "one");
+  EXPECT_TRUE(contains(one, indented("A8"))) << one;
+  EXPECT_FALSE(contains(one, "A10")) << one;
+  EXPECT_FALSE(contains(soft({"--no-warn", "A10,A8"}, "comma"), "warning"));
+  EXPECT_FALSE(contains(soft({"--no-warn", "A8", "--no-warn", "A10"}, "repeated"), "warning"));
+
+  const auto unknown = run_short({"--no-warn", "A10,bogus"});
+  expect_bad_input(unknown,
+                   {"--no-warn bogus", "not a warning", "the warnings are A3, A5, A6, A8, A9, A10"},
+                   out());
+  EXPECT_FALSE(contains(unknown.err, "did you mean")) << unknown;
+}
+
+// On a terminal, --no-warn keeps the progress bar that --quiet hides (run under script(1), which
+// gives the run a pseudo-terminal).
+TEST_F(RunCommand, NoWarnKeepsTheProgressBarOnATerminal) {
+  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1)";
+  const auto on_terminal = [&](const std::string& options, const std::string& name) {
+    std::string cmd = "cd '";
+    cmd += dir().string();
+    cmd += "' && script -qec \"'";
+    cmd += testing::boidloop_exe();
+    cmd += "' run --set t_max=0.5 " + options + " --out " + name;
+    cmd += "\" /dev/null < /dev/null > " + name + ".txt 2>&1";
+    EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    return read(name + ".txt");
+  };
+  const std::string loud = on_terminal("", "loud");
+  EXPECT_TRUE(contains(loud, "A10:")) << loud;
+  EXPECT_TRUE(contains(loud, "100%")) << loud;
+  const std::string no_warn = on_terminal("--no-warn A10", "no_warn");
+  EXPECT_FALSE(contains(no_warn, "warning")) << no_warn;
+  EXPECT_TRUE(contains(no_warn, "100%")) << no_warn;  // the progress bar, to the end
+  const std::string quiet = on_terminal("--quiet", "quiet");
+  EXPECT_FALSE(contains(quiet, "warning")) << quiet;
+  EXPECT_FALSE(contains(quiet, "100%")) << quiet;
+}
+
 // ---- Runs that work ----
 
 TEST_F(RunCommand, ShortRunWritesAllFiles) {
