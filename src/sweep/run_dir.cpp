@@ -21,6 +21,7 @@
 #include "io/staged_dir.hpp"
 #include "io/state_csv.hpp"
 #include "io/timeseries_csv.hpp"
+#include "io/trajectory_log.hpp"
 #include "render/snapshot.hpp"
 
 namespace boidloop::sweep {
@@ -33,31 +34,6 @@ struct Simulated {
   io::RunInfo info;
   State last_good;  // the state written as final_state.csv and checkpoint.bin
 };
-
-constexpr const char* kModeLogFirst = "modes/loop_rotation";
-
-// The frame's observables, and its complex boundary modes as modes/re_M and modes/im_M (left out
-// when `with_modes` is false: a trajectory continued from frames written without them).
-io::GsdLog frame_log(const Observables& o, const ModeSample& modes, bool with_modes) {
-  io::GsdLog log = {{"mean_speed", o.mean_speed},
-                    {"polarization", o.polarization},
-                    {"boid_tangential", o.boid_tangential},
-                    {"node_tangential", o.node_tangential},
-                    {"perimeter", o.perimeter},
-                    {"area", o.area},
-                    {"escaped", static_cast<double>(o.escaped)}};
-  if (!with_modes) return log;
-  log.emplace_back(kModeLogFirst, modes.rotation);
-  for (std::size_t m = 1; m < modes.c.size(); ++m) {
-    const std::string n = std::to_string(m);
-    std::string re = "modes/re_", im = "modes/im_";
-    re += n;
-    im += n;
-    log.emplace_back(re, modes.c[m].real());
-    log.emplace_back(im, modes.c[m].imag());
-  }
-  return log;
-}
 
 // Copies the frames of `from` before step `first` that the run which did not stop would have
 // written (multiples of gsd_every) into `gsd`, when `from` ends at the start state bit for bit;
@@ -79,8 +55,9 @@ bool copy_prior_frames(const std::string& from, const State& start, const Params
     const io::GsdFrame f = in.read_frame(k);
     if (f.state.step < start.step && f.state.step % p.gsd_every == 0) {
       if (first)
-        with_modes = std::any_of(f.log.begin(), f.log.end(),
-                                 [](const auto& e) { return e.first == kModeLogFirst; });
+        with_modes = std::any_of(f.log.begin(), f.log.end(), [](const auto& e) {
+          return e.first == io::kTrajectoryModeLogFirst;
+        });
       first = false;
       gsd.write_frame(f.state, f.time, f.log);
     }
@@ -152,7 +129,7 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, ModeSeries& ms, io::GsdWrite
     r.last_good = s;
     if (frame)
       gsd->write_frame(s, sim.time(),
-                       frame_log(ts.samples().back().obs, ms.samples().back(), log_modes));
+                       io::trajectory_log(ts.samples().back().obs, ms.samples().back(), log_modes));
     if (o.progress) o.progress(s.step - first);
   };
   r.last_good = sim.state();  // until a sample replaces it (a restart may not record its start)
