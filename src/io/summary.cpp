@@ -105,6 +105,7 @@ nlohmann::json locomotion_json(const Locomotion& l) {
             {"lag_max", number(f.lag_max)},
             {"reason", f.reason}}}};
 }
+}  // namespace
 
 nlohmann::json classification_json(const Classification& c) {
   const ClassifyThresholds& t = c.thresholds;
@@ -141,7 +142,6 @@ nlohmann::json classification_json(const Classification& c) {
             {"min_duration", t.min_duration},
             {"min_samples", t.min_samples}}}};
 }
-}  // namespace
 
 nlohmann::json analysis_json(const RunAnalysis& a) {
   const WindowMeans& w = a.means;

@@ -32,6 +32,10 @@ nlohmann::json constraints_json(const Params& p);
 
 nlohmann::json observables_json(const Observables& o);
 
+/// The state labels with the window means ("numbers") and the thresholds behind them: the
+/// "classification" of analysis_json.
+nlohmann::json classification_json(const Classification& c);
+
 /// Window means, classification with its numbers and thresholds, dominant mode, growth fits and
 /// linear theory.
 nlohmann::json analysis_json(const RunAnalysis& a);

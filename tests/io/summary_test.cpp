@@ -105,5 +105,16 @@ TEST(Summary, AnalysisKeepsTheClassifiersThresholds) {
   EXPECT_EQ(j["classification"]["thresholds"]["circle_max"].get<double>(), 0.0123);
 }
 
+TEST(Summary, ClassificationAloneIsTheAnalysisOne) {
+  RunAnalysis a;
+  a.classification.flock = "bullet";
+  a.classification.polarization = 0.93;
+  a.classification.thresholds = thresholds_from(Params{});
+  const nlohmann::json c = classification_json(a.classification);
+  EXPECT_EQ(c, analysis_json(a)["classification"]);
+  EXPECT_EQ(c["flock"], "bullet");
+  EXPECT_EQ(c["numbers"]["polarization"].get<double>(), 0.93);
+}
+
 }  // namespace
 }  // namespace boidloop::io
