@@ -2,6 +2,7 @@
 
 #include "bindings.hpp"
 #include "core/checks.hpp"
+#include "core/errors.hpp"
 #include "io/config.hpp"
 #include "io/state_csv.hpp"
 
@@ -14,6 +15,14 @@ PYBIND11_MODULE(_boidloop, m) {
   py::register_exception<boidloop::io::ConfigError>(m, "ConfigError", PyExc_ValueError);
   py::register_exception<boidloop::io::FormatError>(m, "FormatError", PyExc_ValueError);
   py::register_exception<boidloop::NonFiniteError>(m, "NonFiniteError", PyExc_RuntimeError);
+  // A file that cannot be written (a trajectory, a checkpoint) is the OSError Python code expects.
+  py::register_exception_translator([](std::exception_ptr e) {
+    try {
+      if (e) std::rethrow_exception(e);
+    } catch (const boidloop::EnvironmentError& err) {
+      PyErr_SetString(PyExc_OSError, err.what());
+    }
+  });
   bp::bind_params(m);
   bp::bind_state(m);
   bp::bind_samples(m);

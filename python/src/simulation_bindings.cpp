@@ -4,21 +4,26 @@
 
 #include <pybind11/functional.h>
 #include <pybind11/stl.h>
+#include <pybind11/stl/filesystem.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 
+#include "analysis/mode_series.hpp"
 #include "analysis/timeseries.hpp"
 #include "bindings.hpp"
 #include "core/model.hpp"
 #include "core/simulation.hpp"
+#include "io/atomic_file.hpp"
 #include "io/checkpoint.hpp"
 #include "io/config.hpp"
 #include "io/gsd.hpp"
 #include "io/loop_profile.hpp"
+#include "io/trajectory_log.hpp"
 
 namespace boidloop::python {
 
@@ -83,6 +88,7 @@ class PySimulation {
 
   void set_threads(int n) {
     check_idle();
+    check_not_in_callback("setting threads");
     if (n < 1 || n > kMaxThreads)
       throw py::value_error("threads = " + std::to_string(n) + ": must be in [1, " +
                             std::to_string(kMaxThreads) + "]");
@@ -91,6 +97,7 @@ class PySimulation {
 
   void set_params(const Params& p) {
     check_idle();
+    check_not_in_callback("setting params");
     LoopProfile f = io::loop_profile(p);
     sim_.set_params(stable(p, f, allow_unstable_), std::move(f));
     samples_ = TimeSeries(ObserveOptions{p.border_band});
@@ -98,11 +105,13 @@ class PySimulation {
 
   void clear_samples() {
     check_idle();
+    check_not_in_callback("clear_samples()");
     samples_ = TimeSeries(ObserveOptions{sim_.params().border_band});
   }
 
   void step(std::int64_t n) {
     check_idle();
+    check_not_in_callback("step()");
     if (n < 0) throw py::value_error("n = " + std::to_string(n) + ": must be >= 0");
     const std::int64_t end = sim_.state().step + n;
     while (sim_.state().step < end) {
@@ -111,41 +120,53 @@ class PySimulation {
     }
   }
 
-  // To step round(t/dt) as `boidloop run` does, recording a sample at the start, every
-  // sample_every steps counted from step 0, and at the end.
-  void run(std::optional<double> t, const std::optional<py::function>& progress,
+  // To step round(t/dt) (or `steps` more) as `boidloop run` does, recording a sample at the
+  // start, every sample_every steps counted from step 0, at every trajectory frame and at the end;
+  // frames go where `boidloop run` writes them (every gsd_every steps from step 0, the first and
+  // the last), so that the same Params and seed give the same bytes.
+  void run(const py::object& self, std::optional<double> t, std::optional<std::int64_t> steps,
+           const std::optional<std::filesystem::path>& trajectory,
+           std::optional<std::int64_t> every, const std::optional<py::function>& callback,
+           const std::optional<py::function>& progress,
            std::optional<std::int64_t> progress_every) {
     check_idle();
+    check_not_in_callback("run()");
     const Params& p = sim_.params();
-    Params with_t = p;
-    if (t) {
-      if (auto err = set_number(with_t, "t_max", *t)) throw py::value_error("t: " + *err);
-    }
-    const std::int64_t end = steps_for(with_t.t_max, p.dt);
     const std::int64_t first = sim_.state().step;
-    if (first > end)
-      throw py::value_error("t = " + std::to_string(with_t.t_max) +
-                            ": the simulation is already at t = " + std::to_string(sim_.time()));
+    const std::int64_t end = end_step(t, steps);
     const std::int64_t total = end - first;
-    const std::int64_t every = progress_every.value_or(std::max<std::int64_t>(1, total / 100));
-    if (every < 1)
-      throw py::value_error("progress_every = " + std::to_string(every) + ": must be >= 1");
-    if (samples_.empty() || samples_.samples().back().step != first) record();
-    std::int64_t next_report = first + every;
+    const std::int64_t report =
+        positive("progress_every", progress_every, std::max<std::int64_t>(1, total / 100));
+    const std::int64_t call = positive("every", every, p.sample_every);
+    if (trajectory && p.gsd_every == 0)
+      throw py::value_error("trajectory: gsd_every = 0 writes no frames; set gsd_every > 0");
+    Frames frames(trajectory);
+    // A run that goes on from the last one's end has its first sample already.
+    const bool sampled = !samples_.empty() && samples_.samples().back().step == first;
+    if (!sampled || frames.writer) record(!sampled, frames.writer ? &*frames.writer : nullptr);
+    std::int64_t next_report = first + report;
     while (sim_.state().step < end) {
       const std::int64_t s = sim_.state().step;
-      const std::int64_t next_sample = (s / p.sample_every + 1) * p.sample_every;
-      const std::int64_t stop = std::min({end, next_sample, next_report, s + kChunk});
-      advance(stop - s, stop == next_sample || stop == end);
+      const std::int64_t next_sample = next_multiple(s, p.sample_every);
+      const std::int64_t next_frame = frames.writer ? next_multiple(s, p.gsd_every) : end;
+      const std::int64_t next_call = callback ? next_multiple(s, call) : end;
+      const std::int64_t stop =
+          std::min({end, next_sample, next_frame, next_call, next_report, s + kChunk});
+      const bool frame = frames.writer && (stop == next_frame || stop == end);
+      advance(stop - s, stop == next_sample || stop == end || frame,
+              frame ? &*frames.writer : nullptr);
+      if (callback && (stop == next_call || stop == end)) call_back(*callback, self);
       if (progress && (stop == next_report || stop == end)) (*progress)(stop - first, total);
-      if (stop == next_report) next_report += every;
+      if (stop == next_report) next_report += report;
       check_signals();
     }
+    frames.commit();
   }
 
  private:
-  // Set while the GIL is released for stepping. Only code holding the GIL reads or writes it, so
-  // another Python thread that reaches this simulation meanwhile sees it and is refused, instead
+  // Sets a flag for its lifetime: busy_ while the GIL is released for stepping, in_callback_
+  // while run()'s callback runs. Only code holding the GIL reads or writes them, so another
+  // Python thread that reaches this simulation while it steps sees busy_ and is refused, instead
   // of racing with the step.
   class Busy {
    public:
@@ -165,17 +186,106 @@ class PySimulation {
           "return");
   }
 
-  void advance(std::int64_t n, bool sample_after) {
+  // A trajectory written to a temporary name beside `path` and renamed onto it when the run
+  // ends, also when an exception stops it: the file then holds the frames written so far.
+  struct Frames {
+    explicit Frames(const std::optional<std::filesystem::path>& path) {
+      if (!path) return;
+      path_ = *path;
+      tmp_ = io::temporary_name(path_);
+      writer.emplace(tmp_.string());
+    }
+    ~Frames() {
+      if (!writer) return;
+      try {
+        commit();
+      } catch (const std::exception&) {
+        std::error_code ec;
+        std::filesystem::remove(tmp_, ec);  // the run's own exception is the one to report
+      }
+    }
+    Frames(const Frames&) = delete;
+    Frames& operator=(const Frames&) = delete;
+
+    void commit() {
+      if (!writer) return;
+      writer->close();
+      writer.reset();
+      io::commit_file(tmp_, path_);
+    }
+
+    std::optional<io::GsdWriter> writer;
+
+   private:
+    std::filesystem::path path_, tmp_;
+  };
+
+  // The step run() ends at: round(t/dt) as `boidloop run` ends at round(t_max/dt), or `steps`
+  // more than now.
+  std::int64_t end_step(std::optional<double> t, std::optional<std::int64_t> steps) const {
+    const std::int64_t now = sim_.state().step;
+    if (steps) {
+      if (t) throw py::value_error("run(): give t or steps, not both");
+      if (*steps < 0) throw py::value_error("steps = " + std::to_string(*steps) + ": must be >= 0");
+      return now + *steps;
+    }
+    Params with_t = sim_.params();
+    if (t) {
+      if (auto err = set_number(with_t, "t_max", *t)) throw py::value_error("t: " + *err);
+    }
+    const std::int64_t end = steps_for(with_t.t_max, with_t.dt);
+    if (now > end)
+      throw py::value_error("t = " + shown(with_t.t_max) +
+                            ": the simulation is already at t = " + shown(sim_.time()));
+    return end;
+  }
+
+  static std::int64_t positive(const char* name, std::optional<std::int64_t> given,
+                               std::int64_t fallback) {
+    const std::int64_t v = given.value_or(fallback);
+    if (v < 1)
+      throw py::value_error(std::string(name) + " = " + std::to_string(v) + ": must be >= 1");
+    return v;
+  }
+
+  static std::int64_t next_multiple(std::int64_t s, std::int64_t k) { return (s / k + 1) * k; }
+
+  // The callback sees the simulation between two steps; stepping it or changing its params from
+  // there would move the run's end and grid under its feet, so those raise meanwhile.
+  void call_back(const py::function& f, const py::object& self) {
+    Busy guard(in_callback_);
+    f(self);
+  }
+
+  void check_not_in_callback(const char* what) const {
+    if (in_callback_)
+      throw std::runtime_error(std::string(what) +
+                               " from run()'s callback: the callback may read the simulation, "
+                               "not step it or change it");
+  }
+
+  void advance(std::int64_t n, bool sample_after, io::GsdWriter* frame = nullptr) {
     Busy busy(busy_);
     py::gil_scoped_release free;
     sim_.advance(n);
     if (sample_after) samples_.record(sim_.state(), sim_.params().dt);
+    if (frame) write_frame(*frame);
   }
 
-  void record() {
+  void record(bool sample, io::GsdWriter* frame) {
     Busy busy(busy_);
     py::gil_scoped_release free;
-    samples_.record(sim_.state(), sim_.params().dt);
+    if (sample) samples_.record(sim_.state(), sim_.params().dt);
+    if (frame) write_frame(*frame);
+  }
+
+  // The frame of the last sample recorded (that of the current state), logged as `boidloop run`
+  // logs it.
+  void write_frame(io::GsdWriter& w) {
+    ModeSeries modes;
+    modes.record(sim_.state(), sim_.params().dt);
+    w.write_frame(sim_.state(), sim_.time(),
+                  io::trajectory_log(samples_.samples().back().obs, modes.samples().back()));
   }
 
   static void check_signals() {
@@ -186,6 +296,7 @@ class PySimulation {
   TimeSeries samples_;
   bool allow_unstable_;
   bool busy_ = false;
+  bool in_callback_ = false;
 };
 
 // Any Python value, so that a seed of the wrong type gets the message of the seed key.
@@ -261,14 +372,36 @@ void bind_simulation(py::module_& m) {
                  "continues it bit for bit.");
   cls.def("step", &PySimulation::step, py::arg("n") = 1,
           "Takes n steps (no samples are recorded).");
-  cls.def("run", &PySimulation::run, py::arg("t") = py::none(), py::arg("progress") = py::none(),
-          py::arg("progress_every") = py::none(),
-          "Steps until time t (default params.t_max), i.e. to step round(t/dt), recording a "
-          "sample (observables and Fourier modes) at the start, every sample_every steps and at "
-          "the end, as `boidloop run` does for timeseries.csv. progress(done, total) is called "
-          "every progress_every steps (default: 1% of the run) and at the end; an exception it "
-          "raises, or Ctrl-C, stops the run between two steps. NonFiniteError when the state "
-          "becomes non-finite: the state is then that of the failed step.");
+  cls.def(
+      "run",
+      [](const py::object& self, std::optional<double> t, std::optional<std::int64_t> steps,
+         const std::optional<std::filesystem::path>& trajectory, std::optional<std::int64_t> every,
+         const std::optional<py::function>& callback, const std::optional<py::function>& progress,
+         std::optional<std::int64_t> progress_every) {
+        self.cast<PySimulation&>().run(self, t, steps, trajectory, every, callback, progress,
+                                       progress_every);
+      },
+      py::arg("t") = py::none(), py::kw_only(), py::arg("steps") = py::none(),
+      py::arg("trajectory") = py::none(), py::arg("every") = py::none(),
+      py::arg("callback") = py::none(), py::arg("progress") = py::none(),
+      py::arg("progress_every") = py::none(),
+      "Steps until time t (in t_R; default params.t_max), i.e. to step round(t/dt), or `steps` "
+      "more steps, recording a sample (observables and Fourier modes) at the start, every "
+      "sample_every steps and at the end, as `boidloop run` does for timeseries.csv.\n\n"
+      "trajectory: a path; the run writes a GSD trajectory there, the frames `boidloop run` "
+      "writes (the first, every params.gsd_every steps counted from step 0, the last) with the "
+      "same logs, so that a fresh Simulation(params, seed) run to params.t_max gives the bytes "
+      "of that run's trajectory.gsd. Each frame also records a sample. The file is written "
+      "under a temporary name and renamed when the run ends (also when an exception stops it, "
+      "with the frames so far).\n"
+      "callback(sim): called with this simulation after every `every` steps (the steps that are "
+      "multiples of every, counted from step 0; default params.sample_every) and after the "
+      "last; it may read the simulation, not step it.\n"
+      "progress(done, total): called every progress_every steps (default: 1% of the run) and at "
+      "the end.\n\n"
+      "An exception raised by a callback, or Ctrl-C, stops the run between two steps with a "
+      "consistent state. NonFiniteError when the state becomes non-finite: the state is then "
+      "that of the failed step.");
   cls.def(
       "save_checkpoint",
       [](const PySimulation& s, const std::string& path) {

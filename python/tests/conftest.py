@@ -20,15 +20,19 @@ def boidloop_exe():
     return value
 
 
-@pytest.fixture(scope="session")
-def cli_run(tmp_path_factory):
-    """The output directory of `boidloop run` for REFERENCE_SETS and REFERENCE_SEED."""
-    out = tmp_path_factory.mktemp("cli") / "run"
-    cmd = [boidloop_exe(), "run", "--out", str(out), "--seed", str(REFERENCE_SEED), "--quiet"]
-    for key, value in REFERENCE_SETS.items():
+def run_cli(out, sets, seed):
+    """Runs `boidloop run --out OUT --seed SEED --set KEY=VALUE...`; returns OUT as a Path."""
+    cmd = [boidloop_exe(), "run", "--out", str(out), "--seed", str(seed), "--quiet"]
+    for key, value in sets.items():
         cmd += ["--set", f"{key}={value}"]
     subprocess.run(cmd, check=True, timeout=120)
     return pathlib.Path(out)
+
+
+@pytest.fixture(scope="session")
+def cli_run(tmp_path_factory):
+    """The output directory of `boidloop run` for REFERENCE_SETS and REFERENCE_SEED."""
+    return run_cli(tmp_path_factory.mktemp("cli") / "run", REFERENCE_SETS, REFERENCE_SEED)
 
 
 @pytest.fixture(scope="session")

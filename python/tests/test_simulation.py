@@ -9,7 +9,7 @@ import numpy
 import pytest
 
 import boidloop
-from conftest import REFERENCE_SEED, read_state_csv
+from conftest import REFERENCE_SEED, REFERENCE_SETS, read_state_csv, run_cli
 
 STEPS = 200  # t_max / dt of the reference run
 
@@ -121,10 +121,11 @@ def test_timeseries_matches_the_cli_timeseries_csv(finished, cli_run):
     assert ts["step"].dtype == numpy.int64
     assert ts["amplitude"].shape == (len(rows), 41) and ts["amplitude"].dtype == numpy.float64
     numpy.testing.assert_array_equal(ts["step"], [int(r["step"]) for r in rows])
-    for key in ("t", "polarization", "boid_tangential", "perimeter", "area"):
+    # Every column of the file, by its name, to the bit (the file has shortest round-trip digits).
+    for key in rows[0]:
         numpy.testing.assert_array_equal(ts[key], [float(r[key]) for r in rows], err_msg=key)
     band = ts["amplitude"][:, 3:8].sum(axis=1)
-    numpy.testing.assert_allclose(band, [float(r["band_3_7"]) for r in rows], rtol=1e-14)
+    numpy.testing.assert_allclose(band, ts["band_3_7"], rtol=1e-14)
 
 
 def test_progress_is_called_up_to_the_total_and_can_stop_the_run(reference_params):
@@ -198,3 +199,88 @@ def test_new_params_go_on_from_the_state_and_sizes_stay(reference_params):
         sim.params = reference_params.replace(n_boids=100)
     with pytest.raises(ValueError, match="500"):
         boidloop.Simulation(reference_params.replace(n_boids=500), state=before)
+
+
+def test_run_writes_the_bytes_of_the_cli_trajectory(cli_run, reference_params, tmp_path):
+    sim = boidloop.Simulation(reference_params, seed=REFERENCE_SEED)
+    out = tmp_path / "traj.gsd"
+    sim.run(trajectory=out)
+    expected = (cli_run / "trajectory.gsd").read_bytes()
+    assert len(expected) > 10000
+    assert out.read_bytes() == expected
+    assert not (tmp_path / "traj.gsd.tmp").exists()
+
+
+def test_frames_off_the_sample_grid_add_samples_as_the_cli_does(tmp_path, reference_params):
+    # Frames every 25 steps and samples every 10, to 0.6 t_R (120 steps): the CLI samples at
+    # each frame too, so its timeseries.csv has the steps of both grids and the last.
+    sets = dict(REFERENCE_SETS, t_max="0.6", gsd_every="25")
+    cli = run_cli(tmp_path / "cli", sets, REFERENCE_SEED)
+    sim = boidloop.Simulation(reference_params.replace(t_max=0.6, gsd_every=25),
+                              seed=REFERENCE_SEED)
+    sim.run(trajectory=str(tmp_path / "py.gsd"))
+    assert (tmp_path / "py.gsd").read_bytes() == (cli / "trajectory.gsd").read_bytes()
+    with open(cli / "timeseries.csv", encoding="utf-8") as f:
+        steps = [int(r["step"]) for r in csv.DictReader(f)]
+    assert steps == sorted(set(range(0, 121, 10)) | set(range(0, 121, 25)))
+    assert list(sim.timeseries()["step"]) == steps
+    frames = boidloop.Trajectory(str(tmp_path / "py.gsd"))
+    assert [frames[k].step for k in range(len(frames))] == [0, 25, 50, 75, 100, 120]
+
+
+def test_callback_sees_the_simulation_every_k_steps_and_at_the_end(reference_params):
+    seen = []
+
+    def look(sim):
+        seen.append((sim.step_count, sim.boid_positions.shape))
+
+    sim = boidloop.Simulation(reference_params)
+    sim.run(steps=130, every=40, callback=look)
+    assert seen == [(40, (400, 2)), (80, (400, 2)), (120, (400, 2)), (130, (400, 2))]
+    # Counted from step 0, as samples are: a run from step 130 calls back at 160, 200.
+    seen.clear()
+    sim.run(callback=look, every=40)
+    assert [s for s, _ in seen] == [160, 200]
+    # Every sample_every steps by default.
+    seen.clear()
+    boidloop.Simulation(reference_params).run(0.1, callback=look)
+    assert [s for s, _ in seen] == [10, 20]
+
+
+def test_the_callback_may_not_step_and_its_exception_stops_the_run(reference_params, tmp_path):
+    sim = boidloop.Simulation(reference_params)
+    with pytest.raises(RuntimeError, match="callback"):
+        sim.run(callback=lambda s: s.step(1), every=50)
+    assert sim.step_count == 50
+    assert sim.run(steps=0) is None and sim.step_count == 50  # usable again
+
+    def stop_at_100(s):
+        if s.step_count == 100:
+            raise KeyboardInterrupt
+
+    sim = boidloop.Simulation(reference_params)
+    out = tmp_path / "cut.gsd"
+    with pytest.raises(KeyboardInterrupt):
+        sim.run(trajectory=out, callback=stop_at_100, every=10)
+    assert sim.step_count == 100
+    # The frames written before the stop are there, whole, under the name asked for.
+    frames = boidloop.Trajectory(str(out))
+    assert [frames[k].step for k in range(len(frames))] == [0, 50, 100]
+    assert not (tmp_path / "cut.gsd.tmp").exists()
+
+
+def test_run_checks_its_arguments(reference_params, tmp_path):
+    sim = boidloop.Simulation(reference_params)
+    with pytest.raises(ValueError, match="not both"):
+        sim.run(0.5, steps=10)
+    with pytest.raises(ValueError, match="steps = -1"):
+        sim.run(steps=-1)
+    with pytest.raises(ValueError, match="every = 0"):
+        sim.run(callback=print, every=0)
+    with pytest.raises(ValueError, match="gsd_every = 0"):
+        boidloop.Simulation(reference_params.replace(gsd_every=0)).run(trajectory=tmp_path / "x")
+    with pytest.raises(OSError, match="nowhere"):
+        sim.run(trajectory=tmp_path / "nowhere" / "t.gsd")
+    with pytest.raises(TypeError):
+        sim.run(0.5, None)  # everything after t is keyword-only
+    assert sim.step_count == 0
