@@ -33,33 +33,11 @@ py::tuple fourier_modes(const py::handle& node_positions, int m_max, const std::
   return py::make_tuple(to_array(modes.amplitude), to_array(modes.phase));
 }
 
-py::dict classification_dict(const Classification& c) {
-  py::dict d;
-  d["flock"] = c.flock;
-  d["boundary"] = c.boundary;
-  d["sprocket_m"] = c.sprocket_m;
-  d["boundary_rotating"] = c.boundary_rotating;
-  d["reason"] = c.reason;
-  d["t_start"] = c.t_start;
-  d["t_end"] = c.t_end;
-  d["n_samples"] = c.n_samples;
-  d["max_escaped"] = c.max_escaped;
-  d["polarization"] = c.polarization;
-  d["dispersion"] = c.dispersion;
-  d["boid_tangential"] = c.boid_tangential;
-  d["angular_momentum"] = c.angular_momentum;
-  d["node_tangential"] = c.node_tangential;
-  d["border_fraction"] = c.border_fraction;
-  d["dominant_m"] = c.dominant_m;
-  d["dominant_relative"] = c.dominant_relative;
-  d["second_relative"] = c.second_relative;
-  return d;
-}
-
-// The analysis as summary.json holds it, key for key (io/summary.hpp), so that a notebook and a
-// run directory speak of the same quantities by the same names; undefined numbers are None.
-py::object analysis_object(const RunAnalysis& a) {
-  return py::module_::import("json").attr("loads")(io::analysis_json(a).dump());
+// The analysis and the classification as summary.json holds them, key for key (io/summary.hpp),
+// so that a notebook and a run directory speak of the same quantities by the same names;
+// undefined numbers are None.
+py::object from_json(const nlohmann::json& j) {
+  return py::module_::import("json").attr("loads")(j.dump());
 }
 
 // py::vectorize broadcasts the number arguments; Params goes by value because pybind11 2.10
@@ -115,13 +93,14 @@ void bind_analysis(py::module_& m) {
   m.def(
       "_classify",
       [](const std::vector<ClassifySample>& samples, const Params& p) {
-        return classification_dict(classify(window_of(samples, p.window), thresholds_from(p)));
+        return from_json(
+            io::classification_json(classify(window_of(samples, p.window), thresholds_from(p))));
       },
       py::arg("samples"), py::arg("params"));
   m.def(
       "_analyze",
       [](const std::vector<ClassifySample>& samples, const Params& p) {
-        return analysis_object(analyze_run(p, samples));
+        return from_json(io::analysis_json(analyze_run(p, samples)));
       },
       py::arg("samples"), py::arg("params"));
   bind_linear_theory(m);

@@ -8,6 +8,7 @@
 #include <string>
 #include <utility>
 
+#include "analysis/boundary_modes.hpp"
 #include "analysis/classify.hpp"
 #include "bindings.hpp"
 
@@ -15,7 +16,8 @@ namespace boidloop::python {
 
 namespace {
 
-// The fields of Observables by name, in the order of the struct.
+// The fields of Observables by name, in the order of the struct; the names are summary.json's
+// (io/summary.cpp, observables_json), so that a notebook and a run's files agree.
 struct ObservableField {
   const char* name;
   double Observables::*real;
@@ -33,8 +35,8 @@ constexpr ObservableField kObservableFields[] = {
     {"rotation", nullptr, &Observables::rotation},
     {"angular_momentum", &Observables::angular_momentum, nullptr},
     {"dispersion", &Observables::dispersion, nullptr},
-    {"area_ratio", &Observables::area_ratio, nullptr},
-    {"perimeter_ratio", &Observables::perimeter_ratio, nullptr},
+    {"area_over_piR2", &Observables::area_ratio, nullptr},
+    {"perimeter_over_2piR", &Observables::perimeter_ratio, nullptr},
     {"border_fraction", &Observables::border_fraction, nullptr},
     {"max_spring_strain", &Observables::max_spring_strain, nullptr},
 };
@@ -74,6 +76,25 @@ py::array_t<double> column(const py::dict& d, const char* key, int ndim, py::ssi
                           (ndim == 1 ? "1-d" : "2-d") + " array of numbers" +
                           (rows >= 0 ? " with " + std::to_string(rows) + " rows" : ""));
   return a;
+}
+
+// The columns of timeseries.csv that come from the modes (io/timeseries_csv.cpp): the band sums
+// of Fig. 4 and the dominant mode m >= 2 with its A_m / A_0.
+void add_mode_columns(py::dict& d, std::span<const ClassifySample> samples) {
+  const auto n = static_cast<py::ssize_t>(samples.size());
+  py::array_t<double> b37(n), b1020(n), dm(n), dr(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const BoundaryModes& modes = samples[static_cast<std::size_t>(i)].modes;
+    const DominantMode dom = dominant_mode(modes, 2);
+    b37.mutable_at(i) = band_sum(modes, 3, 7);
+    b1020.mutable_at(i) = band_sum(modes, 10, 20);
+    dm.mutable_at(i) = dom.m;
+    dr.mutable_at(i) = dom.relative;
+  }
+  d["band_3_7"] = b37;
+  d["band_10_20"] = b1020;
+  d["dominant_m"] = dm;
+  d["dominant_relative"] = dr;
 }
 
 }  // namespace
@@ -142,6 +163,7 @@ py::dict samples_to_dict(std::span<const ClassifySample> samples) {
   }
   d["centroid_x"] = cx;
   d["centroid_y"] = cy;
+  add_mode_columns(d, samples);
   d["amplitude"] = amplitude;
   d["phase"] = phase;
   return d;

@@ -78,7 +78,8 @@ def test_classify_a_bullet_in_a_circle_and_a_window_too_short():
     samples = [boidloop.sample(state, t=0.5 * i) for i in range(21)]  # 10 t_R
     c = boidloop.classify(samples)
     assert (c["flock"], c["boundary"], c["reason"]) == ("bullet", "circle", "")
-    assert c["n_samples"] == 21 and c["polarization"] == pytest.approx(1.0)
+    assert c["numbers"]["n_samples"] == 21
+    assert c["numbers"]["polarization"] == pytest.approx(1.0)
     short = boidloop.classify(samples[:4])
     assert short["flock"] == "unclassified" and short["reason"]
 
@@ -113,6 +114,33 @@ def test_analyze_names_its_numbers_as_summary_json_does(cli_run, reference_param
     assert shape(a) == shape(summary)
     assert a["linear_theory"] == summary["linear_theory"]
     assert a["classification"]["thresholds"] == summary["classification"]["thresholds"]
+
+
+def key_tree(d):
+    """The keys of nested dicts, recursively: {key: key_tree(value) or None}."""
+    return {k: key_tree(v) if isinstance(v, dict) else None for k, v in d.items()}
+
+
+def test_every_dict_has_the_keys_of_summary_json(cli_run, reference_params):
+    """One schema: analyze() is summary.json's "analysis", classify() its "classification",
+    observables() of the final state its "final", key for key at every depth."""
+    summary = json.loads((cli_run / "summary.json").read_text())
+    sim = boidloop.Simulation(reference_params, seed=7)
+    sim.run()
+    assert key_tree(boidloop.analyze(sim)) == key_tree(summary["analysis"])
+    assert key_tree(boidloop.classify(sim)) == key_tree(summary["analysis"]["classification"])
+    assert boidloop.classify(sim) == summary["analysis"]["classification"]
+    final = boidloop.observables(boidloop.load_run(cli_run).final_state)
+    assert key_tree(final) == key_tree(summary["final"])
+    for key, value in summary["final"].items():
+        if value is None:  # null in the file: not a number
+            assert math.isnan(final[key]), key
+        else:
+            assert final[key] == pytest.approx(value, rel=1e-15, abs=0), key
+    # summary.json's names for the window means, the dominant mode and the theory.
+    a = boidloop.analyze(sim)
+    assert {"averages", "dominant_mode", "linear_theory"} <= set(a)
+    assert not {"means", "dominant", "theory"} & set(a)
 
 
 def test_k_crit_at_defaults_and_phase_velocity_there():

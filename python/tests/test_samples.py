@@ -40,8 +40,8 @@ def test_a_bullet_built_from_columns_is_classified_as_one():
     n = 41  # 10 t_R at 0.25 t_R
     ts = {name: numpy.zeros(n) for name in boidloop.observables(boidloop.Simulation())}
     ts.update(t=numpy.linspace(0.0, 10.0, n), step=numpy.arange(n) * 50,
-              mean_speed=numpy.ones(n), polarization=numpy.ones(n), area_ratio=numpy.ones(n),
-              perimeter_ratio=numpy.ones(n), amplitude=numpy.zeros((n, 41)),
+              mean_speed=numpy.ones(n), polarization=numpy.ones(n), area_over_piR2=numpy.ones(n),
+              perimeter_over_2piR=numpy.ones(n), amplitude=numpy.zeros((n, 41)),
               phase=numpy.zeros((n, 41)))
     ts["amplitude"][:, 0] = 1.0
     c = boidloop.classify(ts)
