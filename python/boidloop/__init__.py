@@ -6,9 +6,16 @@ lengths are in R, velocities in v0 and times in t_R = R / v0.
     import boidloop
     sim = boidloop.Simulation(boidloop.Params(n_boids=200, d_align=0.5), seed=3)
     sim.run(10.0)                       # to t = 10 t_R, sampling every sample_every steps
+    sim.run(20.0, trajectory="traj.gsd", every=100, callback=print)   # as `boidloop run` writes
     sim.boid_positions                  # (200, 2) float64 copy
     ts = sim.timeseries()               # ts["t"], ts["amplitude"][:, m] = A_m(t) / R
     boidloop.classify(sim)              # {"flock": "circulating", "boundary": ..., ...}
+    run = boidloop.load_run("runs/x")   # summary, timeseries, modes, trajectory, frames
+    boidloop.plot.snapshot(ax, sim)     # and plot.band_sums(ax, run), on matplotlib axes
+
+The dictionaries have the keys of summary.json: analyze() is its "analysis", classify() its
+"analysis"/"classification", observables() its "final". In a notebook a Simulation and a Run
+show themselves as a picture (_repr_png_, _repr_html_).
 
 Arrays returned are always new float64 copies; nothing returned aliases a simulation's memory.
 Bad input raises a ValueError: a value out of range names the key, the value and the range; an
@@ -32,14 +39,30 @@ from ._boidloop import (  # noqa: F401  (the public API)
     loop_stability,
     read_state_csv,
 )
-from . import _boidloop
+import sys as _sys
+
+from . import _boidloop, _signatures, display, plot
 from .run import Run, load_run
 
 # help(), repr() and pickle name the classes where users import them from.
 for _cls in (ConfigError, FormatError, NonFiniteError, Params, ParamsTypeError, Sample,
              Simulation, State, Trajectory):
     _cls.__module__ = "boidloop"
+for _cls in (Params, Sample, Simulation, State, Trajectory):
+    _signatures.expose_class(_cls, "boidloop")
+for _cls in (ConfigError, FormatError, NonFiniteError, ParamsTypeError):
+    _signatures.exception_signature(_cls)
+for _mod in (linear_theory, loop_stability):
+    # help() and `import boidloop.linear_theory` find the submodules where users see them.
+    _mod.__name__ = "boidloop." + _mod.__name__.rsplit(".", 1)[1]
+    _sys.modules[_mod.__name__] = _mod
+    _signatures.expose_module(_mod, _mod.__name__)
+del _mod
+read_state_csv = _signatures.expose_function(read_state_csv, "boidloop")
 del _cls
+
+Simulation._repr_png_ = display.simulation_png
+Simulation._repr_html_ = display.simulation_html
 
 
 def _params_from_toml(text):
@@ -56,7 +79,7 @@ __all__ = [
     "analyze", "classify", "complex_modes", "fourier_modes", "linear_theory", "loop_stability",
     "mode_growth", "observables", "pressure_modes", "pressure_response", "sample",
     "wave_frequencies",
-    "load_run", "read_state_csv", "samples_from_timeseries", "timeseries",
+    "load_run", "plot", "read_state_csv", "samples_from_timeseries", "timeseries",
 ]
 
 
@@ -77,8 +100,10 @@ def _as_state(source):
 def observables(source, band=None):
     """Observables of one state, about the node centroid, as a dict of floats (ints for
     'escaped' and 'rotation'): mean_speed, polarization, boid_tangential, node_tangential,
-    perimeter, area, escaped, rotation, angular_momentum, dispersion, area_ratio,
-    perimeter_ratio, border_fraction, max_spring_strain.
+    perimeter, area, escaped, rotation, angular_momentum, dispersion, area_over_piR2,
+    perimeter_over_2piR, border_fraction, max_spring_strain and the loop's motion
+    (centroid_vx, centroid_vy, node_spin, loop_crossed): the keys of summary.json's "final".
+    Lengths in R, velocities in v0, angular velocities in 1/t_R.
 
     source: a Simulation, a State or a tuple of the four (N, 2) arrays. band: the width / R of
     the band along the loop that border_fraction counts (default: a Simulation's
@@ -161,9 +186,10 @@ def _samples_and_params(source, params):
 
 def classify(source, params=None):
     """The state of the flock and of the boundary over the last params.window t_R of samples, as
-    a dict: flock ("gas", "circulating", "bullet", "sloshing" or "unclassified"), boundary
-    ("circle", "oval", "sprocket", "irregular" or "unclassified"), sprocket_m, boundary_rotating,
-    reason, and the window means behind the labels (docs/classification.md).
+    summary.json's analysis.classification: flock ("gas", "circulating", "bullet", "sloshing" or
+    "unclassified"), boundary ("circle", "oval", "sprocket", "irregular" or "unclassified"),
+    sprocket_m, boundary_rotating, reason, "numbers" (the window means behind the labels, times
+    in t_R, velocities in v0) and "thresholds" (docs/classification.md).
 
     source: a Simulation (its recorded samples and params), a list of Sample in increasing t, or
     a dict of numpy arrays as Simulation.timeseries() returns.

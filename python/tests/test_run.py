@@ -40,6 +40,36 @@ def test_load_run_reads_every_file_of_a_run_directory(cli_run, reference_params)
     assert "completed" in repr(run)
 
 
+def test_modes_are_a_structured_array_of_modes_csv(cli_run):
+    run = boidloop.load_run(cli_run)
+    modes = run.modes
+    assert modes.dtype.names == ("step", "t", "loop_rotation", "c")
+    assert modes["c"].shape == (len(run.timeseries), 41) and modes["c"].dtype == numpy.complex128
+    with open(cli_run / "modes.csv", encoding="utf-8") as f:
+        rows = list(csv.DictReader(f))
+    numpy.testing.assert_array_equal(modes["step"], run.timeseries["step"])
+    for k in (0, len(rows) - 1):
+        assert modes["t"][k] == float(rows[k]["t"])
+        assert modes["loop_rotation"][k] == float(rows[k]["loop_rotation"])
+        assert modes["c"][k, 7] == complex(float(rows[k]["re_7"]), float(rows[k]["im_7"]))
+    assert numpy.isnan(modes["c"][:, 0]).all()
+    assert run.modes is modes  # read once
+
+
+def test_frames_read_the_trajectory_through_gsd_hoomd_on_access(cli_run):
+    with boidloop.load_run(cli_run) as run:
+        frames = run.frames
+        assert len(frames) == len(run.trajectory) == 5
+        last = frames[-1]
+        assert last.configuration.step == 200
+        exact = numpy.asarray(last.log["boidloop/position_double"])
+        n = run.params.n_boids
+        numpy.testing.assert_array_equal(exact[:n], run.trajectory[-1].boid_positions)
+        assert last.log["polarization"][0] == pytest.approx(run.timeseries["polarization"][-1])
+        assert run.frames is frames
+    assert run._frames is None  # closed by the with block
+
+
 def test_load_run_refuses_a_directory_without_a_summary(tmp_path):
     with pytest.raises(ValueError, match="summary.json"):
         boidloop.load_run(tmp_path)
