@@ -18,9 +18,9 @@ def readme_example():
     return section[start:section.index("```", start)]
 
 
-def test_readme_example_is_ten_lines_and_runs(tmp_path):
+def test_readme_example_is_eleven_lines_and_runs(tmp_path):
     code = readme_example()
-    assert len(code.strip().splitlines()) == 10
+    assert len(code.strip().splitlines()) == 11
     # The boidloop under test, wherever the example's working directory is.
     env = dict(os.environ, PYTHONPATH=str(pathlib.Path(boidloop.__file__).parents[1]))
     done = subprocess.run([sys.executable, "-c", code], cwd=tmp_path, env=env, check=True,
@@ -28,3 +28,4 @@ def test_readme_example_is_ten_lines_and_runs(tmp_path):
     lines = done.stdout.split()
     assert lines[-1] == "True"  # the checkpoint loads the same bits
     assert (tmp_path / "c.bin").is_file()
+    assert len(boidloop.Trajectory(str(tmp_path / "traj.gsd"))) == 5  # t = 10, 10.5, ..., 12
