@@ -93,7 +93,7 @@ class Run:
         """trajectory.gsd through gsd.hoomd (opened once, frames read when indexed), or None."""
         if self._frames is None and os.path.isfile(self.path("trajectory")):
             import gsd.hoomd  # python3-gsd; only this property needs it
-            self._frames = gsd.hoomd.open(self.path("trajectory"), "r")
+            self._frames = gsd.hoomd.open(self.path("trajectory"), "rb")
         return self._frames
 
     def close(self):

@@ -1,6 +1,7 @@
 """`pip install --no-build-isolation .` into a venv made with --system-site-packages, offline
-(--no-index), packaging the module of the build tree under test (BOIDLOOP_BUILD_DIR): the
-installed package imports without PYTHONPATH and gives the bits of the build tree's."""
+(--no-index), packaging the module of the build tree under test, named by BOIDLOOP_BUILD_DIR or
+found as the checkout's build/release: the installed package imports without PYTHONPATH and
+gives the bits of the build tree's."""
 
 import os
 import pathlib
@@ -39,18 +40,28 @@ def copy_sources(dest):
                     ignore=shutil.ignore_patterns("__pycache__"))
 
 
-def test_pip_install_into_a_system_site_packages_venv(tmp_path):
+@pytest.mark.parametrize("found_by", ["BOIDLOOP_BUILD_DIR", "build/release"])
+def test_pip_install_into_a_system_site_packages_venv(tmp_path, found_by):
     src = tmp_path / "src"
     copy_sources(src)
+    env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "BOIDLOOP_BUILD_DIR")}
+    env.update(PIP_DISABLE_PIP_VERSION_CHECK="1")
+    if found_by == "BOIDLOOP_BUILD_DIR":
+        env["BOIDLOOP_BUILD_DIR"] = build_dir()
+        expected = pathlib.Path(build_dir()).resolve()
+    else:
+        # A built checkout: its build/release is the tree under test.
+        (src / "build").mkdir()
+        (src / "build" / "release").symlink_to(pathlib.Path(build_dir()).resolve())
+        expected = src / "build" / "release"
     venv = tmp_path / "venv"
     subprocess.run(["/usr/bin/python3", "-m", "venv", "--system-site-packages", str(venv)],
                    check=True, timeout=120)
-    env = {k: v for k, v in os.environ.items() if k != "PYTHONPATH"}
-    env.update(BOIDLOOP_BUILD_DIR=build_dir(), PIP_DISABLE_PIP_VERSION_CHECK="1")
     python = str(venv / "bin" / "python")
-    subprocess.run([python, "-m", "pip", "install", "--no-build-isolation", "--no-index",
-                    "--no-cache-dir", "--quiet", str(src)], env=env, cwd=tmp_path, check=True,
-                   timeout=300)
+    done = subprocess.run([python, "-m", "pip", "install", "-v", "--no-build-isolation",
+                           "--no-index", "--no-cache-dir", str(src)], env=env, cwd=tmp_path,
+                          check=True, timeout=300, capture_output=True, text=True)
+    assert f"boidloop: the module of {expected}" in done.stdout
     done = subprocess.run([python, "-c", CHECK], env=env, cwd=tmp_path, check=True,
                           capture_output=True, text=True, timeout=60)
     where, digest = done.stdout.split()

@@ -59,7 +59,7 @@ def test_snapshot_of_a_simulation_is_labelled_and_many_boids_are_dots(ax):
 
 def test_a_gsd_frame_draws_as_its_exact_state(cli_run):
     traj = boidloop.Trajectory(str(cli_run / "trajectory.gsd"))
-    with gsd.hoomd.open(str(cli_run / "trajectory.gsd"), "r") as frames:
+    with gsd.hoomd.open(str(cli_run / "trajectory.gsd"), "rb") as frames:
         frame = frames[2]
         drawn = []
         for source in (frame, traj[2]):
