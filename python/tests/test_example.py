@@ -25,8 +25,11 @@ NOTEBOOK = EXAMPLE.parent / "notebook.py"
 
 def test_the_notebook_runs_as_a_script_on_a_cli_run(tmp_path, cli_run):
     out = tmp_path / "out"
+    import boidloop
+    # The boidloop under test, wherever the notebook's working directory is.
     env = dict(os.environ, MPLBACKEND="Agg", MPLCONFIGDIR=str(tmp_path / "mpl"),
-               BOIDLOOP_RUN=str(cli_run), BOIDLOOP_OUT=str(out))
+               BOIDLOOP_RUN=str(cli_run), BOIDLOOP_OUT=str(out),
+               PYTHONPATH=str(pathlib.Path(boidloop.__file__).parents[1]))
     done = subprocess.run([sys.executable, str(NOTEBOOK)], env=env, check=True, timeout=120,
                           capture_output=True, text=True, cwd=tmp_path)
     assert "state:" in done.stdout and "new frames" in done.stdout
@@ -34,6 +37,5 @@ def test_the_notebook_runs_as_a_script_on_a_cli_run(tmp_path, cli_run):
     assert "<img" in (out / "run.html").read_text()
     assert "boidloop.Simulation" in (out / "simulation.html").read_text()
     # 1 t_R more from the reference run's last frame (step 200): frames at 200, 250, ..., 400.
-    import boidloop
     more = boidloop.Trajectory(str(out / "more.gsd"))
     assert [more[k].step for k in range(len(more))] == [200, 250, 300, 350, 400]

@@ -46,22 +46,25 @@ def test_pip_install_into_a_system_site_packages_venv(tmp_path, found_by):
     copy_sources(src)
     env = {k: v for k, v in os.environ.items() if k not in ("PYTHONPATH", "BOIDLOOP_BUILD_DIR")}
     env.update(PIP_DISABLE_PIP_VERSION_CHECK="1")
+    tree = pathlib.Path(build_dir()).resolve()
     if found_by == "BOIDLOOP_BUILD_DIR":
-        env["BOIDLOOP_BUILD_DIR"] = build_dir()
-        expected = pathlib.Path(build_dir()).resolve()
+        env["BOIDLOOP_BUILD_DIR"] = str(tree)
     else:
         # A built checkout: its build/release is the tree under test.
         (src / "build").mkdir()
-        (src / "build" / "release").symlink_to(pathlib.Path(build_dir()).resolve())
-        expected = src / "build" / "release"
+        (src / "build" / "release").symlink_to(tree)
     venv = tmp_path / "venv"
     subprocess.run(["/usr/bin/python3", "-m", "venv", "--system-site-packages", str(venv)],
                    check=True, timeout=120)
     python = str(venv / "bin" / "python")
-    done = subprocess.run([python, "-m", "pip", "install", "-v", "--no-build-isolation",
-                           "--no-index", "--no-cache-dir", str(src)], env=env, cwd=tmp_path,
-                          check=True, timeout=300, capture_output=True, text=True)
-    assert f"boidloop: the module of {expected}" in done.stdout
+    subprocess.run([python, "-m", "pip", "install", "--no-build-isolation", "--no-index",
+                    "--no-cache-dir", "--quiet", str(src)], env=env, cwd=tmp_path, check=True,
+                   timeout=300)
+    # The tree's module itself, byte for byte, and no tree of setup.py's own configured.
+    (built,) = (tree / "python" / "boidloop").glob("_boidloop*.so")
+    (installed,) = (venv / "lib").glob(f"python*/site-packages/boidloop/{built.name}")
+    assert installed.read_bytes() == built.read_bytes()
+    assert not list(src.glob("build/temp*/cmake"))
     done = subprocess.run([python, "-c", CHECK], env=env, cwd=tmp_path, check=True,
                           capture_output=True, text=True, timeout=60)
     where, digest = done.stdout.split()

@@ -44,7 +44,7 @@ def test_snapshot_draws_the_loop_closed_and_each_boid_along_its_velocity(ax, cli
     assert ax.get_xlim() == pytest.approx((centre[0] - 1.5, centre[0] + 1.5))
     assert ax.get_ylim() == pytest.approx((centre[1] - 1.5, centre[1] + 1.5))
     assert ax.get_aspect() == 1.0
-    assert ax.texts == []  # a State has no time: no label unless asked
+    assert len(ax.texts) == 0  # a State has no time: no label unless asked
 
 
 def test_snapshot_of_a_simulation_is_labelled_and_many_boids_are_dots(ax):
