@@ -1,5 +1,7 @@
 #include "io/frame_log.hpp"
 
+#include <algorithm>
+
 #include "io/timeseries_csv.hpp"
 
 namespace boidloop::io {
@@ -16,6 +18,16 @@ GsdLog frame_log(const ClassifySample& s, const ModeSample& modes) {
     log.emplace_back(std::move(re), modes.c[m].real());
     log.emplace_back(std::move(im), modes.c[m].imag());
   }
+  return log;
+}
+
+GsdLog frame_log(const ClassifySample& s, const ModeSample& modes, const GsdWriter& gsd) {
+  GsdLog log = frame_log(s, modes);
+  if (gsd.n_frames() == 0) return log;
+  const std::vector<std::string>& names = gsd.log_names();
+  std::erase_if(log, [&](const auto& e) {
+    return std::find(names.begin(), names.end(), e.first) == names.end();
+  });
   return log;
 }
 

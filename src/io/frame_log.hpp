@@ -12,4 +12,10 @@ namespace boidloop::io {
 /// The log of the frame whose time-series sample is `s` and whose modes are `modes`.
 GsdLog frame_log(const ClassifySample& s, const ModeSample& modes);
 
+/// frame_log(s, modes) for the next frame of `gsd`: once the file has a frame, kept to the names
+/// of its first one, so that a trajectory continued from frames written with fewer observables
+/// goes on with those. `boidloop run`, a sweep's runs and the Python module's Simulation.run
+/// write their frames through this one function.
+GsdLog frame_log(const ClassifySample& s, const ModeSample& modes, const GsdWriter& gsd);
+
 }  // namespace boidloop::io

@@ -35,19 +35,6 @@ struct Simulated {
   State last_good;  // the state written as final_state.csv and checkpoint.bin
 };
 
-// The frame's log (io/frame_log.hpp), kept to the names of the file's first frame once it has
-// one: a trajectory continued from frames written with fewer observables goes on with those.
-io::GsdLog trajectory_log(const ClassifySample& sample, const ModeSample& modes,
-                          const io::GsdWriter& gsd) {
-  io::GsdLog log = io::frame_log(sample, modes);
-  if (gsd.n_frames() == 0) return log;
-  const std::vector<std::string>& names = gsd.log_names();
-  std::erase_if(log, [&](const auto& e) {
-    return std::find(names.begin(), names.end(), e.first) == names.end();
-  });
-  return log;
-}
-
 // Copies the frames of `from` before step `first` that the run which did not stop would have
 // written (multiples of gsd_every) into `gsd`, when `from` ends at the start state bit for bit;
 // false, copying nothing, when it does not (another run's file, or none).
@@ -134,7 +121,7 @@ Simulated simulate(Simulation& sim, TimeSeries& ts, ModeSeries& ms, io::GsdWrite
     r.last_good = s;
     if (frame)
       gsd->write_frame(s, sim.time(),
-                       trajectory_log(ts.samples().back(), ms.samples().back(), *gsd));
+                       io::frame_log(ts.samples().back(), ms.samples().back(), *gsd));
     if (o.progress) o.progress(s.step - first);
   };
   r.last_good = sim.state();  // until a sample replaces it (a restart may not record its start)

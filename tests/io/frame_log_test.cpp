@@ -80,5 +80,28 @@ TEST(FrameLog, AFrameTakesTheLog) {
   std::filesystem::remove_all(dir);
 }
 
+// A trajectory continued from frames that logged fewer names goes on with those names alone; a
+// new one gets the whole log.
+TEST(FrameLog, TheNextFrameOfAFileKeepsToTheNamesOfItsFirst) {
+  const Sampled s = sampled();
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("boidloop_frame_log_next_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string path = (dir / "t.gsd").string();
+  State st;
+  st.resize(2, 3);
+  {
+    GsdWriter w(path);
+    EXPECT_EQ(frame_log(s.sample, s.modes, w), frame_log(s.sample, s.modes));
+    w.write_frame(st, 0.0, {{"polarization", 0.5}, {"modes/loop_rotation", 0.1}});
+    const GsdLog next = frame_log(s.sample, s.modes, w);
+    ASSERT_EQ(next.size(), 2u);
+    EXPECT_EQ(next[0], (std::pair<std::string, double>{"polarization", s.sample.obs.polarization}));
+    EXPECT_EQ(next[1].first, "modes/loop_rotation");
+    EXPECT_NO_THROW(w.write_frame(st, 0.1, next));
+  }
+  std::filesystem::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace boidloop::io
