@@ -72,7 +72,8 @@
     return { tStart, tEnd, at: (t) => (extent > 0 ? (t - tStart) / extent : 0) };
   }
 
-  /// A scrolling plot of {t, a, b} points over the last `span` t_R.
+  /// A scrolling plot of {t, a, b} points over the last `span` t_R. Returns the two time labels
+  /// it drew, also kept on the canvas (data-t-start, data-t-end), where the tests read them.
   function drawBands(canvas, points, span) {
     const { ctx, w, h } = fit(canvas);
     ctx.clearRect(0, 0, w, h);
@@ -92,8 +93,13 @@
     ctx.font = '10px sans-serif';
     ctx.fillText(yTop.toPrecision(1), 2, top + 8);
     ctx.fillText('0', 2, h - bottom);
-    ctx.fillText(`t = ${tStart.toFixed(1)}`, left, h - 4);
-    ctx.fillText(`${tEnd.toFixed(1)} t_R`, w - 48, h - 4);
+    const labels = { start: tStart.toFixed(1), end: tEnd.toFixed(1) };
+    ctx.fillText(`t = ${labels.start}`, left, h - 4);
+    ctx.fillText(`${labels.end} t_R`, w - 48, h - 4);
+    if (canvas.dataset) {
+      canvas.dataset.tStart = labels.start;
+      canvas.dataset.tEnd = labels.end;
+    }
     for (const [key, colour] of [['a', NAVY], ['b', ORANGE]]) {
       ctx.strokeStyle = colour;
       ctx.lineWidth = 1.5;
@@ -107,6 +113,7 @@
       ctx.stroke();
     }
     ctx.lineWidth = 1;
+    return labels;
   }
 
   /// sum_{m = lo..hi} A_m, the band sums of Fig. 4.

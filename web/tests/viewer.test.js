@@ -1,109 +1,34 @@
 // Browser tests of the viewer: Debian's chromium, headless, driven by playwright-core, on the page
 // as `boidloop view` serves it and as opened from disk. The engine is read back through the
-// module (window.boidloop.engine) and compared with the native `boidloop run`.
-//
-// Environment (set by ctest): BOIDLOOP_EXE (the native command), BOIDLOOP_WEB_DIR (the built
-// page), BOIDLOOP_CHROMIUM (the browser; default /usr/bin/chromium), BOIDLOOP_TEST_TMP (scratch).
+// module (window.boidloop.engine) and compared with the native `boidloop run` (tests/browser.js).
 'use strict';
 
 const { test, before, after } = require('node:test');
 const assert = require('node:assert/strict');
-const { spawn, execFileSync } = require('node:child_process');
 const fs = require('node:fs');
-const os = require('node:os');
 const path = require('node:path');
 const { pathToFileURL } = require('node:url');
-const { chromium } = require('playwright-core');
+const web = require('./browser.js');
 
-const EXE = process.env.BOIDLOOP_EXE;
-const WEB_DIR = process.env.BOIDLOOP_WEB_DIR;
-const CHROMIUM = process.env.BOIDLOOP_CHROMIUM || '/usr/bin/chromium';
-const TMP = fs.mkdtempSync(path.join(process.env.BOIDLOOP_TEST_TMP || os.tmpdir(), 'viewer-'));
-const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--no-first-run'];
+const { WEB_DIR, pageState, assertSameBits } = web;
+const TMP = web.scratch('viewer');
 
-let browser;
-let server;
+let session;
 let baseUrl;
 
-// Starts `boidloop view --port 0` and resolves with the address it prints.
-function startServer() {
-  return new Promise((resolve, reject) => {
-    server = spawn(EXE, ['view', '--port', '0', '--root', WEB_DIR], { stdio: ['ignore', 'pipe', 'pipe'] });
-    let out = '';
-    server.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m) resolve(m[0]);
-    });
-    server.stderr.on('data', (d) => { out += d; });
-    server.on('exit', (code) => reject(new Error(`boidloop view exited ${code}: ${out}`)));
-  });
-}
-
 before(async () => {
-  assert.ok(EXE && WEB_DIR, 'BOIDLOOP_EXE and BOIDLOOP_WEB_DIR must be set');
-  baseUrl = await startServer();
-  browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+  session = await web.start();
+  baseUrl = session.baseUrl;
 });
 
 after(async () => {
-  if (browser) await browser.close();
-  if (server && server.exitCode === null) server.kill('SIGTERM');
+  if (session) await session.close();
   fs.rmSync(TMP, { recursive: true, force: true });
 });
 
-// A page of the viewer at `url`, ready (engine loaded); page.errors collects every console error
-// and uncaught exception.
-async function openPage(url) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
-  const page = await context.newPage();
-  page.errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
-  page.on('pageerror', (e) => page.errors.push(String(e)));
-  await page.goto(url);
-  await page.waitForFunction(() => window.boidloop && window.boidloop.ready, null, { timeout: 30000 });
-  return page;
-}
-
+const openPage = (url) => web.openPage(session.browser, url);
+const nativeState = (args) => web.nativeState(TMP, args);
 const paused = () => `${baseUrl}?paused=1`;
-
-// The state of the page's engine: boid and node arrays as plain lists.
-function pageState(page) {
-  return page.evaluate(() => {
-    const e = window.boidloop.engine;
-    const a = (v) => Array.from(v);
-    return { steps: e.steps(), boids: [a(e.boidX()), a(e.boidY()), a(e.boidVx()), a(e.boidVy())],
-             nodes: [a(e.nodeX()), a(e.nodeY()), a(e.nodeUx()), a(e.nodeUy())] };
-  });
-}
-
-// Runs the native command and reads its final_state.csv in the same layout as pageState.
-function nativeState(args) {
-  const out = path.join(TMP, `run-${Math.random().toString(36).slice(2)}`);
-  execFileSync(EXE, ['run', ...args, '--quiet', '--threads', '1', '--out', out], { stdio: 'pipe' });
-  const rows = fs.readFileSync(path.join(out, 'final_state.csv'), 'utf8').trim().split('\n').slice(1);
-  const s = { boids: [[], [], [], []], nodes: [[], [], [], []] };
-  for (const row of rows) {
-    const [kind, ...v] = row.split(',');
-    const into = kind === 'boid' ? s.boids : s.nodes;
-    v.forEach((text, k) => into[k].push(Number(text)));  // 17 digits: the exact double
-  }
-  return s;
-}
-
-// Every coordinate the same double (Object.is: also -0 and NaN by bits of meaning).
-function assertSameBits(web, native) {
-  for (const part of ['boids', 'nodes']) {
-    for (let k = 0; k < 4; ++k) {
-      const a = web[part][k], b = native[part][k];
-      assert.equal(a.length, b.length, `${part} count`);
-      const bad = a.findIndex((v, i) => !Object.is(v, b[i]));
-      assert.equal(bad, -1, `${part} column ${k} differs at ${bad}: ${a[bad]} vs ${b[bad]}`);
-    }
-  }
-}
 
 test('boidloop view serves the page, the engine as JavaScript', async () => {
   const res = await fetch(`${baseUrl}boidloop.js`);
