@@ -8,16 +8,18 @@
   const BAND_SPAN = 50;          // t_R shown by the band-sum plot
   const BAND_DT = 0.1;           // t_R between its points
   const MAX_STEPS_PER_FRAME = 1000;
+  const DEFAULT_STEPS_PER_FRAME = 5;
 
   const app = {
     module: null,
     engine: null,
     playing: true,
-    stepsPerFrame: 5,
+    stepsPerFrame: DEFAULT_STEPS_PER_FRAME,
     frames: 0,          // frames drawn since the page loaded
     bandPoints: [],
     rate: { steps: 0, frames: 0, since: 0, stepsPerSecond: 0, fps: 0 },
     error: '',
+    preset: null,       // {series, run} of the Table II preset the parameters started from
   };
   root.boidloop = app;
 
@@ -134,6 +136,7 @@
     showError(err ? `Reset refused: ${err}` : '');
     app.bandPoints = [];
     app.controls.refresh();
+    updateLink();
     measure();
     drawView();
   }
@@ -141,6 +144,51 @@
   function setStepsPerFrame(n) {
     app.stepsPerFrame = Math.min(MAX_STEPS_PER_FRAME, Math.max(1, Math.round(n) || 1));
     $('steps-per-frame').value = app.stepsPerFrame;
+    if (app.controls) updateLink();
+  }
+
+  /// The link of the chosen parameters (share.js), in the address bar and the page's link: opened,
+  /// it starts the same run, bit for bit.
+  function updateLink(replace = true) {
+    const page = {};
+    if (app.stepsPerFrame !== DEFAULT_STEPS_PER_FRAME) page.steps = app.stepsPerFrame;
+    const q = boidloopShare.queryOf(app.module.keys(), app.engine, app.preset,
+                                    boidloopPresets.presetValues, page);
+    const here = root.location.href.split(/[?#]/)[0];
+    app.link = q ? `${here}?${q}` : here;
+    $('share-link').href = app.link;
+    if (!replace) return;
+    try {
+      root.history.replaceState(null, '', app.link);
+    } catch (e) {
+      // Some browsers refuse to change a file:// address; the page's link still holds it.
+    }
+  }
+
+  /// Starts the run a link asks for (share.js): its preset, then its keys, checked together; a
+  /// bad link changes nothing and its message names the key. Returns "" or the message.
+  function applyLink(search) {
+    let asked;
+    try {
+      asked = boidloopShare.read(search, app.module.keys(), Object.keys(boidloopPresets.SERIES));
+    } catch (e) {
+      return e.message;
+    }
+    const values = asked.preset
+      ? boidloopPresets.presetValues(app.module.keys(), asked.preset.series, asked.preset.run) : {};
+    Object.assign(values, asked.values);
+    const err = app.engine.setParams(values);
+    if (err) return `link: ${err}`;
+    app.preset = asked.preset;
+    if (asked.preset) {
+      $('preset-series').value = asked.preset.series;
+      showPresetRuns();
+      $('preset-index').value = String(asked.preset.run);
+    }
+    $('seed').value = app.engine.getText('seed');
+    $('start').value = app.engine.getText('start');
+    reset();
+    return '';
   }
 
   function download(blob, name) {
@@ -175,6 +223,9 @@
     if (err) return err;
     $('seed').value = app.engine.getText('seed');
     $('start').value = app.engine.getText('start');
+    app.preset = null;
+    $('preset-series').value = '';
+    showPresetRuns();
     reset();
     return '';
   }
@@ -185,6 +236,7 @@
     const i = Number($('preset-index').value) || 1;
     const err = app.engine.setParams(boidloopPresets.presetValues(app.module.keys(), series, i));
     if (err) { showError(err); return; }
+    app.preset = series in boidloopPresets.SERIES ? { series, run: i } : null;
     $('start').value = app.engine.getText('start');
     reset();
   }
@@ -196,21 +248,23 @@
       o.textContent = `${name}: ${s.varied}`;
       $('preset-series').appendChild(o);
     }
-    const showIndex = () => {
-      const s = boidloopPresets.SERIES[$('preset-series').value];
-      $('preset-index').innerHTML = '';
-      $('preset-index').hidden = !s;
-      if (!s) return;
-      for (let i = 1; i <= 11; ++i) {
-        const o = document.createElement('option');
-        o.value = String(i);
-        o.textContent = `${i}: ${s.varied} = ${Number((s.first * Math.pow(s.factor, i - 1)).toPrecision(3))}`;
-        $('preset-index').appendChild(o);
-      }
-    };
-    $('preset-series').addEventListener('change', () => { showIndex(); applyPreset(); });
+    $('preset-series').addEventListener('change', () => { showPresetRuns(); applyPreset(); });
     $('preset-index').addEventListener('change', applyPreset);
-    showIndex();
+    showPresetRuns();
+  }
+
+  // The runs 1..11 of the chosen series in the second select (hidden for the default).
+  function showPresetRuns() {
+    const s = boidloopPresets.SERIES[$('preset-series').value];
+    $('preset-index').innerHTML = '';
+    $('preset-index').hidden = !s;
+    if (!s) return;
+    for (let i = 1; i <= 11; ++i) {
+      const o = document.createElement('option');
+      o.value = String(i);
+      o.textContent = `${i}: ${s.varied} = ${Number((s.first * Math.pow(s.factor, i - 1)).toPrecision(3))}`;
+      $('preset-index').appendChild(o);
+    }
   }
 
   function wire() {
@@ -249,13 +303,20 @@
   createBoidloop().then((mod) => {
     app.module = mod;
     app.engine = new mod.Engine();
-    app.controls = boidloopControls.build(mod, app.engine, $('params'), $('params-more'), () => {});
+    app.controls = boidloopControls.build(mod, app.engine, $('params'), $('params-more'), updateLink);
     $('seed').value = app.engine.getText('seed');
     $('start').value = app.engine.getText('start');
     wire();
+    // The page's own names first: a refused link still opens paused if it asks to.
     const query = new URLSearchParams(root.location.search);
     if (query.get('paused') === '1') setPlaying(false);
     if (query.get('steps')) setStepsPerFrame(Number(query.get('steps')));
+    const err = applyLink(root.location.search);
+    if (err) {
+      // The address keeps the refused link, so that it can be corrected.
+      updateLink(false);
+      showError(`The link was refused, the defaults run: ${err}`);
+    }
     app.ready = true;
     measure();
     root.requestAnimationFrame(frame);
