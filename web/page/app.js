@@ -191,6 +191,11 @@
     return '';
   }
 
+  // Opens or closes every group of the parameter panel.
+  function openGroups(open) {
+    for (const d of document.querySelectorAll('#params details.group')) d.open = open;
+  }
+
   function download(blob, name) {
     const a = document.createElement('a');
     a.href = URL.createObjectURL(blob);
@@ -272,6 +277,8 @@
     $('step').addEventListener('click', () => { setPlaying(false); advance(1); drawView(); measure(); });
     $('reset').addEventListener('click', reset);
     $('steps-per-frame').addEventListener('change', (e) => setStepsPerFrame(Number(e.target.value)));
+    $('groups-open').addEventListener('click', () => openGroups(true));
+    $('groups-close').addEventListener('click', () => openGroups(false));
     $('export-png').addEventListener('click', exportPng);
     $('export-toml').addEventListener('click', exportToml);
     $('import-toml').addEventListener('change', async (e) => {
@@ -303,7 +310,7 @@
   createBoidloop().then((mod) => {
     app.module = mod;
     app.engine = new mod.Engine();
-    app.controls = boidloopControls.build(mod, app.engine, $('params'), $('params-more'), updateLink);
+    app.controls = boidloopControls.build(mod, app.engine, $('params'), updateLink);
     $('seed').value = app.engine.getText('seed');
     $('start').value = app.engine.getText('start');
     wire();

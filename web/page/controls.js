@@ -19,8 +19,41 @@
 
   const SLIDER_STEPS = 1000;
 
-  // Keys without a slider: shown as fields under "Run and classifier keys".
   const HIDDEN = new Set(['seed', 'start']);  // set in the Run panel
+
+  // The groups of the panel, each a collapsible box: the [model] table by the parts of the model
+  // (Sec. II), then [run] and [analysis]. A key of a table that no group names falls into that
+  // table's last group, so that a new key of core's table always has a control. Those open at
+  // first are the paper's model and the time step: the rest (extensions, recording, classifier
+  // thresholds) would make the panel a long scroll.
+  const GROUPS = [
+    { id: 'sizes', table: 'model', title: 'Sizes and masses', open: true,
+      keys: ['n_boids', 'n_nodes', 'mass_ratio'] },
+    { id: 'boids', table: 'model', title: 'Boids: alignment, propulsion, repulsion (Eqs. 4–7)', open: true,
+      keys: ['alpha_align', 'd_align', 'u_repel', 'd_repel'] },
+    { id: 'loop', table: 'model', title: 'Loop: bending, damping, springs (Eqs. 15–19)', open: true,
+      keys: ['alpha_bend', 'gamma_damp', 'k_spring'] },
+    { id: 'interaction', table: 'model', title: 'Node–boid interaction (Eq. 20)', open: true,
+      keys: ['f_interact', 'd_interact'] },
+    { id: 'extensions', table: 'model', title: 'Extensions beyond the paper', open: false, keys: [] },
+    { id: 'start', table: 'run', title: 'Time step and start', open: true,
+      keys: ['dt', 'init_radius', 'inner_radius'] },
+    { id: 'run', table: 'run', title: 'Run, integrator, recording', open: false, keys: [] },
+    { id: 'analysis', table: 'analysis', title: 'Classifier and analysis', open: false, keys: [] },
+  ];
+
+  /// The group of each key: {id: [key, ...]} in table order within each group.
+  function groupKeys(keys) {
+    const byId = new Map(GROUPS.map((g) => [g.id, []]));
+    for (const key of keys) {
+      if (HIDDEN.has(key.name)) continue;
+      let g = GROUPS.find((x) => x.table === key.table && x.keys.includes(key.name));
+      if (!g) g = GROUPS.filter((x) => x.table === key.table).pop();
+      if (!g) g = GROUPS[GROUPS.length - 1];
+      byId.get(g.id).push(key);
+    }
+    return byId;
+  }
 
   function toSlider(spec, v) {
     const { lo, hi, log } = spec;
@@ -44,71 +77,21 @@
     return e;
   }
 
-  /// Builds the controls into `main` (keys with sliders) and `more` (the rest) for the engine
-  /// `engine` of module `mod`; onChange(name) after each accepted value. Returns {refresh()},
-  /// which shows the engine's values again (after an import or a preset).
-  function build(mod, engine, main, more, onChange) {
-    const keys = mod.keys();
+  /// Builds the controls into `container`, one collapsible group (a details element, id
+  /// group-<id>) per group, for the engine `engine` of module `mod`; onChange(name) after each
+  /// accepted value. Returns {refresh()}, which shows the engine's values again (after an import
+  /// or a preset).
+  function build(mod, engine, container, onChange) {
     const controls = [];
-    for (const key of keys) {
-      if (HIDDEN.has(key.name)) continue;
-      const slider = key.slider;
-      const box = el('div', { class: 'param', id: `param-${key.name}` });
-      const symbol = key.symbol ? mathHtml(key.symbol) : key.name;
-      const units = mathHtml(key.unit);
-      const reset = key.needs_reset ? ' <span title="applies on reset">⟳</span>' : '';
-      box.appendChild(el('div', { class: 'label', title: `${key.name}: ${key.meaning}` },
-        `<span><span class="symbol">${symbol}</span>${reset} <span class="units">${units ? '[' + units + ']' : ''}</span></span>` +
-        `<span class="units">${key.name}</span>`));
-      const inputs = el('div', { class: 'inputs' });
-      let range = null;
-      let field;
-      if (key.type === 'choice') {
-        field = el('select', { 'aria-label': key.name, name: key.name });
-        for (const c of key.choices.split('|')) field.appendChild(el('option', { value: c }, c));
-      } else if (key.type === 'text') {
-        field = el('input', { type: 'text', 'aria-label': key.name, name: key.name,
-                              placeholder: 'uniform', spellcheck: 'false' });
-      } else {
-        field = el('input', { type: 'number', 'aria-label': key.name, name: key.name,
-                              step: key.type === 'integer' ? '1' : 'any' });
-        if (slider) {
-          range = el('input', { type: 'range', min: '0', max: String(SLIDER_STEPS),
-                                'aria-label': `${key.name} slider`, name: `${key.name}-slider` });
-          inputs.appendChild(range);
-        }
-      }
-      inputs.appendChild(field);
-      box.appendChild(inputs);
-      const message = el('div', { class: 'message' });
-      box.appendChild(message);
-      const span = slider ? `; slider ${slider.lo}–${slider.hi}${slider.log ? ', logarithmic' : ''}` : '';
-      const equation = key.equation ? `, ${key.equation}` : '';
-      box.appendChild(el('div', { class: 'meaning units' }, `${key.meaning}${equation}; ${key.range}${span}`));
-      (slider ? main : more).appendChild(box);
-
-      const show = () => {
-        field.value = engine.getText(key.name);
-        if (range) range.value = toSlider(slider, engine.getParam(key.name));
-      };
-      const apply = (value) => {
-        const err = key.type === 'choice' ? engine.setChoice(key.name, value)
-                  : key.type === 'text'   ? engine.setText(key.name, value)
-                                          : engine.setParam(key.name, value);
-        message.textContent = err;
-        box.classList.toggle('bad', err !== '');
-        if (err === '') {
-          show();
-          onChange(key.name);
-        }
-      };
-      if (range) range.addEventListener('input', () =>
-        apply(fromSlider(slider, Number(range.value), key.type === 'integer')));
-      field.addEventListener('change', () =>
-        apply(key.type === 'choice' || key.type === 'text' ? field.value
-              : (field.value === '' ? NaN : Number(field.value))));
-      show();
-      controls.push({ show, box, message });
+    const grouped = groupKeys(mod.keys());
+    for (const g of GROUPS) {
+      const keys = grouped.get(g.id);
+      if (keys.length === 0) continue;
+      const box = el('details', { class: 'group', id: `group-${g.id}`, 'data-table': g.table });
+      box.open = g.open;
+      box.appendChild(el('summary', {}, `${g.title} <span class="units">[${g.table}], ${keys.length}</span>`));
+      container.appendChild(box);
+      for (const key of keys) controls.push(control(key, engine, box, onChange));
     }
     return {
       refresh() {
@@ -121,5 +104,67 @@
     };
   }
 
-  root.boidloopControls = { build, mathHtml };
+  // The control of one key (a slider where the table gives one, and a field) appended to
+  // `parent`: {show, box, message}.
+  function control(key, engine, parent, onChange) {
+    const slider = key.slider;
+    const box = el('div', { class: 'param', id: `param-${key.name}` });
+    const symbol = key.symbol ? mathHtml(key.symbol) : key.name;
+    const units = mathHtml(key.unit);
+    const reset = key.needs_reset ? ' <span title="applies on reset">⟳</span>' : '';
+    box.appendChild(el('div', { class: 'label', title: `${key.name}: ${key.meaning}` },
+      `<span><span class="symbol">${symbol}</span>${reset} <span class="units">${units ? '[' + units + ']' : ''}</span></span>` +
+      `<span class="units">${key.name}</span>`));
+    const inputs = el('div', { class: 'inputs' });
+    let range = null;
+    let field;
+    if (key.type === 'choice') {
+      field = el('select', { 'aria-label': key.name, name: key.name });
+      for (const c of key.choices.split('|')) field.appendChild(el('option', { value: c }, c));
+    } else if (key.type === 'text') {
+      field = el('input', { type: 'text', 'aria-label': key.name, name: key.name,
+                            placeholder: 'uniform', spellcheck: 'false' });
+    } else {
+      field = el('input', { type: 'number', 'aria-label': key.name, name: key.name,
+                            step: key.type === 'integer' ? '1' : 'any' });
+      if (slider) {
+        range = el('input', { type: 'range', min: '0', max: String(SLIDER_STEPS),
+                              'aria-label': `${key.name} slider`, name: `${key.name}-slider` });
+        inputs.appendChild(range);
+      }
+    }
+    inputs.appendChild(field);
+    box.appendChild(inputs);
+    const message = el('div', { class: 'message' });
+    box.appendChild(message);
+    const span = slider ? `; slider ${slider.lo}–${slider.hi}${slider.log ? ', logarithmic' : ''}` : '';
+    const equation = key.equation ? `, ${key.equation}` : '';
+    box.appendChild(el('div', { class: 'meaning units' }, `${key.meaning}${equation}; ${key.range}${span}`));
+    parent.appendChild(box);
+
+    const show = () => {
+      field.value = engine.getText(key.name);
+      if (range) range.value = toSlider(slider, engine.getParam(key.name));
+    };
+    const apply = (value) => {
+      const err = key.type === 'choice' ? engine.setChoice(key.name, value)
+                : key.type === 'text'   ? engine.setText(key.name, value)
+                                        : engine.setParam(key.name, value);
+      message.textContent = err;
+      box.classList.toggle('bad', err !== '');
+      if (err === '') {
+        show();
+        onChange(key.name);
+      }
+    };
+    if (range) range.addEventListener('input', () =>
+      apply(fromSlider(slider, Number(range.value), key.type === 'integer')));
+    field.addEventListener('change', () =>
+      apply(key.type === 'choice' || key.type === 'text' ? field.value
+            : (field.value === '' ? NaN : Number(field.value))));
+    show();
+    return { show, box, message };
+  }
+
+  root.boidloopControls = { build, mathHtml, GROUPS };
 })(this);

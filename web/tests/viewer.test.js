@@ -111,12 +111,13 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
   assert.equal(await hashAfterReset(), '68b36bb830aa5087');
   // So does pair_precision = "mixed", its own hash: here the vectors of its single-precision
   // kernel are lowered lane by lane, natively they are AVX2 instructions.
-  await page.click('#param-panel summary');  // the run keys
+  await page.click('#group-run summary');  // the run keys, closed at first
   await page.selectOption('select[name="pair_precision"]', 'mixed');
   assert.equal(await hashAfterReset(), '6df75c60a504c4a2');
   // Rotational noise (docs/model.md, Extensions): the portable normal draws, keyed by step and
   // initial index, give the native golden hash (Simulation.RotationalNoiseHasItsOwnGoldenHash...).
   await page.selectOption('select[name="pair_precision"]', 'double');
+  await page.click('#group-extensions summary');
   await page.fill('input[name="noise_rot"]', '0.5');
   await page.press('input[name="noise_rot"]', 'Enter');
   assert.equal(await hashAfterReset(), '51ac0ca19348eeef');
@@ -244,6 +245,51 @@ test('a screenshot shows boids and nodes, the loop centred', async () => {
   assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
   const e = await pixelCensus(page, png);
   assert.ok(e.navy > 400 && e.red > 400, `exported picture: ${JSON.stringify(e)}`);
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
+
+test('the parameters are grouped by table and part of the model, each group collapsible', async () => {
+  const page = await openPage(paused());
+  const got = await page.evaluate(() => {
+    const keys = window.boidloop.module.keys();
+    const groups = [...document.querySelectorAll('#params details.group')].map((d) => ({
+      id: d.id, table: d.dataset.table, open: d.open,
+      keys: [...d.querySelectorAll('.param')].map((p) => p.id.replace(/^param-/, '')),
+    }));
+    return { keys: keys.map((k) => ({ name: k.name, table: k.table })), groups };
+  });
+  // Every key of core's table but the seed and the start (the Run panel's) in exactly one group,
+  // of its own TOML table; the groups in the tables' order.
+  const placed = got.groups.flatMap((g) => g.keys);
+  const expected = got.keys.map((k) => k.name).filter((n) => n !== 'seed' && n !== 'start');
+  assert.deepEqual([...placed].sort(), [...expected].sort());
+  assert.equal(new Set(placed).size, placed.length);
+  const tableOf = new Map(got.keys.map((k) => [k.name, k.table]));
+  for (const g of got.groups)
+    for (const k of g.keys) assert.equal(tableOf.get(k), g.table, `${k} in ${g.id}`);
+  const order = ['model', 'run', 'analysis'];
+  const tables = got.groups.map((g) => order.indexOf(g.table));
+  assert.deepEqual(tables, [...tables].sort((a, b) => a - b));
+  assert.deepEqual(got.groups.find((g) => g.id === 'group-boids').keys,
+                   ['alpha_align', 'd_align', 'u_repel', 'd_repel']);
+  // The paper's model open at first, the rest closed: the panel needs no long scroll.
+  assert.deepEqual(got.groups.filter((g) => g.open).map((g) => g.id),
+                   ['group-sizes', 'group-boids', 'group-loop', 'group-interaction', 'group-start']);
+  const visible = (sel) => page.isVisible(sel);
+  assert.equal(await visible('input[name="d_align"]'), true);
+  assert.equal(await visible('input[name="window"]'), false);
+  await page.click('#group-boids summary');
+  assert.equal(await visible('input[name="d_align"]'), false);
+  await page.click('#group-analysis summary');
+  assert.equal(await visible('input[name="window"]'), true);
+  const height = () => page.evaluate(() => document.getElementById('param-panel').offsetHeight);
+  await page.click('#groups-open');
+  const opened = await height();
+  assert.equal(await visible('input[name="d_align"]'), true);
+  await page.click('#groups-close');
+  const closed = await height();
+  assert.ok(closed < opened / 4, `panel height ${closed} px closed, ${opened} px open`);
   assert.deepEqual(page.errors, []);
   await page.context().close();
 });
