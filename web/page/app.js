@@ -85,7 +85,7 @@
     const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
     if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
-    boidloopDraw.draw(canvas.getContext('2d'), app.engine, w, h);
+    app.boidStyle = boidloopDraw.draw(canvas.getContext('2d'), app.engine, w, h, $('boid-style').value);
     $('m-time').textContent = app.engine.time().toFixed(2);
   }
 
@@ -141,6 +141,22 @@
     drawView();
   }
 
+  /// With "fixed density" on, a new N_boids starts again at once with the lengths, rates and
+  /// masses of core's similar_at_fixed_density (R grows as sqrt(N_boids), as the benchmarks'
+  /// systems), from the running run's N_boids, seed and start.
+  function resetAtFixedDensity() {
+    const n = app.engine.getParam('n_boids');
+    let err = app.engine.setChoice('start', $('start').value);
+    if (!err) err = app.engine.setParam('seed', Number($('seed').value));
+    if (!err) err = app.engine.resetAtFixedDensity(n);
+    showError(err ? `Reset at fixed density refused: ${err}` : '');
+    app.bandPoints = [];
+    app.controls.refresh();
+    updateLink();
+    measure();
+    drawView();
+  }
+
   function setStepsPerFrame(n) {
     app.stepsPerFrame = Math.min(MAX_STEPS_PER_FRAME, Math.max(1, Math.round(n) || 1));
     $('steps-per-frame').value = app.stepsPerFrame;
@@ -152,6 +168,8 @@
   function updateLink(replace = true) {
     const page = {};
     if (app.stepsPerFrame !== DEFAULT_STEPS_PER_FRAME) page.steps = app.stepsPerFrame;
+    if ($('fixed-density').checked) page.fixed_density = 1;
+    if ($('boid-style').value !== 'auto') page.boids = $('boid-style').value;
     const q = boidloopShare.queryOf(app.module.keys(), app.engine, app.preset,
                                     boidloopPresets.presetValues, page);
     const here = root.location.href.split(/[?#]/)[0];
@@ -277,6 +295,8 @@
     $('step').addEventListener('click', () => { setPlaying(false); advance(1); drawView(); measure(); });
     $('reset').addEventListener('click', reset);
     $('steps-per-frame').addEventListener('change', (e) => setStepsPerFrame(Number(e.target.value)));
+    $('fixed-density').addEventListener('change', () => updateLink());
+    $('boid-style').addEventListener('change', () => { updateLink(); drawView(); });
     $('groups-open').addEventListener('click', () => openGroups(true));
     $('groups-close').addEventListener('click', () => openGroups(false));
     $('export-png').addEventListener('click', exportPng);
@@ -310,7 +330,10 @@
   createBoidloop().then((mod) => {
     app.module = mod;
     app.engine = new mod.Engine();
-    app.controls = boidloopControls.build(mod, app.engine, $('params'), updateLink);
+    app.controls = boidloopControls.build(mod, app.engine, $('params'), (name) => {
+      if (name === 'n_boids' && $('fixed-density').checked) resetAtFixedDensity();
+      else updateLink();
+    });
     $('seed').value = app.engine.getText('seed');
     $('start').value = app.engine.getText('start');
     wire();
@@ -318,6 +341,8 @@
     const query = new URLSearchParams(root.location.search);
     if (query.get('paused') === '1') setPlaying(false);
     if (query.get('steps')) setStepsPerFrame(Number(query.get('steps')));
+    $('fixed-density').checked = query.get('fixed_density') === '1';
+    if (['triangles', 'points'].includes(query.get('boids'))) $('boid-style').value = query.get('boids');
     const err = applyLink(root.location.search);
     if (err) {
       // The address keeps the refused link, so that it can be corrected.

@@ -50,6 +50,24 @@ class Engine {
   std::string reset(double seed) {
     Params p = params_;
     if (auto err = set_number(p, "seed", seed)) return *err;
+    return start(p);
+  }
+
+  /// Starts again with `n_boids` boids at the density of the running run: core's
+  /// similar_at_fixed_density (the benchmarks' rule, R grows as sqrt(N_boids)), applied to the
+  /// chosen parameters with the running number of boids, so that every length shrinks, and every
+  /// rate and mass changes, as the loop's size in units of the new R. An error message (and the
+  /// old run kept) when the result is invalid, else "".
+  std::string reset_at_fixed_density(int n_boids) {
+    Params base = params_;
+    if (auto err = set_number(base, "n_boids", n_boids)) return *err;  // in range
+    base.n_boids = sim_->params().n_boids;
+    return start(similar_at_fixed_density(base, n_boids));
+  }
+
+ private:
+  // Starts the run of `p`, which becomes the chosen parameters; its error message, else "".
+  std::string start(const Params& p) {
     if (auto err = validate(p)) return *err;
     // A page has at most 2 GiB: sizes the model allows may not fit, and the old run then stays.
     std::unique_ptr<Simulation> sim;
@@ -71,6 +89,7 @@ class Engine {
     return "";
   }
 
+ public:
   /// Sets a numeric key; the running simulation takes it at once unless it needs a reset.
   std::string set_param(const std::string& name, double value) {
     Params p = params_;
@@ -302,6 +321,15 @@ val keys() {
   return out;
 }
 
+/// Whether this engine was compiled for WebAssembly SIMD (-msimd128; web/CMakeLists.txt).
+bool simd() {
+#ifdef __wasm_simd128__
+  return true;
+#else
+  return false;
+#endif
+}
+
 /// The message validate() gives for the key set to value on the defaults, or "" (for tests).
 std::string check_value(const std::string& name, double value) {
   Params p;
@@ -316,9 +344,11 @@ EMSCRIPTEN_BINDINGS(boidloop) {
   emscripten::function("keys", &keys);
   emscripten::function("checkValue", &check_value);
   emscripten::function("appliesOnReset", &applies_on_reset);
+  emscripten::function("simd", &simd);
   emscripten::class_<Engine>("Engine")
       .constructor<>()
       .function("reset", &Engine::reset)
+      .function("resetAtFixedDensity", &Engine::reset_at_fixed_density)
       .function("setParam", &Engine::set_param)
       .function("setChoice", &Engine::set_choice)
       .function("setText", &Engine::set_text)
