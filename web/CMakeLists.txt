@@ -19,12 +19,22 @@ add_compile_options(-O2 -Wall -Wextra -Werror -ffp-contract=off -fno-fast-math -
 file(GLOB sources CONFIGURE_DEPENDS ${BOIDLOOP_ROOT}/src/core/*.cpp ${BOIDLOOP_ROOT}/src/analysis/*.cpp)
 # The profile keys' arithmetic, which does no I/O: the page evaluates them as the command line does.
 list(APPEND sources ${BOIDLOOP_ROOT}/src/io/expression.cpp ${BOIDLOOP_ROOT}/src/io/loop_profile.cpp)
+# WebAssembly SIMD (-msimd128), which every current browser runs: core's vectors and the loops the
+# compiler vectorises become 128-bit instructions that do, lane by lane, the IEEE operations of the
+# scalar code (WebAssembly has no fused multiply-add outside relaxed SIMD, not enabled), so the
+# bits are those of the native build; the browser tests check the golden hashes.
+set(BOIDLOOP_WASM_SIMD ON CACHE BOOL "Compile the engine for WebAssembly SIMD (-msimd128)")
+set(simd)
+if(BOIDLOOP_WASM_SIMD)
+  set(simd -msimd128)
+endif()
 add_executable(boidloop_wasm ${sources} src/bindings.cpp)
+target_compile_options(boidloop_wasm PRIVATE ${simd})
 target_include_directories(boidloop_wasm PRIVATE ${BOIDLOOP_ROOT}/src)
 target_compile_definitions(boidloop_wasm PRIVATE BOIDLOOP_VERSION="web")
 set_target_properties(boidloop_wasm PROPERTIES OUTPUT_NAME boidloop SUFFIX .js
                       RUNTIME_OUTPUT_DIRECTORY ${BOIDLOOP_WEB_OUT})
-target_link_options(boidloop_wasm PRIVATE -O2 -fwasm-exceptions --bind -sMODULARIZE=1
+target_link_options(boidloop_wasm PRIVATE -O2 -fwasm-exceptions ${simd} --bind -sMODULARIZE=1
                     -sEXPORT_NAME=createBoidloop -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1
                     -sENVIRONMENT=web,node)
 

@@ -9,6 +9,12 @@
   const BAND_DT = 0.1;           // t_R between its points
   const MAX_STEPS_PER_FRAME = 1000;
   const DEFAULT_STEPS_PER_FRAME = 5;
+  // The smallest WebAssembly module with a SIMD instruction: header; a type () -> v128; one
+  // function of it; its body `i32.const 0; i8x16.splat; end`. A browser that validates it runs
+  // the engine, which is compiled with -msimd128.
+  const SIMD_PROBE = new Uint8Array([0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00,
+    0x01, 0x05, 0x01, 0x60, 0x00, 0x01, 0x7b, 0x03, 0x02, 0x01, 0x00,
+    0x0a, 0x08, 0x01, 0x06, 0x00, 0x41, 0x00, 0xfd, 0x0f, 0x0b]);
 
   const app = {
     module: null,
@@ -352,5 +358,7 @@
     app.ready = true;
     measure();
     root.requestAnimationFrame(frame);
-  }, (e) => showError(`The engine did not load: ${e}`));
+  }, (e) => showError(WebAssembly.validate(SIMD_PROBE) ? `The engine did not load: ${e}`
+    : 'The engine did not load: it is compiled for WebAssembly SIMD, which this browser lacks ' +
+      '(any browser since 2023 has it)'));
 })(this);

@@ -91,7 +91,7 @@ test('n_boids waits for a reset; a bad value gets core\'s message and changes no
   await page.context().close();
 });
 
-test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps', async () => {
+test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps, with SIMD', async () => {
   const page = await openPage(paused());
   await page.fill('#seed', '7');
   await page.click('#reset');
@@ -108,6 +108,8 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
     });
   };
   await page.fill('#seed', '1');
+  // The engine is the WebAssembly SIMD build (-msimd128), and gives the native bits.
+  assert.equal(await page.evaluate(() => window.boidloop.module.simd()), true);
   assert.equal(await hashAfterReset(), '68b36bb830aa5087');
   // So does pair_precision = "mixed", its own hash: here the vectors of its single-precision
   // kernel are lowered lane by lane, natively they are AVX2 instructions.
