@@ -235,6 +235,29 @@
     $('view').toBlob((blob) => download(blob, 'boidloop.png'), 'image/png');
   }
 
+  /// Starts a movie of the picture, or stops it and saves it as boidloop.webm (record.js).
+  async function toggleMovie() {
+    const button = $('record');
+    if (!app.recorder.recording) {
+      try {
+        app.recorder.start();
+      } catch (e) {
+        showError(`No movie: ${e.message}`);
+        return;
+      }
+      button.textContent = 'Stop the movie';
+      button.classList.add('recording');
+      return;
+    }
+    button.textContent = 'Record movie (WebM)';
+    button.classList.remove('recording');
+    try {
+      download(await app.recorder.stop(), 'boidloop.webm');
+    } catch (e) {
+      showError(`The movie failed: ${e.message || e}`);
+    }
+  }
+
   function exportToml() {
     download(new Blob([app.engine.configToml()], { type: 'text/plain' }), 'boidloop.toml');
   }
@@ -307,6 +330,7 @@
     $('groups-close').addEventListener('click', () => openGroups(false));
     $('export-png').addEventListener('click', exportPng);
     $('export-toml').addEventListener('click', exportToml);
+    $('record').addEventListener('click', toggleMovie);
     $('import-toml').addEventListener('change', async (e) => {
       const file = e.target.files[0];
       if (!file) return;
@@ -326,6 +350,7 @@
         '-': () => setStepsPerFrame(app.stepsPerFrame / 2),
         p: exportPng,
         c: exportToml,
+        m: toggleMovie,
       };
       const act = actions[e.key.toLowerCase()];
       if (act) { e.preventDefault(); act(); }
@@ -336,6 +361,7 @@
   createBoidloop().then((mod) => {
     app.module = mod;
     app.engine = new mod.Engine();
+    app.recorder = boidloopRecord.recorder($('view'));
     app.controls = boidloopControls.build(mod, app.engine, $('params'), (name) => {
       if (name === 'n_boids' && $('fixed-density').checked) resetAtFixedDensity();
       else updateLink();
