@@ -60,9 +60,12 @@ test('a link runs the same bits as its configuration set through the controls', 
   await page.context().close();
 
   // The page's own link, opened, is that run again.
+  // It names exactly the changed keys, spelt as the engine spells them (0.0003 is 3e-04).
   const query = new URL(link).search.slice(1);
-  for (const part of ['seed=5', 'start=still', 'n_boids=200', 'd_align=0.5', 'alpha_bend=0.0003', 'u_repel=0.15'])
-    assert.ok(query.split('&').includes(part), `${part} in ${query}`);
+  const named = Object.fromEntries(new URLSearchParams(query));
+  assert.deepEqual(named, { n_boids: '200', d_align: '0.5', u_repel: '0.15', alpha_bend: '3e-04',
+                            start: 'still', seed: '5' });
+  assert.equal(Number(named.alpha_bend), 0.0003);
   const again = await open(`paused=1&${query}`);
   assert.equal(await hashAfter(again, 1000), linkHash);
   await again.context().close();
