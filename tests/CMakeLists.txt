@@ -105,7 +105,8 @@ if(BOIDLOOP_APPS)
     add_test(NAME web_browser COMMAND bash ${PROJECT_SOURCE_DIR}/web/tests/run.sh)
     set_tests_properties(web_browser PROPERTIES
       ENVIRONMENT "BOIDLOOP_EXE=$<TARGET_FILE:boidloop>;BOIDLOOP_WEB_DIR=${BOIDLOOP_WEB_DIR};BOIDLOOP_CHROMIUM=${BOIDLOOP_CHROMIUM};BOIDLOOP_TEST_TMP=${CMAKE_CURRENT_BINARY_DIR}"
-      TIMEOUT 300)
+      # Seven files, each with its own chromium; about 4 minutes on a loaded 2-core machine.
+      TIMEOUT 900)
   else()
     if(NOT BOIDLOOP_WEB)
       set(_why "no emscripten (emcmake) found, or BOIDLOOP_WEB=OFF")
