@@ -21,37 +21,40 @@
 
   const HIDDEN = new Set(['seed', 'start']);  // set in the Run panel
 
-  // The groups of the panel, each a collapsible box: the [model] table by the parts of the model
-  // (Sec. II), then [run] and [analysis]. A key of a table that no group names falls into that
-  // table's last group, so that a new key of core's table always has a control. Those open at
-  // first are the paper's model and the time step: the rest (extensions, recording, classifier
+  // The groups of the panel, each a collapsible box, from what core's table says of each key (no
+  // key is named here, so that a new key finds its group): its TOML table, the paper's equation
+  // it enters (Sec. II: the boids' forces are Eqs. 4-7, the loop's 8-19, the node-boid force
+  // Eq. 20) or the extensions of docs/model.md, and whether it has a slider. Those open at first
+  // are the paper's model and the time step: the rest (extensions, recording, classifier
   // thresholds) would make the panel a long scroll.
   const GROUPS = [
-    { id: 'sizes', table: 'model', title: 'Sizes and masses', open: true,
-      keys: ['n_boids', 'n_nodes', 'mass_ratio'] },
-    { id: 'boids', table: 'model', title: 'Boids: alignment, propulsion, repulsion (Eqs. 4–7)', open: true,
-      keys: ['alpha_align', 'd_align', 'u_repel', 'd_repel'] },
-    { id: 'loop', table: 'model', title: 'Loop: bending, damping, springs (Eqs. 15–19)', open: true,
-      keys: ['alpha_bend', 'gamma_damp', 'k_spring'] },
-    { id: 'interaction', table: 'model', title: 'Node–boid interaction (Eq. 20)', open: true,
-      keys: ['f_interact', 'd_interact'] },
-    { id: 'extensions', table: 'model', title: 'Extensions beyond the paper', open: false, keys: [] },
-    { id: 'start', table: 'run', title: 'Time step and start', open: true,
-      keys: ['dt', 'init_radius', 'inner_radius'] },
-    { id: 'run', table: 'run', title: 'Run, integrator, recording', open: false, keys: [] },
-    { id: 'analysis', table: 'analysis', title: 'Classifier and analysis', open: false, keys: [] },
+    { id: 'sizes', table: 'model', title: 'Sizes and masses', open: true },
+    { id: 'boids', table: 'model', title: 'Boids: alignment, propulsion, repulsion (Eqs. 4–7)', open: true },
+    { id: 'loop', table: 'model', title: 'Loop: bending, springs, damping (Eqs. 8–19)', open: true },
+    { id: 'interaction', table: 'model', title: 'Node–boid interaction (Eq. 20)', open: true },
+    { id: 'extensions', table: 'model', title: 'Extensions beyond the paper (docs/model.md)', open: false },
+    { id: 'start', table: 'run', title: 'Time step and start', open: true },
+    { id: 'run', table: 'run', title: 'Run, integrator, recording', open: false },
+    { id: 'analysis', table: 'analysis', title: 'Classifier and analysis', open: false },
   ];
 
-  /// The group of each key: {id: [key, ...]} in table order within each group.
+  /// The id of the group of `key` (an entry of the engine's keys()).
+  function groupOf(key) {
+    if (key.table === 'model') {
+      if (/Extensions/.test(key.equation)) return 'extensions';
+      const eq = /Eqs?\. \((\d+)\)/.exec(key.equation);
+      if (!eq) return 'sizes';
+      const n = Number(eq[1]);
+      return n <= 7 ? 'boids' : n <= 19 ? 'loop' : 'interaction';
+    }
+    if (key.table === 'run') return key.slider ? 'start' : 'run';
+    return 'analysis';
+  }
+
+  /// The keys of each group: {id: [key, ...]} in table order within each group.
   function groupKeys(keys) {
     const byId = new Map(GROUPS.map((g) => [g.id, []]));
-    for (const key of keys) {
-      if (HIDDEN.has(key.name)) continue;
-      let g = GROUPS.find((x) => x.table === key.table && x.keys.includes(key.name));
-      if (!g) g = GROUPS.filter((x) => x.table === key.table).pop();
-      if (!g) g = GROUPS[GROUPS.length - 1];
-      byId.get(g.id).push(key);
-    }
+    for (const key of keys) if (!HIDDEN.has(key.name)) byId.get(groupOf(key)).push(key);
     return byId;
   }
 
@@ -166,5 +169,5 @@
     return { show, box, message };
   }
 
-  root.boidloopControls = { build, mathHtml, GROUPS };
+  root.boidloopControls = { build, mathHtml, GROUPS, groupOf };
 })(this);

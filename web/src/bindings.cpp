@@ -60,9 +60,8 @@ class Engine {
   /// old run kept) when the result is invalid, else "".
   std::string reset_at_fixed_density(int n_boids) {
     Params base = params_;
-    if (auto err = set_number(base, "n_boids", n_boids)) return *err;  // in range
     base.n_boids = sim_->params().n_boids;
-    return start(similar_at_fixed_density(base, n_boids));
+    return start(similar_at_fixed_density(base, n_boids));  // start() checks every key's range
   }
 
  private:
