@@ -8,16 +8,24 @@
   const BAND_SPAN = 50;          // t_R shown by the band-sum plot
   const BAND_DT = 0.1;           // t_R between its points
   const MAX_STEPS_PER_FRAME = 1000;
+  const DEFAULT_STEPS_PER_FRAME = 5;
+  // The smallest WebAssembly module with a SIMD instruction: header; a type () -> v128; one
+  // function of it; its body `i32.const 0; i8x16.splat; end`. A browser that validates it runs
+  // the engine, which is compiled with -msimd128.
+  const SIMD_PROBE = new Uint8Array([0x00, 0x61, 0x73, 0x6d, 0x01, 0x00, 0x00, 0x00,
+    0x01, 0x05, 0x01, 0x60, 0x00, 0x01, 0x7b, 0x03, 0x02, 0x01, 0x00,
+    0x0a, 0x08, 0x01, 0x06, 0x00, 0x41, 0x00, 0xfd, 0x0f, 0x0b]);
 
   const app = {
     module: null,
     engine: null,
     playing: true,
-    stepsPerFrame: 5,
+    stepsPerFrame: DEFAULT_STEPS_PER_FRAME,
     frames: 0,          // frames drawn since the page loaded
     bandPoints: [],
     rate: { steps: 0, frames: 0, since: 0, stepsPerSecond: 0, fps: 0 },
     error: '',
+    preset: null,       // {series, run} of the Table II preset the parameters started from
   };
   root.boidloop = app;
 
@@ -83,7 +91,7 @@
     const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
     if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
-    boidloopDraw.draw(canvas.getContext('2d'), app.engine, w, h);
+    app.boidStyle = boidloopDraw.draw(canvas.getContext('2d'), app.engine, w, h, $('boid-style').value);
     $('m-time').textContent = app.engine.time().toFixed(2);
   }
 
@@ -134,6 +142,23 @@
     showError(err ? `Reset refused: ${err}` : '');
     app.bandPoints = [];
     app.controls.refresh();
+    updateLink();
+    measure();
+    drawView();
+  }
+
+  /// With "fixed density" on, a new N_boids starts again at once with the lengths, rates and
+  /// masses of core's similar_at_fixed_density (R grows as sqrt(N_boids), as the benchmarks'
+  /// systems), from the running run's N_boids, seed and start.
+  function resetAtFixedDensity() {
+    const n = app.engine.getParam('n_boids');
+    let err = app.engine.setChoice('start', $('start').value);
+    if (!err) err = app.engine.setParam('seed', Number($('seed').value));
+    if (!err) err = app.engine.resetAtFixedDensity(n);
+    showError(err ? `Reset at fixed density refused: ${err}` : '');
+    app.bandPoints = [];
+    app.controls.refresh();
+    updateLink();
     measure();
     drawView();
   }
@@ -141,6 +166,58 @@
   function setStepsPerFrame(n) {
     app.stepsPerFrame = Math.min(MAX_STEPS_PER_FRAME, Math.max(1, Math.round(n) || 1));
     $('steps-per-frame').value = app.stepsPerFrame;
+    if (app.controls) updateLink();
+  }
+
+  /// The link of the chosen parameters (share.js), in the address bar and the page's link: opened,
+  /// it starts the same run, bit for bit.
+  function updateLink(replace = true) {
+    const page = {};
+    if (app.stepsPerFrame !== DEFAULT_STEPS_PER_FRAME) page.steps = app.stepsPerFrame;
+    if ($('fixed-density').checked) page.fixed_density = 1;
+    if ($('boid-style').value !== 'auto') page.boids = $('boid-style').value;
+    const q = boidloopShare.queryOf(app.module.keys(), app.engine, app.preset,
+                                    boidloopPresets.presetValues, page);
+    const here = root.location.href.split(/[?#]/)[0];
+    app.link = q ? `${here}?${q}` : here;
+    $('share-link').href = app.link;
+    if (!replace) return;
+    try {
+      root.history.replaceState(null, '', app.link);
+    } catch (e) {
+      // Some browsers refuse to change a file:// address; the page's link still holds it.
+    }
+  }
+
+  /// Starts the run a link asks for (share.js): its preset, then its keys, checked together; a
+  /// bad link changes nothing and its message names the key. Returns "" or the message.
+  function applyLink(search) {
+    let asked;
+    try {
+      asked = boidloopShare.read(search, app.module.keys(), Object.keys(boidloopPresets.SERIES));
+    } catch (e) {
+      return e.message;
+    }
+    const values = asked.preset
+      ? boidloopPresets.presetValues(app.module.keys(), asked.preset.series, asked.preset.run) : {};
+    Object.assign(values, asked.values);
+    const err = app.engine.setParams(values);
+    if (err) return `link: ${err}`;
+    app.preset = asked.preset;
+    if (asked.preset) {
+      $('preset-series').value = asked.preset.series;
+      showPresetRuns();
+      $('preset-index').value = String(asked.preset.run);
+    }
+    $('seed').value = app.engine.getText('seed');
+    $('start').value = app.engine.getText('start');
+    reset();
+    return '';
+  }
+
+  // Opens or closes every group of the parameter panel.
+  function openGroups(open) {
+    for (const d of document.querySelectorAll('#params details.group')) d.open = open;
   }
 
   function download(blob, name) {
@@ -156,6 +233,29 @@
   function exportPng() {
     drawView();
     $('view').toBlob((blob) => download(blob, 'boidloop.png'), 'image/png');
+  }
+
+  /// Starts a movie of the picture, or stops it and saves it as boidloop.webm (record.js).
+  async function toggleMovie() {
+    const button = $('record');
+    if (!app.recorder.recording) {
+      try {
+        app.recorder.start();
+      } catch (e) {
+        showError(`No movie: ${e.message}`);
+        return;
+      }
+      button.textContent = 'Stop the movie';
+      button.classList.add('recording');
+      return;
+    }
+    button.textContent = 'Record movie (WebM)';
+    button.classList.remove('recording');
+    try {
+      download(await app.recorder.stop(), 'boidloop.webm');
+    } catch (e) {
+      showError(`The movie failed: ${e.message || e}`);
+    }
   }
 
   function exportToml() {
@@ -175,6 +275,9 @@
     if (err) return err;
     $('seed').value = app.engine.getText('seed');
     $('start').value = app.engine.getText('start');
+    app.preset = null;
+    $('preset-series').value = '';
+    showPresetRuns();
     reset();
     return '';
   }
@@ -185,6 +288,7 @@
     const i = Number($('preset-index').value) || 1;
     const err = app.engine.setParams(boidloopPresets.presetValues(app.module.keys(), series, i));
     if (err) { showError(err); return; }
+    app.preset = series in boidloopPresets.SERIES ? { series, run: i } : null;
     $('start').value = app.engine.getText('start');
     reset();
   }
@@ -196,21 +300,23 @@
       o.textContent = `${name}: ${s.varied}`;
       $('preset-series').appendChild(o);
     }
-    const showIndex = () => {
-      const s = boidloopPresets.SERIES[$('preset-series').value];
-      $('preset-index').innerHTML = '';
-      $('preset-index').hidden = !s;
-      if (!s) return;
-      for (let i = 1; i <= 11; ++i) {
-        const o = document.createElement('option');
-        o.value = String(i);
-        o.textContent = `${i}: ${s.varied} = ${Number((s.first * Math.pow(s.factor, i - 1)).toPrecision(3))}`;
-        $('preset-index').appendChild(o);
-      }
-    };
-    $('preset-series').addEventListener('change', () => { showIndex(); applyPreset(); });
+    $('preset-series').addEventListener('change', () => { showPresetRuns(); applyPreset(); });
     $('preset-index').addEventListener('change', applyPreset);
-    showIndex();
+    showPresetRuns();
+  }
+
+  // The runs 1..11 of the chosen series in the second select (hidden for the default).
+  function showPresetRuns() {
+    const s = boidloopPresets.SERIES[$('preset-series').value];
+    $('preset-index').innerHTML = '';
+    $('preset-index').hidden = !s;
+    if (!s) return;
+    for (let i = 1; i <= 11; ++i) {
+      const o = document.createElement('option');
+      o.value = String(i);
+      o.textContent = `${i}: ${s.varied} = ${Number((s.first * Math.pow(s.factor, i - 1)).toPrecision(3))}`;
+      $('preset-index').appendChild(o);
+    }
   }
 
   function wire() {
@@ -218,8 +324,13 @@
     $('step').addEventListener('click', () => { setPlaying(false); advance(1); drawView(); measure(); });
     $('reset').addEventListener('click', reset);
     $('steps-per-frame').addEventListener('change', (e) => setStepsPerFrame(Number(e.target.value)));
+    $('fixed-density').addEventListener('change', () => updateLink());
+    $('boid-style').addEventListener('change', () => { updateLink(); drawView(); });
+    $('groups-open').addEventListener('click', () => openGroups(true));
+    $('groups-close').addEventListener('click', () => openGroups(false));
     $('export-png').addEventListener('click', exportPng);
     $('export-toml').addEventListener('click', exportToml);
+    $('record').addEventListener('click', toggleMovie);
     $('import-toml').addEventListener('change', async (e) => {
       const file = e.target.files[0];
       if (!file) return;
@@ -239,6 +350,7 @@
         '-': () => setStepsPerFrame(app.stepsPerFrame / 2),
         p: exportPng,
         c: exportToml,
+        m: toggleMovie,
       };
       const act = actions[e.key.toLowerCase()];
       if (act) { e.preventDefault(); act(); }
@@ -249,15 +361,30 @@
   createBoidloop().then((mod) => {
     app.module = mod;
     app.engine = new mod.Engine();
-    app.controls = boidloopControls.build(mod, app.engine, $('params'), $('params-more'), () => {});
+    app.recorder = boidloopRecord.recorder($('view'));
+    app.controls = boidloopControls.build(mod, app.engine, $('params'), (name) => {
+      if (name === 'n_boids' && $('fixed-density').checked) resetAtFixedDensity();
+      else updateLink();
+    });
     $('seed').value = app.engine.getText('seed');
     $('start').value = app.engine.getText('start');
     wire();
+    // The page's own names first: a refused link still opens paused if it asks to.
     const query = new URLSearchParams(root.location.search);
     if (query.get('paused') === '1') setPlaying(false);
     if (query.get('steps')) setStepsPerFrame(Number(query.get('steps')));
+    $('fixed-density').checked = query.get('fixed_density') === '1';
+    if (['triangles', 'points'].includes(query.get('boids'))) $('boid-style').value = query.get('boids');
+    const err = applyLink(root.location.search);
+    if (err) {
+      // The address keeps the refused link, so that it can be corrected.
+      updateLink(false);
+      showError(`The link was refused, the defaults run: ${err}`);
+    }
     app.ready = true;
     measure();
     root.requestAnimationFrame(frame);
-  }, (e) => showError(`The engine did not load: ${e}`));
+  }, (e) => showError(WebAssembly.validate(SIMD_PROBE) ? `The engine did not load: ${e}`
+    : 'The engine did not load: it is compiled for WebAssembly SIMD, which this browser lacks ' +
+      '(any browser since 2023 has it)'));
 })(this);

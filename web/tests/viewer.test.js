@@ -1,109 +1,34 @@
 // Browser tests of the viewer: Debian's chromium, headless, driven by playwright-core, on the page
 // as `boidloop view` serves it and as opened from disk. The engine is read back through the
-// module (window.boidloop.engine) and compared with the native `boidloop run`.
-//
-// Environment (set by ctest): BOIDLOOP_EXE (the native command), BOIDLOOP_WEB_DIR (the built
-// page), BOIDLOOP_CHROMIUM (the browser; default /usr/bin/chromium), BOIDLOOP_TEST_TMP (scratch).
+// module (window.boidloop.engine) and compared with the native `boidloop run` (tests/browser.js).
 'use strict';
 
 const { test, before, after } = require('node:test');
 const assert = require('node:assert/strict');
-const { spawn, execFileSync } = require('node:child_process');
 const fs = require('node:fs');
-const os = require('node:os');
 const path = require('node:path');
 const { pathToFileURL } = require('node:url');
-const { chromium } = require('playwright-core');
+const web = require('./browser.js');
 
-const EXE = process.env.BOIDLOOP_EXE;
-const WEB_DIR = process.env.BOIDLOOP_WEB_DIR;
-const CHROMIUM = process.env.BOIDLOOP_CHROMIUM || '/usr/bin/chromium';
-const TMP = fs.mkdtempSync(path.join(process.env.BOIDLOOP_TEST_TMP || os.tmpdir(), 'viewer-'));
-const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--no-first-run'];
+const { WEB_DIR, pageState, assertSameBits } = web;
+const TMP = web.scratch('viewer');
 
-let browser;
-let server;
+let session;
 let baseUrl;
 
-// Starts `boidloop view --port 0` and resolves with the address it prints.
-function startServer() {
-  return new Promise((resolve, reject) => {
-    server = spawn(EXE, ['view', '--port', '0', '--root', WEB_DIR], { stdio: ['ignore', 'pipe', 'pipe'] });
-    let out = '';
-    server.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m) resolve(m[0]);
-    });
-    server.stderr.on('data', (d) => { out += d; });
-    server.on('exit', (code) => reject(new Error(`boidloop view exited ${code}: ${out}`)));
-  });
-}
-
 before(async () => {
-  assert.ok(EXE && WEB_DIR, 'BOIDLOOP_EXE and BOIDLOOP_WEB_DIR must be set');
-  baseUrl = await startServer();
-  browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
+  session = await web.start();
+  baseUrl = session.baseUrl;
 });
 
 after(async () => {
-  if (browser) await browser.close();
-  if (server && server.exitCode === null) server.kill('SIGTERM');
+  if (session) await session.close();
   fs.rmSync(TMP, { recursive: true, force: true });
 });
 
-// A page of the viewer at `url`, ready (engine loaded); page.errors collects every console error
-// and uncaught exception.
-async function openPage(url) {
-  const context = await browser.newContext({ viewport: { width: 1280, height: 900 }, acceptDownloads: true });
-  const page = await context.newPage();
-  page.errors = [];
-  page.on('console', (m) => { if (m.type() === 'error') page.errors.push(m.text()); });
-  page.on('pageerror', (e) => page.errors.push(String(e)));
-  await page.goto(url);
-  await page.waitForFunction(() => window.boidloop && window.boidloop.ready, null, { timeout: 30000 });
-  return page;
-}
-
+const openPage = (url) => web.openPage(session.browser, url);
+const nativeState = (args) => web.nativeState(TMP, args);
 const paused = () => `${baseUrl}?paused=1`;
-
-// The state of the page's engine: boid and node arrays as plain lists.
-function pageState(page) {
-  return page.evaluate(() => {
-    const e = window.boidloop.engine;
-    const a = (v) => Array.from(v);
-    return { steps: e.steps(), boids: [a(e.boidX()), a(e.boidY()), a(e.boidVx()), a(e.boidVy())],
-             nodes: [a(e.nodeX()), a(e.nodeY()), a(e.nodeUx()), a(e.nodeUy())] };
-  });
-}
-
-// Runs the native command and reads its final_state.csv in the same layout as pageState.
-function nativeState(args) {
-  const out = path.join(TMP, `run-${Math.random().toString(36).slice(2)}`);
-  execFileSync(EXE, ['run', ...args, '--quiet', '--threads', '1', '--out', out], { stdio: 'pipe' });
-  const rows = fs.readFileSync(path.join(out, 'final_state.csv'), 'utf8').trim().split('\n').slice(1);
-  const s = { boids: [[], [], [], []], nodes: [[], [], [], []] };
-  for (const row of rows) {
-    const [kind, ...v] = row.split(',');
-    const into = kind === 'boid' ? s.boids : s.nodes;
-    v.forEach((text, k) => into[k].push(Number(text)));  // 17 digits: the exact double
-  }
-  return s;
-}
-
-// Every coordinate the same double (Object.is: also -0 and NaN by bits of meaning).
-function assertSameBits(web, native) {
-  for (const part of ['boids', 'nodes']) {
-    for (let k = 0; k < 4; ++k) {
-      const a = web[part][k], b = native[part][k];
-      assert.equal(a.length, b.length, `${part} count`);
-      const bad = a.findIndex((v, i) => !Object.is(v, b[i]));
-      assert.equal(bad, -1, `${part} column ${k} differs at ${bad}: ${a[bad]} vs ${b[bad]}`);
-    }
-  }
-}
 
 test('boidloop view serves the page, the engine as JavaScript', async () => {
   const res = await fetch(`${baseUrl}boidloop.js`);
@@ -166,7 +91,7 @@ test('n_boids waits for a reset; a bad value gets core\'s message and changes no
   await page.context().close();
 });
 
-test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps', async () => {
+test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps, with SIMD', async () => {
   const page = await openPage(paused());
   await page.fill('#seed', '7');
   await page.click('#reset');
@@ -183,15 +108,18 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
     });
   };
   await page.fill('#seed', '1');
+  // The engine is the WebAssembly SIMD build (-msimd128), and gives the native bits.
+  assert.equal(await page.evaluate(() => window.boidloop.module.simd()), true);
   assert.equal(await hashAfterReset(), '68b36bb830aa5087');
   // So does pair_precision = "mixed", its own hash: here the vectors of its single-precision
   // kernel are lowered lane by lane, natively they are AVX2 instructions.
-  await page.click('#param-panel summary');  // the run keys
+  await page.click('#group-run summary');  // the run keys, closed at first
   await page.selectOption('select[name="pair_precision"]', 'mixed');
   assert.equal(await hashAfterReset(), '6df75c60a504c4a2');
   // Rotational noise (docs/model.md, Extensions): the portable normal draws, keyed by step and
   // initial index, give the native golden hash (Simulation.RotationalNoiseHasItsOwnGoldenHash...).
   await page.selectOption('select[name="pair_precision"]', 'double');
+  await page.click('#group-extensions summary');
   await page.fill('input[name="noise_rot"]', '0.5');
   await page.press('input[name="noise_rot"]', 'Enter');
   assert.equal(await hashAfterReset(), '51ac0ca19348eeef');
@@ -319,6 +247,51 @@ test('a screenshot shows boids and nodes, the loop centred', async () => {
   assert.deepEqual([...png.subarray(0, 8)], [0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]);
   const e = await pixelCensus(page, png);
   assert.ok(e.navy > 400 && e.red > 400, `exported picture: ${JSON.stringify(e)}`);
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
+
+test('the parameters are grouped by table and part of the model, each group collapsible', async () => {
+  const page = await openPage(paused());
+  const got = await page.evaluate(() => {
+    const keys = window.boidloop.module.keys();
+    const groups = [...document.querySelectorAll('#params details.group')].map((d) => ({
+      id: d.id, table: d.dataset.table, open: d.open,
+      keys: [...d.querySelectorAll('.param')].map((p) => p.id.replace(/^param-/, '')),
+    }));
+    return { keys: keys.map((k) => ({ name: k.name, table: k.table })), groups };
+  });
+  // Every key of core's table but the seed and the start (the Run panel's) in exactly one group,
+  // of its own TOML table; the groups in the tables' order.
+  const placed = got.groups.flatMap((g) => g.keys);
+  const expected = got.keys.map((k) => k.name).filter((n) => n !== 'seed' && n !== 'start');
+  assert.deepEqual([...placed].sort(), [...expected].sort());
+  assert.equal(new Set(placed).size, placed.length);
+  const tableOf = new Map(got.keys.map((k) => [k.name, k.table]));
+  for (const g of got.groups)
+    for (const k of g.keys) assert.equal(tableOf.get(k), g.table, `${k} in ${g.id}`);
+  const order = ['model', 'run', 'analysis'];
+  const tables = got.groups.map((g) => order.indexOf(g.table));
+  assert.deepEqual(tables, [...tables].sort((a, b) => a - b));
+  assert.deepEqual(got.groups.find((g) => g.id === 'group-boids').keys,
+                   ['alpha_align', 'd_align', 'u_repel', 'd_repel']);
+  // The paper's model open at first, the rest closed: the panel needs no long scroll.
+  assert.deepEqual(got.groups.filter((g) => g.open).map((g) => g.id),
+                   ['group-sizes', 'group-boids', 'group-loop', 'group-interaction', 'group-start']);
+  const visible = (sel) => page.isVisible(sel);
+  assert.equal(await visible('input[name="d_align"]'), true);
+  assert.equal(await visible('input[name="window"]'), false);
+  await page.click('#group-boids summary');
+  assert.equal(await visible('input[name="d_align"]'), false);
+  await page.click('#group-analysis summary');
+  assert.equal(await visible('input[name="window"]'), true);
+  const height = () => page.evaluate(() => document.getElementById('param-panel').offsetHeight);
+  await page.click('#groups-open');
+  const opened = await height();
+  assert.equal(await visible('input[name="d_align"]'), true);
+  await page.click('#groups-close');
+  const closed = await height();
+  assert.ok(closed < opened / 4, `panel height ${closed} px closed, ${opened} px open`);
   assert.deepEqual(page.errors, []);
   await page.context().close();
 });
