@@ -7,7 +7,8 @@ namespace boidloop::cli {
 void check_diagram_shape(const std::string& panel, const std::vector<PresetRun>& runs) {
   for (const PresetRun& run : runs)
     if (run.varied.size() != 2 || run.varied[1].first != "d_align")
-      throw std::invalid_argument(panel + ": a Fig. 2 preset varies two keys, d_align the second");
+      throw std::invalid_argument(panel +
+                                  ": a state diagram's preset varies two keys, d_align the second");
 }
 
 CsvTable diagram_table(const std::string& panel, const std::vector<PresetPoint>& points) {
