@@ -105,4 +105,23 @@ function assertSameBits(web, native) {
   }
 }
 
-module.exports = { EXE, WEB_DIR, scratch, start, openPage, pageState, nativeState, assertSameBits };
+// Runs `scan(data, width, height)` in the page over the RGBA pixels of `png` (a Buffer), which
+// chromium decodes, so that node needs no PNG library. `scan` must use nothing outside itself: it
+// travels to the page as its source text.
+function scanPng(page, png, scan) {
+  return page.evaluate(async ([b64, source]) => {
+    const img = new Image();
+    img.src = `data:image/png;base64,${b64}`;
+    await img.decode();
+    const c = document.createElement('canvas');
+    c.width = img.width; c.height = img.height;
+    const ctx = c.getContext('2d');
+    ctx.drawImage(img, 0, 0);
+    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+    return (0, eval)(`(${source})`)(d, c.width, c.height);
+  }, [png.toString('base64'), scan.toString()]);
+}
+
+module.exports = {
+  EXE, WEB_DIR, scratch, start, openPage, pageState, nativeState, assertSameBits, scanPng,
+};

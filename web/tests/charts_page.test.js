@@ -20,15 +20,7 @@ after(async () => {
 
 // The x extent, in CSS pixels, of the curves' colours (navy and orange) in a PNG of the chart.
 function curveExtent(page, png) {
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width; c.height = img.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(img, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  return web.scanPng(page, png, (d, width, height) => {
     let lo = Infinity, hi = -Infinity;
     for (let i = 0; i < d.length; i += 4) {
       const [r, g, b] = [d[i], d[i + 1], d[i + 2]];
@@ -37,11 +29,11 @@ function curveExtent(page, png) {
       const navy = b - r > 40 && b - g > 40;
       const orange = r - b > 60;
       if (!navy && !orange) continue;
-      const x = (i / 4) % c.width;
+      const x = (i / 4) % width;
       lo = Math.min(lo, x); hi = Math.max(hi, x);
     }
-    return { lo, hi, w: c.width };
-  }, png.toString('base64'));
+    return { lo, hi, w: width };
+  });
 }
 
 test('the band-sum chart\'s axis labels match its data, the curve edge to edge', async () => {

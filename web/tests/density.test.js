@@ -20,21 +20,13 @@ after(async () => {
 // Navy pixels of a PNG, and the number of pixels inside the loop's mean radius around the centre
 // (the view's scale: half the smaller side is 1.3 R, page/draw.js).
 function navyCover(page, png) {
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width; c.height = img.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(img, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  return web.scanPng(page, png, (d, width, height) => {
     let navy = 0;
     for (let i = 0; i < d.length; i += 4)
       if (d[i] < 60 && d[i + 1] < 60 && d[i + 2] > 90 && d[i + 2] < 170) ++navy;
-    const scale = 0.5 * Math.min(c.width, c.height) / 1.3;
+    const scale = 0.5 * Math.min(width, height) / 1.3;
     return { navy, disc: Math.PI * scale * scale };
-  }, png.toString('base64'));
+  });
 }
 
 const setBoids = async (page, n) => {

@@ -205,15 +205,7 @@ test('keyboard shortcuts: space pauses, S steps once', async () => {
 
 // Counts navy and red pixels of a PNG inside the page, and where the red ones are centred.
 function pixelCensus(page, png) {
-  return page.evaluate(async (b64) => {
-    const img = new Image();
-    img.src = `data:image/png;base64,${b64}`;
-    await img.decode();
-    const c = document.createElement('canvas');
-    c.width = img.width; c.height = img.height;
-    const ctx = c.getContext('2d');
-    ctx.drawImage(img, 0, 0);
-    const d = ctx.getImageData(0, 0, c.width, c.height).data;
+  return web.scanPng(page, png, (d, width, height) => {
     let navy = 0, red = 0, rx = 0, ry = 0;
     for (let i = 0; i < d.length; i += 4) {
       const [r, g, b] = [d[i], d[i + 1], d[i + 2]];
@@ -221,11 +213,11 @@ function pixelCensus(page, png) {
       if (r > 200 && g < 70 && b < 70) {
         ++red;
         const p = i / 4;
-        rx += p % c.width; ry += Math.floor(p / c.width);
+        rx += p % width; ry += Math.floor(p / width);
       }
     }
-    return { w: c.width, h: c.height, navy, red, rx: rx / red, ry: ry / red };
-  }, png.toString('base64'));
+    return { w: width, h: height, navy, red, rx: rx / red, ry: ry / red };
+  });
 }
 
 test('a screenshot shows boids and nodes, the loop centred', async () => {
