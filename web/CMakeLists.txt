@@ -36,7 +36,7 @@ set_target_properties(boidloop_wasm PROPERTIES OUTPUT_NAME boidloop SUFFIX .js
                       RUNTIME_OUTPUT_DIRECTORY ${BOIDLOOP_WEB_OUT})
 target_link_options(boidloop_wasm PRIVATE -O2 -fwasm-exceptions ${simd} --bind -sMODULARIZE=1
                     -sEXPORT_NAME=createBoidloop -sSINGLE_FILE=1 -sALLOW_MEMORY_GROWTH=1
-                    -sENVIRONMENT=web,node)
+                    -sENVIRONMENT=web,worker,node)
 
 # The page: copied beside the engine whenever a file of it changes.
 file(GLOB page CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/page/*)

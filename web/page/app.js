@@ -1,5 +1,6 @@
-// The viewer: starts the engine, runs steps_per_frame steps each display frame, draws, and shows
-// the measurements. window.boidloop holds the module and engine (the browser tests read them).
+// The viewer: starts the engine (sim.js: the run in a Web Worker, the parameters here), asks for
+// steps_per_frame steps each display frame, draws the latest state, and shows the measurements.
+// window.boidloop holds the module and engine (the browser tests read them).
 (function (root) {
   'use strict';
 
@@ -18,10 +19,12 @@
 
   const app = {
     module: null,
-    engine: null,
+    engine: null,       // a PageEngine (sim.js)
     playing: true,
     stepsPerFrame: DEFAULT_STEPS_PER_FRAME,
-    frames: 0,          // frames drawn since the page loaded
+    inFlight: 0,        // requests for steps not yet answered: a new batch waits for the last
+    frames: 0,          // display frames since the page loaded
+    drawn: null,        // the frame last drawn
     bandPoints: [],
     rate: { steps: 0, frames: 0, since: 0, stepsPerSecond: 0, fps: 0 },
     error: '',
@@ -54,55 +57,69 @@
     return [`${c.flock}, ${boundary}`, numbers];
   }
 
-  function measure() {
-    const e = app.engine;
-    const o = e.observables();
-    const modes = e.modes();
+  /// The measurements of a frame that carries them (engine_service.js frameOf).
+  function showMeasures(f) {
+    const o = f.observables;
     $('m-polarization').textContent = fmt(o.polarization);
     $('m-rotation').textContent =
       `${o.rotation > 0 ? 'counter-clockwise' : o.rotation < 0 ? 'clockwise' : 'none'} ` +
       `(L = ${fmt(o.angular_momentum)})`;
     $('m-dispersion').textContent = fmt(o.dispersion);
     $('m-escaped').textContent = String(o.escaped);
-    const [label, numbers] = stateText(e.classification());
+    const [label, numbers] = stateText(f.classification);
     $('m-state').textContent = label;
     $('m-state-numbers').textContent = numbers;
-    bandPoint(modes);
-    boidloopCharts.drawModes($('modes'), modes);
+    boidloopCharts.drawModes($('modes'), f.modes);
     boidloopCharts.drawBands($('bands'), app.bandPoints, BAND_SPAN);
   }
 
   /// A point of the band-sum plot when BAND_DT of model time has passed since the last one, so
   /// that the plot's resolution in t does not depend on the speed of the machine.
-  function bandPoint(modes) {
-    const t = app.engine.time();
+  function bandPoint(f) {
+    const t = f.time, modes = f.modes;
     const last = app.bandPoints[app.bandPoints.length - 1];
     if (last && t < last.t + BAND_DT) return;
-    if (!modes) modes = app.engine.modes();
     app.bandPoints.push({ t, a: boidloopCharts.bandSum(modes, 3, 7),
                           b: boidloopCharts.bandSum(modes, 10, 20) });
     while (app.bandPoints.length > 2 && app.bandPoints[0].t < t - BAND_SPAN)
       app.bandPoints.shift();
   }
 
-  function drawView() {
+  /// Draws the latest frame, unless it is drawn already at this size and style (`force`: again).
+  function drawView(force = false) {
+    const f = app.engine.latest;
+    if (!f) return;
     const canvas = $('view');
     const dpr = root.devicePixelRatio || 1;
     const w = Math.max(1, Math.round(canvas.clientWidth * dpr));
     const h = Math.max(1, Math.round(canvas.clientHeight * dpr));
-    if (canvas.width !== w || canvas.height !== h) { canvas.width = w; canvas.height = h; }
-    app.boidStyle = boidloopDraw.draw(canvas.getContext('2d'), app.engine, w, h, $('boid-style').value);
-    $('m-time').textContent = app.engine.time().toFixed(2);
+    const resized = canvas.width !== w || canvas.height !== h;
+    if (resized) { canvas.width = w; canvas.height = h; }
+    if (f === app.drawn && !resized && !force) return;
+    app.drawn = f;
+    app.boidStyle = boidloopDraw.draw(canvas.getContext('2d'), f, w, h, $('boid-style').value);
+    $('m-time').textContent = f.time.toFixed(2);
   }
 
-  /// Advances n steps; a step that turns non-finite stops the run with its message.
-  function advance(n) {
-    const err = app.engine.step(n);
-    app.rate.steps += n;
-    if (err) {
+  /// What the page does with each frame of the run, whoever asked for it: counts its steps, adds
+  /// its band-sum point, shows its measurements; a step that turned non-finite stops the run
+  /// with its message. The next display frame draws it.
+  function onFrame(f) {
+    app.rate.steps += f.advanced;
+    bandPoint(f);
+    if (f.observables) showMeasures(f);
+    if (f.error) {
       setPlaying(false);
-      showError(`The simulation stopped: ${err}. Change a parameter and reset.`);
+      showError(`The simulation stopped: ${f.error}. Change a parameter and reset.`);
     }
+  }
+
+  /// Asks the run for n more steps (0: only the frame), with the measurements when `measure`.
+  function request(n, measure) {
+    ++app.inFlight;
+    return app.engine.advance(n, measure)
+      .catch((e) => showError(`The simulation failed: ${e.message || e}`))
+      .finally(() => { --app.inFlight; });
   }
 
   function setPlaying(on) {
@@ -110,11 +127,15 @@
     $('play').textContent = on ? 'Pause' : 'Play';
   }
 
+  // The display frame: the next batch of steps once the last is answered (so that the run keeps
+  // to steps_per_frame, and a slow batch delays only the run, not the page), and the drawing of
+  // the latest state.
   let lastMeasure = 0;
   function frame(now) {
-    if (app.playing) {
-      advance(app.stepsPerFrame);
-      bandPoint(null);
+    if (app.playing && app.inFlight === 0) {
+      const measure = now - lastMeasure >= MEASURE_EVERY_MS;
+      if (measure) lastMeasure = now;
+      request(app.stepsPerFrame, measure);
     }
     drawView();
     ++app.frames;
@@ -128,10 +149,6 @@
       $('m-rate').textContent = app.rate.stepsPerSecond.toFixed(0);
       $('m-fps').textContent = app.rate.fps.toFixed(1);
     }
-    if (now - lastMeasure >= MEASURE_EVERY_MS) {
-      lastMeasure = now;
-      measure();
-    }
     root.requestAnimationFrame(frame);
   }
 
@@ -143,8 +160,7 @@
     app.bandPoints = [];
     app.controls.refresh();
     updateLink();
-    measure();
-    drawView();
+    request(0, true);
   }
 
   /// With "fixed density" on, a new N_boids starts again at once with the lengths, rates and
@@ -159,8 +175,7 @@
     app.bandPoints = [];
     app.controls.refresh();
     updateLink();
-    measure();
-    drawView();
+    request(0, true);
   }
 
   function setStepsPerFrame(n) {
@@ -176,6 +191,7 @@
     if (app.stepsPerFrame !== DEFAULT_STEPS_PER_FRAME) page.steps = app.stepsPerFrame;
     if ($('fixed-density').checked) page.fixed_density = 1;
     if ($('boid-style').value !== 'auto') page.boids = $('boid-style').value;
+    if (app.engine.kind === 'page' && /[?&]worker=0\b/.test(root.location.search)) page.worker = 0;
     const q = boidloopShare.queryOf(app.module.keys(), app.engine, app.preset,
                                     boidloopPresets.presetValues, page);
     const here = root.location.href.split(/[?#]/)[0];
@@ -231,7 +247,7 @@
   }
 
   function exportPng() {
-    drawView();
+    drawView(true);
     $('view').toBlob((blob) => download(blob, 'boidloop.png'), 'image/png');
   }
 
@@ -321,11 +337,11 @@
 
   function wire() {
     $('play').addEventListener('click', () => setPlaying(!app.playing));
-    $('step').addEventListener('click', () => { setPlaying(false); advance(1); drawView(); measure(); });
+    $('step').addEventListener('click', () => { setPlaying(false); request(1, true); });
     $('reset').addEventListener('click', reset);
     $('steps-per-frame').addEventListener('change', (e) => setStepsPerFrame(Number(e.target.value)));
     $('fixed-density').addEventListener('change', () => updateLink());
-    $('boid-style').addEventListener('change', () => { updateLink(); drawView(); });
+    $('boid-style').addEventListener('change', () => { updateLink(); drawView(true); });
     $('groups-open').addEventListener('click', () => openGroups(true));
     $('groups-close').addEventListener('click', () => openGroups(false));
     $('export-png').addEventListener('click', exportPng);
@@ -358,33 +374,48 @@
     fillPresets();
   }
 
-  createBoidloop().then((mod) => {
+  /// Where the run steps, in the measurements panel.
+  function showThread(engine) {
+    $('m-thread').textContent = engine.kind === 'worker' ? 'in a Web Worker'
+                                                          : `on the page's thread: ${engine.why}`;
+  }
+
+  async function start(mod) {
     app.module = mod;
-    app.engine = new mod.Engine();
+    const query = new URLSearchParams(root.location.search);
+    app.engine = await boidloopSim.connect(mod, { worker: query.get('worker') !== '0' });
+    app.engine.onFrame = onFrame;
+    app.engine.onRefused = (name, err) => showError(`The run refused ${name}: ${err}`);
+    showThread(app.engine);
     app.recorder = boidloopRecord.recorder($('view'));
     app.controls = boidloopControls.build(mod, app.engine, $('params'), (name) => {
       if (name === 'n_boids' && $('fixed-density').checked) resetAtFixedDensity();
       else updateLink();
+      if (!app.playing) request(0, true);  // the measurements of the new values
     });
     $('seed').value = app.engine.getText('seed');
     $('start').value = app.engine.getText('start');
     wire();
     // The page's own names first: a refused link still opens paused if it asks to.
-    const query = new URLSearchParams(root.location.search);
     if (query.get('paused') === '1') setPlaying(false);
     if (query.get('steps')) setStepsPerFrame(Number(query.get('steps')));
     $('fixed-density').checked = query.get('fixed_density') === '1';
     if (['triangles', 'points'].includes(query.get('boids'))) $('boid-style').value = query.get('boids');
-    const err = applyLink(root.location.search);
+    const err = applyLink(root.location.search);  // a link taken starts its run (reset)
     if (err) {
       // The address keeps the refused link, so that it can be corrected.
       updateLink(false);
       showError(`The link was refused, the defaults run: ${err}`);
+      request(0, true);
     }
+    await app.engine.settled();  // the first frame is in
+    drawView();
     app.ready = true;
-    measure();
     root.requestAnimationFrame(frame);
-  }, (e) => showError(WebAssembly.validate(SIMD_PROBE) ? `The engine did not load: ${e}`
+  }
+
+  createBoidloop().then(start).catch((e) => showError(WebAssembly.validate(SIMD_PROBE)
+    ? `The engine did not load: ${e.message || e}`
     : 'The engine did not load: it is compiled for WebAssembly SIMD, which this browser lacks ' +
       '(any browser since 2023 has it)'));
 })(this);

@@ -27,11 +27,12 @@
     return n > POINTS_ABOVE ? 'points' : 'triangles';
   }
 
-  /// Draws the engine's state onto the 2-d context `ctx` of a w x h pixel canvas; boids as
-  /// boidStyle(N_boids, mode) says. Returns that style.
-  function draw(ctx, engine, w, h, mode = 'auto') {
-    const bx = engine.boidX(), by = engine.boidY(), bvx = engine.boidVx(), bvy = engine.boidVy();
-    const nx = engine.nodeX(), ny = engine.nodeY();
+  /// Draws a frame of the run (engine_service.js frameOf: boids {x, y, vx, vy}, nodes {x, y})
+  /// onto the 2-d context `ctx` of a w x h pixel canvas; boids as boidStyle(N_boids, mode) says.
+  /// Returns that style.
+  function draw(ctx, frame, w, h, mode = 'auto') {
+    const { x: bx, y: by, vx: bvx, vy: bvy } = frame.boids;
+    const { x: nx, y: ny } = frame.nodes;
     // The node centroid: the frame the paper's pictures use.
     let cx = 0, cy = 0;
     for (let i = 0; i < nx.length; ++i) { cx += nx[i]; cy += ny[i]; }

@@ -7,7 +7,7 @@
   'use strict';
 
   // Query names of the page itself, not keys of the table.
-  const PAGE_NAMES = new Set(['paused', 'steps', 'preset', 'run', 'fixed_density', 'boids']);
+  const PAGE_NAMES = new Set(['paused', 'steps', 'preset', 'run', 'fixed_density', 'boids', 'worker']);
 
   /// The key values a preset starts from ({} and the defaults when there is none):
   /// presetValues(keys, series, i) of presets.js, passed in so that this file stands alone.

@@ -68,13 +68,29 @@ async function openPage(browser, url) {
   return page;
 }
 
-/// The state of the page's engine: boid and node arrays as plain lists.
+/// The state of the page's run (in its worker): boid and node arrays as plain lists.
 function pageState(page) {
-  return page.evaluate(() => {
-    const e = window.boidloop.engine;
+  return page.evaluate(async () => {
+    const s = await window.boidloop.engine.state();
     const a = (v) => Array.from(v);
-    return { steps: e.steps(), boids: [a(e.boidX()), a(e.boidY()), a(e.boidVx()), a(e.boidVy())],
-             nodes: [a(e.nodeX()), a(e.nodeY()), a(e.nodeUx()), a(e.nodeUy())] };
+    return { steps: s.steps, boids: s.boids.map(a), nodes: s.nodes.map(a) };
+  });
+}
+
+/// The state hash after `n` more steps of the page's run.
+function hashAfter(page, n) {
+  return page.evaluate(async (k) => {
+    await window.boidloop.engine.step(k);
+    return window.boidloop.engine.stateHash();
+  }, n);
+}
+
+/// Waits until every request the page has sent to its run is answered and the latest frame is
+/// on the screen (drawn in one display frame, painted by the next).
+function drawn(page) {
+  return page.evaluate(async () => {
+    await window.boidloop.engine.settled();
+    await new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done)));
   });
 }
 
@@ -123,5 +139,6 @@ function scanPng(page, png, scan) {
 }
 
 module.exports = {
-  EXE, WEB_DIR, scratch, start, openPage, pageState, nativeState, assertSameBits, scanPng,
+  EXE, WEB_DIR, scratch, start, openPage, pageState, hashAfter, drawn, nativeState, assertSameBits,
+  scanPng,
 };

@@ -44,6 +44,7 @@ test('the band-sum chart\'s axis labels match its data, the curve edge to edge',
     await page.evaluate(() => window.boidloop.engine.step(19));
     await page.keyboard.press('s');
   }
+  await web.drawn(page);
   const got = await page.evaluate(() => {
     const app = window.boidloop;
     const c = document.getElementById('bands');

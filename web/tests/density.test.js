@@ -53,6 +53,7 @@ test('fixed density scales the run as similar_at_fixed_density; 10^4 boids are d
   // params.cpp does it, in the same operations (so the same doubles).
   await page.check('#fixed-density');
   await setBoids(page, 10000);
+  await web.drawn(page);
   const after = await page.evaluate(() => {
     const e = window.boidloop.engine;
     return { n: e.nBoids(), nodes: e.nNodes(), steps: e.steps(), style: window.boidloop.boidStyle,
@@ -72,6 +73,7 @@ test('fixed density scales the run as similar_at_fixed_density; 10^4 boids are d
 
   await page.evaluate(() => window.boidloop.engine.step(20));
   await page.keyboard.press('s');  // one more step and a redraw
+  await web.drawn(page);
   const points = await navyCover(page, await page.locator('#view').screenshot());
   // 10^4 points of 2 x 2 pixels cover a few percent of the loop, and nearly all are seen.
   assert.ok(points.navy < 0.3 * points.disc, `navy ${points.navy} of a disc of ${points.disc.toFixed(0)} pixels`);

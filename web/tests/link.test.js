@@ -19,11 +19,7 @@ after(async () => {
 
 const open = (query) => web.openPage(session.browser, `${session.baseUrl}?${query}`);
 
-// The state hash after n steps from the page's current run.
-const hashAfter = (page, n) => page.evaluate((k) => {
-  window.boidloop.engine.step(k);
-  return window.boidloop.engine.stateHash();
-}, n);
+const { hashAfter } = web;
 
 const LINK = 'paused=1&seed=5&start=still&n_boids=200&d_align=0.5&alpha_bend=0.0003&u_repel=0.15';
 
@@ -35,9 +31,8 @@ test('a link runs the same bits as its configuration set through the controls', 
             document.getElementById('seed').value, document.querySelector('input[name="d_align"]').value];
   });
   assert.deepEqual(shown, [200, 0.5, 0.0003, 'still', '5', '0.5']);
-  await linked.evaluate(() => window.boidloop.engine.step(1000));
+  const linkHash = await hashAfter(linked, 1000);
   const fromLink = await web.pageState(linked);
-  const linkHash = await linked.evaluate(() => window.boidloop.engine.stateHash());
   // The same configuration as `boidloop run` runs it, double for double.
   web.assertSameBits(fromLink, web.nativeState(TMP, ['--seed', '5', '--set', 'start=still',
     '--set', 'n_boids=200', '--set', 'd_align=0.5', '--set', 'alpha_bend=0.0003',

@@ -1,6 +1,7 @@
 // Browser tests of the viewer: Debian's chromium, headless, driven by playwright-core, on the page
 // as `boidloop view` serves it and as opened from disk. The engine is read back through the
-// module (window.boidloop.engine) and compared with the native `boidloop run` (tests/browser.js).
+// page's engine (window.boidloop.engine, page/sim.js: the parameters on the page, the run in its
+// worker) and compared with the native `boidloop run` (tests/browser.js).
 'use strict';
 
 const { test, before, after } = require('node:test');
@@ -10,7 +11,7 @@ const path = require('node:path');
 const { pathToFileURL } = require('node:url');
 const web = require('./browser.js');
 
-const { WEB_DIR, pageState, assertSameBits } = web;
+const { WEB_DIR, pageState, hashAfter, assertSameBits } = web;
 const TMP = web.scratch('viewer');
 
 let session;
@@ -51,6 +52,9 @@ test('the page works opened from disk (file://)', async () => {
   const page = await openPage(pathToFileURL(path.join(WEB_DIR, 'index.html')).href);
   const t0 = await page.evaluate(() => window.boidloop.engine.time());
   await page.waitForFunction((t) => window.boidloop.engine.time() > t + 0.05, t0);
+  // Browsers start no worker for a file:// page: the run is on the page's thread, and says why.
+  assert.equal(await page.evaluate(() => window.boidloop.engine.kind), 'page');
+  assert.match(await page.textContent('#m-thread'), /page's thread: opened from disk/);
   assert.deepEqual(page.errors, []);
   await page.context().close();
 });
@@ -102,10 +106,7 @@ test('reset with a seed is bit-identical to boidloop run --seed after 1000 steps
   // Seed 1 gives the golden hash of docs/determinism.md, as the native tests do.
   const hashAfterReset = async () => {
     await page.click('#reset');
-    return page.evaluate(() => {
-      window.boidloop.engine.step(1000);
-      return window.boidloop.engine.stateHash();
-    });
+    return hashAfter(page, 1000);
   };
   await page.fill('#seed', '1');
   // The engine is the WebAssembly SIMD build (-msimd128), and gives the native bits.
@@ -196,8 +197,10 @@ test('keyboard shortcuts: space pauses, S steps once', async () => {
   const page = await openPage(baseUrl);
   await page.keyboard.press(' ');
   assert.equal(await page.evaluate(() => window.boidloop.playing), false);
+  await web.drawn(page);  // the batch asked for before the pause is in
   const n = await page.evaluate(() => window.boidloop.engine.steps());
   await page.keyboard.press('s');
+  await web.drawn(page);
   assert.equal(await page.evaluate(() => window.boidloop.engine.steps()), n + 1);
   assert.match(await page.textContent('#keys-panel'), /Space/);
   await page.context().close();
@@ -224,6 +227,7 @@ test('a screenshot shows boids and nodes, the loop centred', async () => {
   const page = await openPage(paused());
   await page.evaluate(() => window.boidloop.engine.step(200));
   await page.keyboard.press('s');  // one more step, and a redraw
+  await web.drawn(page);
   const shot = await page.locator('#view').screenshot();
   const c = await pixelCensus(page, shot);
   assert.ok(c.navy > 400, `navy pixels (boids): ${c.navy}`);
