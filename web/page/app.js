@@ -9,6 +9,9 @@
   const BAND_SPAN = 50;          // t_R shown by the band-sum plot
   const BAND_DT = 0.1;           // t_R between its points
   const MAX_STEPS_PER_FRAME = 1000;
+  // Batches asked for and not yet answered: with two, the run starts the next batch as soon as it
+  // has sent one, and never waits for the page's next display frame.
+  const MAX_IN_FLIGHT = 2;
   const DEFAULT_STEPS_PER_FRAME = 5;
   // The smallest WebAssembly module with a SIMD instruction: header; a type () -> v128; one
   // function of it; its body `i32.const 0; i8x16.splat; end`. A browser that validates it runs
@@ -22,8 +25,9 @@
     engine: null,       // a PageEngine (sim.js)
     playing: true,
     stepsPerFrame: DEFAULT_STEPS_PER_FRAME,
-    inFlight: 0,        // requests for steps not yet answered: a new batch waits for the last
+    inFlight: 0,        // requests for steps not yet answered (at most MAX_IN_FLIGHT)
     frames: 0,          // display frames since the page loaded
+    pictures: 0,        // of them, those that drew a new state of the run
     drawn: null,        // the frame last drawn
     bandPoints: [],
     rate: { steps: 0, frames: 0, since: 0, stepsPerSecond: 0, fps: 0 },
@@ -96,6 +100,7 @@
     const resized = canvas.width !== w || canvas.height !== h;
     if (resized) { canvas.width = w; canvas.height = h; }
     if (f === app.drawn && !resized && !force) return;
+    if (f !== app.drawn) ++app.pictures;
     app.drawn = f;
     app.boidStyle = boidloopDraw.draw(canvas.getContext('2d'), f, w, h, $('boid-style').value);
     $('m-time').textContent = f.time.toFixed(2);
@@ -127,12 +132,12 @@
     $('play').textContent = on ? 'Pause' : 'Play';
   }
 
-  // The display frame: the next batch of steps once the last is answered (so that the run keeps
-  // to steps_per_frame, and a slow batch delays only the run, not the page), and the drawing of
-  // the latest state.
+  // The display frame: one more batch of steps unless MAX_IN_FLIGHT are waiting (so that the run
+  // keeps to steps_per_frame when it can, goes as fast as it can when it cannot, and a slow batch
+  // delays only the run, never the page), and the drawing of the latest state.
   let lastMeasure = 0;
   function frame(now) {
-    if (app.playing && app.inFlight === 0) {
+    if (app.playing && app.inFlight < MAX_IN_FLIGHT) {
       const measure = now - lastMeasure >= MEASURE_EVERY_MS;
       if (measure) lastMeasure = now;
       request(app.stepsPerFrame, measure);

@@ -181,7 +181,8 @@ class Engine {
     return buf;
   }
 
-  /// The observables of the current state.
+  /// The observables of the current state, under the names (and in the order) of summary.json's
+  /// "final" and "averages" (io/summary.cpp).
   val observables() const {
     ObserveOptions opt;
     opt.band = params_.border_band;
@@ -190,16 +191,21 @@ class Engine {
     r.set("mean_speed", o.mean_speed);
     r.set("polarization", o.polarization);
     r.set("boid_tangential", o.boid_tangential);
-    r.set("node_tangential", o.node_tangential);
-    r.set("perimeter", o.perimeter);
-    r.set("area", o.area);
-    r.set("escaped", o.escaped);
     r.set("rotation", o.rotation);
     r.set("angular_momentum", o.angular_momentum);
     r.set("dispersion", o.dispersion);
-    r.set("area_ratio", o.area_ratio);
+    r.set("node_tangential", o.node_tangential);
+    r.set("perimeter", o.perimeter);
+    r.set("perimeter_over_2piR", o.perimeter_ratio);
+    r.set("area", o.area);
+    r.set("area_over_piR2", o.area_ratio);
     r.set("border_fraction", o.border_fraction);
     r.set("max_spring_strain", o.max_spring_strain);
+    r.set("escaped", o.escaped);
+    r.set("centroid_vx", o.centroid_vx);
+    r.set("centroid_vy", o.centroid_vy);
+    r.set("node_spin", o.node_spin);
+    r.set("loop_crossed", o.loop_crossed);
     return r;
   }
 

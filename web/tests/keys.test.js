@@ -86,7 +86,7 @@ test('a profile along the loop is evaluated as the command line does', () => {
   engine.delete();
 });
 
-test('the export is the config.toml the command line writes, and the keys are its keys', () => {
+test('the export is the config.toml the command line writes, the keys and observables are its own', () => {
   const engine = new mod.Engine();
   for (const [name, value] of [['d_align', 0.5], ['t_max', 0], ['gsd_every', 0]])
     assert.equal(engine.setParam(name, value), '');
@@ -105,6 +105,10 @@ test('the export is the config.toml the command line writes, and the keys are it
     execFileSync(process.env.BOIDLOOP_EXE, ['run', '--quiet', '--set', 'd_align=0.5', '--set',
       't_max=0', '--set', 'gsd_every=0', '--out', path.join(dir, 'run')]);
     assert.equal(engine.configToml(), fs.readFileSync(path.join(dir, 'run', 'config.toml'), 'utf8'));
+    // The observables the page shows are summary.json's, by name and value, at the same state.
+    assert.equal(engine.reset(1), '');
+    const summary = JSON.parse(fs.readFileSync(path.join(dir, 'run', 'summary.json'), 'utf8'));
+    assert.deepEqual(engine.observables(), summary.final);
   } finally {
     fs.rmSync(dir, { recursive: true, force: true });
   }

@@ -56,10 +56,10 @@ async function rate(page, row, seconds) {
     set($('steps-per-frame'), r.steps);
     const sleep = (ms) => new Promise((done) => setTimeout(done, ms));
     await sleep(1000);
-    const f0 = app.frames, s0 = app.engine.steps(), t0 = performance.now();
+    const f0 = app.frames, p0 = app.pictures, s0 = app.engine.steps(), t0 = performance.now();
     await sleep(s * 1000);
     const dt = (performance.now() - t0) / 1000;
-    const frames = app.frames - f0, steps = app.engine.steps() - s0;
+    const frames = app.frames - f0, pictures = app.pictures - p0, steps = app.engine.steps() - s0;
     // Outside the frame loop, paused: a step (one batch of 20, in the run's thread, with the
     // frame it sends back) and one drawing, each timed a few times.
     $('play').click();
@@ -73,13 +73,13 @@ async function rate(page, row, seconds) {
     const drawMs = (performance.now() - a) / 20;
     $('play').click();
     return { ...r, thread: app.engine.kind, nNodes: app.engine.nNodes(), dAlign: app.engine.getRunning('d_align'),
-             fps: frames / dt, stepsPerFrame: steps / frames, stepsPerS: steps / dt, stepMs, drawMs,
+             fps: frames / dt, pps: pictures / dt, stepsPerFrame: steps / frames, stepsPerS: steps / dt, stepMs, drawMs,
              canvas: `${canvas.width} × ${canvas.height}` };
   }, [row, seconds]);
 }
 
-// Each row in the worker, and the rows whose steps outlast a display frame also on the page's
-// thread, where the display waits for them.
+// Each row in the worker, and rows whose steps outlast a display frame also on the page's thread,
+// where the display waits for them.
 const ROWS = [
   { n: 400, fixedDensity: false, steps: 10, worker: true },
   { n: 400, fixedDensity: false, steps: 20, worker: true },
@@ -88,9 +88,11 @@ const ROWS = [
   { n: 10000, fixedDensity: true, steps: 2, worker: true },
   { n: 10000, fixedDensity: true, steps: 5, worker: true },
   { n: 10000, fixedDensity: true, steps: 10, worker: true },
-  { n: 10000, fixedDensity: true, steps: 10, worker: false },
+  { n: 10000, fixedDensity: true, steps: 50, worker: true },
+  { n: 10000, fixedDensity: true, steps: 50, worker: false },
   { n: 10000, fixedDensity: false, steps: 1, worker: true },
-  { n: 10000, fixedDensity: false, steps: 1, worker: false },
+  { n: 10000, fixedDensity: false, steps: 10, worker: true },
+  { n: 10000, fixedDensity: false, steps: 10, worker: false },
 ];
 
 async function speed(browser, baseUrl, seconds) {
@@ -102,12 +104,12 @@ async function speed(browser, baseUrl, seconds) {
     await page.close();
   }
   console.log(`chromium ${browser.version()}, ${seconds} s per row, canvas ${rows[0].canvas} pixels`);
-  console.log('| N_boids | density | N_nodes | run in | steps per frame (set) | frames/s | steps per frame (measured) | steps/s | one step | drawing a frame |');
-  console.log('|---:|---|---:|---|---:|---:|---:|---:|---:|---:|');
+  console.log('| N_boids | density | N_nodes | run in | steps per frame (set) | frames/s | new pictures/s | steps per frame (measured) | steps/s | one step | drawing a frame |');
+  console.log('|---:|---|---:|---|---:|---:|---:|---:|---:|---:|---:|');
   for (const r of rows)
     console.log(`| ${r.n} | ${r.fixedDensity ? 'fixed (R ∝ √N)' : 'R fixed'} | ${r.nNodes} | ` +
                 `${r.thread === 'worker' ? 'worker' : "page's thread"} | ${r.steps} | ` +
-                `${r.fps.toFixed(1)} | ${r.stepsPerFrame.toFixed(2)} | ${r.stepsPerS.toFixed(0)} | ` +
+                `${r.fps.toFixed(1)} | ${r.pps.toFixed(1)} | ${r.stepsPerFrame.toFixed(2)} | ${r.stepsPerS.toFixed(0)} | ` +
                 `${r.stepMs.toFixed(2)} ms | ${r.drawMs.toFixed(2)} ms |`);
 }
 
