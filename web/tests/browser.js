@@ -25,10 +25,11 @@ function scratch(name) {
   return fs.mkdtempSync(path.join(process.env.BOIDLOOP_TEST_TMP || os.tmpdir(), `${name}-`));
 }
 
-// Starts `boidloop view --port 0` and resolves with the process and the address it prints.
-function startServer() {
+/// Starts `exe view --port 0 --root root` and resolves with the process and the address it
+/// prints: {server, baseUrl}.
+function serve(exe, root) {
   return new Promise((resolve, reject) => {
-    const server = spawn(EXE, ['view', '--port', '0', '--root', WEB_DIR], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const server = spawn(exe, ['view', '--port', '0', '--root', root], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     server.stdout.on('data', (d) => {
       out += d;
@@ -36,14 +37,15 @@ function startServer() {
       if (m) resolve({ server, baseUrl: m[0] });
     });
     server.stderr.on('data', (d) => { out += d; });
-    server.on('exit', (code) => reject(new Error(`boidloop view exited ${code}: ${out}`)));
+    server.on('error', reject);
+    server.on('exit', (code) => reject(new Error(`${exe} view exited ${code}: ${out}`)));
   });
 }
 
 /// The server and the browser of one test file: {browser, baseUrl, close()}.
 async function start() {
   assert.ok(EXE && WEB_DIR, 'BOIDLOOP_EXE and BOIDLOOP_WEB_DIR must be set');
-  const { server, baseUrl } = await startServer();
+  const { server, baseUrl } = await serve(EXE, WEB_DIR);
   const browser = await chromium.launch({ executablePath: CHROMIUM, args: CHROMIUM_ARGS });
   return {
     browser,
@@ -139,6 +141,6 @@ function scanPng(page, png, scan) {
 }
 
 module.exports = {
-  EXE, WEB_DIR, scratch, start, openPage, pageState, hashAfter, drawn, nativeState, assertSameBits,
+  EXE, WEB_DIR, CHROMIUM_ARGS, scratch, serve, start, openPage, pageState, hashAfter, drawn, nativeState, assertSameBits,
   scanPng,
 };

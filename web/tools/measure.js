@@ -11,30 +11,9 @@
 // scaled rows), the steps per frame through theirs.
 'use strict';
 
-const { spawn } = require('node:child_process');
 const path = require('node:path');
 const { chromium } = require('playwright-core');
-
-const CHROMIUM_ARGS = ['--headless', '--no-sandbox', '--disable-gpu',
-  '--disable-background-networking', '--disable-component-update', '--disable-sync',
-  '--no-first-run'];
-
-// `boidloop view` on a free port: resolves with {server, baseUrl}.
-function serve(webDir) {
-  const exe = process.env.BOIDLOOP_EXE || path.join(webDir, '..', 'boidloop');
-  return new Promise((resolve, reject) => {
-    const server = spawn(exe, ['view', '--port', '0', '--root', webDir], { stdio: ['ignore', 'pipe', 'pipe'] });
-    let out = '';
-    server.stdout.on('data', (d) => {
-      out += d;
-      const m = out.match(/http:\/\/127\.0\.0\.1:(\d+)\//);
-      if (m) resolve({ server, baseUrl: m[0] });
-    });
-    server.stderr.on('data', (d) => { out += d; });
-    server.on('error', reject);
-    server.on('exit', (code) => reject(new Error(`${exe} view exited ${code}: ${out}`)));
-  });
-}
+const { CHROMIUM_ARGS, serve } = require('../tests/browser.js');
 
 async function open(browser, baseUrl, query) {
   const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
@@ -124,7 +103,8 @@ async function screenshot(browser, baseUrl, out) {
 async function main() {
   const [mode, webDir, out] = process.argv.slice(2);
   if (mode !== 'speed' && mode !== 'screenshot') throw new Error(`unknown mode '${mode}': speed or screenshot`);
-  const { server, baseUrl } = await serve(path.resolve(webDir));
+  const exe = process.env.BOIDLOOP_EXE || path.join(webDir, '..', 'boidloop');
+  const { server, baseUrl } = await serve(exe, path.resolve(webDir));
   const browser = await chromium.launch({ executablePath: process.env.CHROMIUM || '/usr/bin/chromium',
                                           args: CHROMIUM_ARGS });
   try {
