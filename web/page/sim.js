@@ -1,10 +1,11 @@
 // The page's engine: the parameters on the page's thread, the run on the simulation's own thread.
 //
 // The run steps in a Web Worker (sim_worker.js), so that a long batch of steps never stalls the
-// drawing, the sliders or the keyboard. The page keeps a twin Engine of its own that never steps:
-// every value is checked there first, synchronously, with core's messages (a control shows its
-// message at once), and an accepted value is then sent to the worker, which makes the same call
-// on the same parameters and so the same choice. Requests are answered in the order they are
+// drawing, the sliders or the keyboard. The page keeps a twin of the engine's parameters, a Choice
+// (web/src/bindings.cpp: the parameters and their checks, with no run): every value is checked
+// there first, synchronously, with core's messages (a control shows its message at once), and an
+// accepted value is then sent to the worker, whose Engine makes the same call on the same
+// parameters and so the same choice. Requests are answered in the order they are
 // sent, so a value set between two batches of steps reaches the run between them.
 //
 // Where the page may start no worker (opened from disk, a file:// address, browsers refuse one),
@@ -74,8 +75,8 @@
     }));
   }
 
-  /// The engine of the page: the parameters of `params` (an Engine of module `mod` on this
-  /// thread, which never steps) and the run of a service on `port`. Parameters are read and set
+  /// The engine of the page: the parameters of `params` (a Choice of the module, on this thread)
+  /// and the run of a service on `port`. Parameters are read and set
   /// synchronously, as on an Engine; the run is asynchronous:
   ///   advance(n, measure) -> Promise of a frame (engine_service.js frameOf) after n more steps
   ///   step(n) -> Promise of "" or why the run stopped;  stateHash(), state() -> Promises
@@ -141,7 +142,7 @@
   /// unless `options.worker` is false or the page may start none, then on this thread. Resolves
   /// with a PageEngine whose kind says which, and whose why says why not a worker.
   async function connect(mod, options = {}) {
-    const params = new mod.Engine();
+    const params = new mod.Choice();
     let why = '';
     if (options.worker === false) {
       why = 'the page asked for no worker';

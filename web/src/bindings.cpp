@@ -1,6 +1,7 @@
-// The engine for the browser: core's Simulation and analysis' measures behind embind. Every value
-// a control sets goes through core's Params (set_number, set_choice, validate), so a bad value gets
-// the message the command line gives.
+// The engine for the browser: core's Simulation and analysis' measures behind embind (Engine), and
+// the parameters alone (Choice, which an Engine is too). Every value a control sets goes through
+// core's Params (set_number, set_choice, set_text, validate), so a bad value gets the message the
+// command line gives.
 
 #include <emscripten/bind.h>
 #include <emscripten/val.h>
@@ -41,9 +42,17 @@ bool applies_on_reset(const std::string& name) {
 
 }  // namespace
 
-class Engine {
+/// The parameters of a page: those chosen and those the running run uses, and every check a
+/// change needs (core's set_number, set_choice, set_text and validate, and the profiles evaluated
+/// on the loop). A Choice alone runs nothing: the page's twin of the engine, which answers the
+/// controls at once while the run steps elsewhere (web/page/sim.js). An Engine is a Choice with a
+/// run, and takes each change the same way.
+class Choice {
  public:
-  Engine() { reset(params_.seed); }
+  Choice() = default;
+  Choice(const Choice&) = delete;
+  Choice& operator=(const Choice&) = delete;
+  virtual ~Choice() = default;
 
   /// Starts again from the initial conditions of the chosen parameters and `seed`; an error
   /// message (and the old run kept) when they are invalid, else "".
@@ -60,36 +69,11 @@ class Engine {
   /// old run kept) when the result is invalid, else "".
   std::string reset_at_fixed_density(int n_boids) {
     Params base = params_;
-    base.n_boids = sim_->params().n_boids;
+    base.n_boids = running_.n_boids;
     return start(similar_at_fixed_density(base, n_boids));  // start() checks every key's range
   }
 
- private:
-  // Starts the run of `p`, which becomes the chosen parameters; its error message, else "".
-  std::string start(const Params& p) {
-    if (auto err = validate(p)) return *err;
-    // A page has at most 2 GiB: sizes the model allows may not fit, and the old run then stays.
-    std::unique_ptr<Simulation> sim;
-    try {
-      sim = std::make_unique<Simulation>(p, io::loop_profile(p));
-    } catch (const io::ConfigError& e) {
-      return e.what();
-    } catch (const std::bad_alloc&) {
-      return "n_boids = " + std::to_string(p.n_boids) + ", n_nodes = " + std::to_string(p.n_nodes) +
-             ": not enough memory in this page (at most 2 GiB); the run is unchanged";
-    }
-    params_ = p;
-    sim_ = std::move(sim);
-    samples_.clear();
-    t_ = t_base_ = 0;
-    step_base_ = 0;
-    failure_.clear();
-    sample();
-    return "";
-  }
-
- public:
-  /// Sets a numeric key; the running simulation takes it at once unless it needs a reset.
+  /// Sets a numeric key; the running run takes it at once unless it needs a reset.
   std::string set_param(const std::string& name, double value) {
     Params p = params_;
     if (auto err = set_number(p, name, value)) return *err;
@@ -112,7 +96,7 @@ class Engine {
 
   /// Sets several keys at once from an object {key: number or choice text}, checked together (a
   /// config file or a preset); the first bad key's message, and nothing changed, or "". Keys that
-  /// need a reset wait for one; the others reach the running simulation at once.
+  /// need a reset wait for one; the others reach the running run at once.
   std::string set_params(const val& values) {
     Params p = params_;
     const val names = val::global("Object").call<val>("keys", values);
@@ -140,8 +124,66 @@ class Engine {
 
   double get_param(const std::string& name) const { return get_number(params_, name); }
   std::string get_text(const std::string& name) const { return boidloop::get_text(params_, name); }
-  /// The value the running simulation uses (differs from get_param for keys awaiting a reset).
-  double get_running(const std::string& name) const { return get_number(sim_->params(), name); }
+  /// The value the running run uses (differs from get_param for keys awaiting a reset).
+  double get_running(const std::string& name) const { return get_number(running_, name); }
+  int n_boids() const { return running_.n_boids; }
+  int n_nodes() const { return running_.n_nodes; }
+
+  /// The chosen parameters as a config file `boidloop run` reads: the text it writes itself.
+  std::string config_toml() const { return params_toml(params_); }
+
+ protected:
+  /// Starts the run of `p`, checked and evaluated on its loop: "" or why it cannot (the old run
+  /// then stays). A Choice has no run to start.
+  virtual std::string start_run(const Params& /*p*/, LoopProfile /*loop*/) { return ""; }
+  /// Gives the running run `live` (the chosen parameters with the running sizes), checked.
+  virtual void change_run(const Params& /*live*/, LoopProfile /*loop*/) {}
+
+ private:
+  // Starts the run of `p`, which becomes the chosen and the running parameters; its error
+  // message, else "".
+  std::string start(const Params& p) {
+    if (auto err = validate(p)) return *err;
+    LoopProfile loop;
+    try {
+      loop = io::loop_profile(p);
+    } catch (const io::ConfigError& e) {
+      return e.what();
+    }
+    if (std::string err = start_run(p, std::move(loop)); !err.empty()) return err;
+    params_ = p;
+    running_ = p;
+    return "";
+  }
+
+  // Takes `p` as the chosen parameters, and into the running run all but the keys that wait for
+  // a reset (sizes and initial conditions keep the running values there).
+  std::string adopt(const Params& p) {
+    if (auto err = validate(p)) return *err;
+    Params live = p;
+    for (const KeySpec& spec : key_specs())
+      if (spec.needs_reset) spec.set(live, spec.get(running_));
+    if (auto err = validate(live)) return *err;
+    LoopProfile loop;
+    try {
+      loop = io::loop_profile(live);
+    } catch (const io::ConfigError& e) {
+      return e.what();
+    }
+    change_run(live, std::move(loop));
+    params_ = p;
+    running_ = live;
+    return "";
+  }
+
+  Params params_;   // chosen
+  Params running_;  // of the running run
+};
+
+/// core's Simulation with the parameters of a Choice, and analysis' measures of its state.
+class Engine : public Choice {
+ public:
+  Engine() { reset(Params{}.seed); }
 
   /// Advances n steps, sampling the measures every sample_every steps; "" or the message of the
   /// step that turned non-finite (the run then stays stopped until a reset).
@@ -151,7 +193,7 @@ class Engine {
       for (int k = 0; k < n; ++k) {
         sim_->step();
         t_ = t_base_ + static_cast<double>(sim_->state().step - step_base_) * sim_->params().dt;
-        if (sim_->state().step % params_.sample_every == 0) sample();
+        if (sim_->state().step % sim_->params().sample_every == 0) sample();
       }
     } catch (const NonFiniteError& e) {
       failure_ = e.what();
@@ -161,8 +203,6 @@ class Engine {
 
   double time() const { return t_; }
   double steps() const { return static_cast<double>(sim_->state().step); }
-  int n_boids() const { return sim_->state().n_boids(); }
-  int n_nodes() const { return sim_->state().n_nodes(); }
 
   // Views into the state's arrays (valid until the next reset or memory growth).
   val boid_x() const { return view(sim_->state().x); }
@@ -185,7 +225,7 @@ class Engine {
   /// "final" and "averages" (io/summary.cpp).
   val observables() const {
     ObserveOptions opt;
-    opt.band = params_.border_band;
+    opt.band = sim_->params().border_band;
     const Observables o = observe(sim_->state(), opt);
     val r = val::object();
     r.set("mean_speed", o.mean_speed);
@@ -218,7 +258,8 @@ class Engine {
   /// The state label over the last `window` t_R of samples, with the numbers behind it.
   val classification() const {
     const std::vector<ClassifySample> all(samples_.begin(), samples_.end());
-    const Classification c = classify(window_of(all, params_.window), thresholds_from(params_));
+    const Params& run = sim_->params();
+    const Classification c = classify(window_of(all, run.window), thresholds_from(run));
     val r = val::object();
     r.set("flock", c.flock);
     r.set("boundary", c.boundary);
@@ -238,49 +279,46 @@ class Engine {
     return r;
   }
 
-  /// The chosen parameters as a config file `boidloop run` reads: the text it writes itself.
-  std::string config_toml() const { return params_toml(params_); }
+  // A new run of `p`: core's Simulation, and the time and samples from 0.
+  std::string start_run(const Params& p, LoopProfile loop) override {
+    // A page has at most 2 GiB: sizes the model allows may not fit, and the old run then stays.
+    std::unique_ptr<Simulation> sim;
+    try {
+      sim = std::make_unique<Simulation>(p, std::move(loop));
+    } catch (const std::bad_alloc&) {
+      return "n_boids = " + std::to_string(p.n_boids) + ", n_nodes = " + std::to_string(p.n_nodes) +
+             ": not enough memory in this page (at most 2 GiB); the run is unchanged";
+    }
+    sim_ = std::move(sim);
+    samples_.clear();
+    t_ = t_base_ = 0;
+    step_base_ = 0;
+    failure_.clear();
+    sample();
+    return "";
+  }
+
+  void change_run(const Params& live, LoopProfile loop) override {
+    // The time is counted from the last change of dt, so that it does not drift by sums.
+    t_base_ = t_;
+    step_base_ = sim_->state().step;
+    sim_->set_params(live, std::move(loop));
+  }
 
  private:
   static val view(const std::vector<double>& v) {
     return val(emscripten::typed_memory_view(v.size(), v.data()));
   }
 
-  // Takes `p` as the chosen parameters, and into the running simulation all but the keys that
-  // wait for a reset (sizes and initial conditions keep the running values there).
-  std::string adopt(const Params& p) {
-    if (auto err = validate(p)) return *err;
-    {
-      Params live = p;
-      const Params& now = sim_->params();
-      for (const KeySpec& spec : key_specs())
-        if (spec.needs_reset) spec.set(live, spec.get(now));
-      if (auto err = validate(live)) return *err;
-      LoopProfile loop;
-      try {
-        loop = io::loop_profile(live);
-      } catch (const io::ConfigError& e) {
-        return e.what();
-      }
-      // The time is counted from the last change of dt, so that it does not drift by sums.
-      t_base_ = t_;
-      step_base_ = sim_->state().step;
-      sim_->set_params(live, std::move(loop));
-    }
-    params_ = p;
-    return "";
-  }
-
   // One classifier sample; samples older than the window are dropped.
   void sample() {
     ObserveOptions opt;
-    opt.band = params_.border_band;
+    opt.band = sim_->params().border_band;
     samples_.push_back(make_sample(sim_->state(), t_, kModeMax, opt));
-    while (!samples_.empty() && samples_.front().t < t_ - params_.window - 1e-9)
+    while (!samples_.empty() && samples_.front().t < t_ - sim_->params().window - 1e-9)
       samples_.pop_front();
   }
 
-  Params params_;
   std::unique_ptr<Simulation> sim_;
   std::deque<ClassifySample> samples_;
   double t_ = 0;       // t / t_R
@@ -350,22 +388,25 @@ EMSCRIPTEN_BINDINGS(boidloop) {
   emscripten::function("checkValue", &check_value);
   emscripten::function("appliesOnReset", &applies_on_reset);
   emscripten::function("simd", &simd);
-  emscripten::class_<Engine>("Engine")
+  emscripten::class_<Choice>("Choice")
       .constructor<>()
-      .function("reset", &Engine::reset)
-      .function("resetAtFixedDensity", &Engine::reset_at_fixed_density)
-      .function("setParam", &Engine::set_param)
-      .function("setChoice", &Engine::set_choice)
-      .function("setText", &Engine::set_text)
-      .function("setParams", &Engine::set_params)
-      .function("getParam", &Engine::get_param)
-      .function("getText", &Engine::get_text)
-      .function("getRunning", &Engine::get_running)
+      .function("reset", &Choice::reset)
+      .function("resetAtFixedDensity", &Choice::reset_at_fixed_density)
+      .function("setParam", &Choice::set_param)
+      .function("setChoice", &Choice::set_choice)
+      .function("setText", &Choice::set_text)
+      .function("setParams", &Choice::set_params)
+      .function("getParam", &Choice::get_param)
+      .function("getText", &Choice::get_text)
+      .function("getRunning", &Choice::get_running)
+      .function("nBoids", &Choice::n_boids)
+      .function("nNodes", &Choice::n_nodes)
+      .function("configToml", &Choice::config_toml);
+  emscripten::class_<Engine, emscripten::base<Choice>>("Engine")
+      .constructor<>()
       .function("step", &Engine::step)
       .function("time", &Engine::time)
       .function("steps", &Engine::steps)
-      .function("nBoids", &Engine::n_boids)
-      .function("nNodes", &Engine::n_nodes)
       .function("boidX", &Engine::boid_x)
       .function("boidY", &Engine::boid_y)
       .function("boidVx", &Engine::boid_vx)
@@ -377,6 +418,5 @@ EMSCRIPTEN_BINDINGS(boidloop) {
       .function("stateHash", &Engine::state_hash)
       .function("observables", &Engine::observables)
       .function("modes", &Engine::modes)
-      .function("classification", &Engine::classification)
-      .function("configToml", &Engine::config_toml);
+      .function("classification", &Engine::classification);
 }

@@ -122,9 +122,34 @@ test('a value the run refuses after the twin took it is reported', async () => {
   const channel = new MessageChannel();
   service.serve(channel.port2, Promise.resolve({ setParam: () => 'no memory for this run' }));
   await new Promise((resolve) => { channel.port1.onmessage = resolve; });  // {ready}
-  const e = new sim.PageEngine(new mod.Engine(), channel.port1, 'page', 'test');
+  const e = new sim.PageEngine(new mod.Choice(), channel.port1, 'page', 'test');
   const refused = new Promise((resolve) => { e.onRefused = (name, err) => resolve([name, err]); });
   assert.equal(e.setParam('d_align', 0.3), '');
   assert.deepEqual(await refused, ['setParam', 'no memory for this run']);
   channel.port1.close();
+});
+
+test('the twin is a Choice: it answers every call as an Engine does, and runs nothing', () => {
+  const choice = new mod.Choice();
+  const engine = new mod.Engine();
+  const calls = [
+    ['setParam', 'd_align', 0.35], ['setParam', 'd_align', 0], ['setParam', 'n_boids', 50],
+    ['setChoice', 'start', 'still'], ['setChoice', 'start', 'sideways'],
+    ['setText', 'mass_profile', '1 + s'], ['setText', 'mass_profile', 's - 1'],
+    ['setParams', { u_repel: 0.12, k_spring: -1 }], ['setParams', { u_repel: 0.12, k_spring: 50 }],
+    ['reset', 6], ['setParam', 'n_nodes', 2], ['resetAtFixedDensity', 1600], ['reset', -1],
+    ['setParam', 'dt', 0.002],
+  ];
+  for (const [name, ...args] of calls)
+    assert.equal(choice[name](...args), engine[name](...args), `${name}(${args.join(', ')})`);
+  for (const k of mod.keys()) {
+    assert.equal(choice.getText(k.name), engine.getText(k.name), k.name);
+    assert.ok(Object.is(choice.getRunning(k.name), engine.getRunning(k.name)), k.name);
+  }
+  assert.deepEqual([choice.nBoids(), choice.nNodes()], [engine.nBoids(), engine.nNodes()]);
+  assert.equal(choice.nBoids(), 1600);
+  assert.equal(choice.configToml(), engine.configToml());
+  for (const name of ['step', 'boidX', 'stateHash', 'observables']) assert.equal(choice[name], undefined, name);
+  choice.delete();
+  engine.delete();
 });
