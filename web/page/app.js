@@ -123,7 +123,10 @@
   function request(n, measure) {
     ++app.inFlight;
     return app.engine.advance(n, measure)
-      .catch((e) => showError(`The simulation failed: ${e.message || e}`))
+      .catch((e) => {
+        setPlaying(false);
+        showError(`The simulation failed: ${e.message || e}`);
+      })
       .finally(() => { --app.inFlight; });
   }
 

@@ -19,9 +19,11 @@
   const WORKER_SCRIPT = 'sim_worker.js';
   const WORKER_START_MS = 20000;  // a worker that has not made its engine by then is given up
 
-  // A client of a port served by engine_service.js: request(op, fields, transfer) -> Promise of
-  // the answer's value, rejected with the service's message.
+  // A client of a port served by engine_service.js: request(op, fields) -> Promise of the
+  // answer's value, rejected with the service's message; request.fail(why) rejects every request
+  // still waiting, and those sent after it (the port's thread is gone).
   function client(port) {
+    let lost = null;
     let next = 1;
     const waiting = new Map();
     port.onmessage = (e) => {
@@ -32,11 +34,18 @@
       if ('error' in m) w.reject(new Error(m.error));
       else w.resolve(m.value);
     };
-    return (op, fields) => new Promise((resolve, reject) => {
+    const request = (op, fields) => new Promise((resolve, reject) => {
+      if (lost) { reject(lost); return; }
       const id = next++;
       waiting.set(id, { resolve, reject });
       port.postMessage({ id, op, ...fields });
     });
+    request.fail = (why) => {
+      lost = why;
+      for (const w of waiting.values()) w.reject(why);
+      waiting.clear();
+    };
+    return request;
   }
 
   // Resolves with `port` once its service has made the engine (its first message {ready});
@@ -61,7 +70,7 @@
         e.preventDefault();
         fail(new Error(e.message || 'the worker did not load'));
       };
-    }).then(() => { worker.onerror = null; return { port: worker, close: () => worker.terminate() }; },
+    }).then(() => ({ port: worker, close: () => worker.terminate() }),
             (why) => { worker.terminate(); throw why; });
   }
 
@@ -114,7 +123,7 @@
       }
       this.request('call', { name, args }).then((runErr) => {
         if (runErr !== '' && this.onRefused) this.onRefused(name, runErr);
-      });
+      }, (e) => { if (this.onRefused) this.onRefused(name, e.message); });
       return '';
     }
 
@@ -155,6 +164,12 @@
         const w = await workerPort(options.workerUrl || WORKER_SCRIPT);
         const e = new PageEngine(params, w.port, 'worker', '');
         e.close = w.close;
+        // An error the service did not catch ends the worker's run: every request then fails
+        // with it, rather than wait for ever.
+        w.port.onerror = (ev) => {
+          ev.preventDefault();
+          e.request.fail(new Error(`the simulation's worker failed: ${ev.message || 'no reason given'}`));
+        };
         return e;
       } catch (err) {
         why = `the worker did not start: ${err.message || err}`;

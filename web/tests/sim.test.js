@@ -153,3 +153,17 @@ test('the twin is a Choice: it answers every call as an Engine does, and runs no
   choice.delete();
   engine.delete();
 });
+
+test('a run whose thread is gone fails every request, waiting or new, with the reason', async () => {
+  const e = await connect();
+  const refused = [];
+  e.onRefused = (name, err) => refused.push([name, err]);
+  const waiting = e.step(10);
+  // What sim.js does when the worker reports an error its service did not catch.
+  e.request.fail(new Error('the worker failed: out of memory'));
+  await assert.rejects(waiting, /out of memory/);
+  await assert.rejects(e.stateHash(), /out of memory/);
+  assert.equal(e.setParam('d_align', 0.3), '');  // the twin still takes it
+  await new Promise((resolve) => setTimeout(resolve, 10));
+  assert.deepEqual(refused, [['setParam', 'the worker failed: out of memory']]);
+});
