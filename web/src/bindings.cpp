@@ -20,6 +20,7 @@
 #include "analysis/classify.hpp"
 #include "analysis/observables.hpp"
 #include "core/checks.hpp"
+#include "core/number_text.hpp"
 #include "core/params.hpp"
 #include "core/params_toml.hpp"
 #include "core/simulation.hpp"
@@ -185,8 +186,9 @@ class Engine : public Choice {
  public:
   Engine() { reset(Params{}.seed); }
 
-  /// Advances n steps, sampling the measures every sample_every steps; "" or the message of the
-  /// step that turned non-finite (the run then stays stopped until a reset).
+  /// Advances n steps, sampling the measures every sample_every steps; "" or why a step could not
+  /// be taken: the message of the step that turned non-finite, or that the page's memory ran out
+  /// (the run then stays stopped until a reset).
   std::string step(int n) {
     if (!failure_.empty()) return failure_;
     try {
@@ -197,6 +199,12 @@ class Engine : public Choice {
       }
     } catch (const NonFiniteError& e) {
       failure_ = e.what();
+    } catch (const std::bad_alloc&) {
+      // Most often the pairs of a dense system: each boid's neighbours within d_align.
+      const Params& p = sim_->params();
+      failure_ = "not enough memory in this page (at most 2 GiB) for a step of n_boids = " +
+                 std::to_string(p.n_boids) + " with d_align = " + shortest_text(p.d_align) +
+                 " in R = 1: fewer boids, a smaller d_align, or \"fixed density\" fit";
     }
     return failure_;
   }

@@ -1,7 +1,8 @@
 // The simulation thread's service (page/engine_service.js), in node on the WebAssembly engine:
 // each request's answer is what the engine itself gives; the frames and states are copies that a
 // later step does not change, and exact; requests on a port are answered in the order sent, also
-// those sent before the engine was made; a bad request gets a message, not a crash.
+// those sent before the engine was made; a bad request, a run that turned non-finite and a step
+// too large for the page's memory get a message, not a crash.
 // Environment (set by ctest): BOIDLOOP_WEB_DIR (the built page and engine).
 'use strict';
 
@@ -77,6 +78,23 @@ test('a run that turned non-finite says why in every later frame', () => {
   assert.ok(f.steps === stopped && stopped < 4000, `stopped at ${stopped}, steps ${f.steps}`);
   const later = service.answer(engine, { op: 'advance', n: 1 }).value;
   assert.deepEqual([later.error, later.steps], [f.error, f.steps]);
+  engine.delete();
+});
+
+test('a step the page\'s memory cannot hold says so in its frame, and a reset recovers', () => {
+  // 10^6 boids in R = 1: some 4·10^4 neighbours within d_align each, pairs for far more than the
+  // 2 GiB of a page.
+  const engine = new mod.Engine();
+  assert.equal(engine.setParam('n_boids', 1000000), '');
+  assert.equal(engine.reset(1), '');
+  const f = service.answer(engine, { op: 'advance', n: 1 }).value;
+  assert.match(f.error, /^not enough memory in this page \(at most 2 GiB\) for a step of n_boids = 1000000 with d_align = 0.2/);
+  assert.equal(f.steps, 0);
+  assert.equal(engine.setParam('n_boids', 400), '');
+  assert.equal(engine.reset(1), '');
+  const after = service.answer(engine, { op: 'advance', n: 1000 }).value;
+  assert.deepEqual([after.error, after.steps], ['', 1000]);
+  assert.equal(engine.stateHash(), '68b36bb830aa5087');  // the golden run, in the same memory
   engine.delete();
 });
 
