@@ -85,15 +85,15 @@
   }
 
   /// The engine of the page: the parameters of `params` (a Choice of the module, on this thread)
-  /// and the run of a service on `port`. Parameters are read and set
-  /// synchronously, as on an Engine; the run is asynchronous:
+  /// and the run of a service on `port`. Parameters are read and set synchronously, as on an
+  /// Engine; the run is asynchronous:
   ///   advance(n, measure) -> Promise of a frame (engine_service.js frameOf) after n more steps
   ///   step(n) -> Promise of "" or why the run stopped;  stateHash(), state() -> Promises
   ///   settled() -> Promise resolved once every earlier request is answered
   ///   time(), steps() -> those of the latest frame
   /// onFrame(frame), when set, sees every frame of the current run (not those of a run that a
   /// reset has since replaced); onRefused(call, message) hears of a value the run refused after
-  /// the twin took it (a run too large for the worker's memory).
+  /// the twin took it (a run too large for the worker's memory), or could not be asked.
   class PageEngine {
     constructor(params, port, kind, why) {
       this.params = params;
