@@ -12,6 +12,10 @@
   // Batches asked for and not yet answered: with two, the run starts the next batch as soon as it
   // has sent one, and never waits for the page's next display frame.
   const MAX_IN_FLIGHT = 2;
+  // The longest a batch of the play loop may run (it stops after the step that passes it): a new
+  // value, a reset or a pause reaches the run within about two of them, however many steps per
+  // frame are asked for and however slow a step is.
+  const BATCH_BUDGET_MS = 30;
   const DEFAULT_STEPS_PER_FRAME = 5;
   // The smallest WebAssembly module with a SIMD instruction: header; a type () -> v128; one
   // function of it; its body `i32.const 0; i8x16.splat; end`. A browser that validates it runs
@@ -119,10 +123,11 @@
     }
   }
 
-  /// Asks the run for n more steps (0: only the frame), with the measurements when `measure`.
-  function request(n, measure) {
+  /// Asks the run for n more steps (0: only the frame), with the measurements when `measure`; at
+  /// most as many as BATCH_BUDGET_MS allows when `budgeted`.
+  function request(n, measure, budgeted = false) {
     ++app.inFlight;
-    return app.engine.advance(n, measure)
+    return app.engine.advance(n, measure, budgeted ? BATCH_BUDGET_MS : 0)
       .catch((e) => {
         setPlaying(false);
         showError(`The simulation failed: ${e.message || e}`);
@@ -143,7 +148,7 @@
     if (app.playing && app.inFlight < MAX_IN_FLIGHT) {
       const measure = now - lastMeasure >= MEASURE_EVERY_MS;
       if (measure) lastMeasure = now;
-      request(app.stepsPerFrame, measure);
+      request(app.stepsPerFrame, measure, true);
     }
     drawView();
     ++app.frames;
@@ -189,7 +194,7 @@
   function setStepsPerFrame(n) {
     app.stepsPerFrame = Math.min(MAX_STEPS_PER_FRAME, Math.max(1, Math.round(n) || 1));
     $('steps-per-frame').value = app.stepsPerFrame;
-    if (app.controls) updateLink();
+    if (app.ready) updateLink();  // at the start, the link being read is not replaced
   }
 
   /// The link of the chosen parameters (share.js), in the address bar and the page's link: opened,
@@ -390,7 +395,8 @@
 
   async function start(mod) {
     app.module = mod;
-    const query = new URLSearchParams(root.location.search);
+    const search = root.location.search;
+    const query = new URLSearchParams(search);
     app.engine = await boidloopSim.connect(mod, { worker: query.get('worker') !== '0' });
     app.engine.onFrame = onFrame;
     app.engine.onRefused = (name, err) => showError(`The run refused ${name}: ${err}`);
@@ -409,7 +415,7 @@
     if (query.get('steps')) setStepsPerFrame(Number(query.get('steps')));
     $('fixed-density').checked = query.get('fixed_density') === '1';
     if (['triangles', 'points'].includes(query.get('boids'))) $('boid-style').value = query.get('boids');
-    const err = applyLink(root.location.search);  // a link taken starts its run (reset)
+    const err = applyLink(search);  // a link taken starts its run (reset)
     if (err) {
       // The address keeps the refused link, so that it can be corrected.
       updateLink(false);

@@ -14,6 +14,22 @@
     'stateHash', 'observables', 'modes', 'classification', 'configToml']);
 
   const copy = (view) => new Float64Array(view);  // out of the engine's memory
+  const now = () => (typeof performance !== 'undefined' ? performance.now() : Date.now());
+
+  // n steps, or as many as `budgetMs` of time allows (at least one) when it is given, one at a
+  // time: {error, advanced}.
+  function stepFor(engine, n, budgetMs) {
+    if (n === 0) return { error: '', advanced: 0 };
+    if (!(budgetMs > 0)) return { error: engine.step(n), advanced: n };
+    const t0 = now();
+    let advanced = 0, error = '';
+    while (advanced < n && error === '') {
+      error = engine.step(1);
+      if (error === '') ++advanced;
+      if (now() - t0 >= budgetMs) break;
+    }
+    return { error, advanced };
+  }
 
   /// The picture of the run after a request: the time, the positions and velocities a drawing
   /// needs, and A_m (the band sums use it every frame); the observables and the classification,
@@ -50,8 +66,12 @@
 
   /// The answer to one request {op, ...} of `engine`: {value, transfer}. Ops:
   ///   call {name, args}            engine[name](...args), for a name in CALLS
-  ///   advance {n, measure}         n steps (none for n = 0), then the frame (frameOf) with the
-  ///                                step's message, "" or why the run stopped, as `error`
+  ///   advance {n, measure, budgetMs}
+  ///                                n steps (none for n = 0), or with budgetMs as many of them as
+  ///                                that time allows (at least one), so that a batch never holds
+  ///                                the run's thread much longer; then the frame (frameOf) with
+  ///                                the steps taken as `advanced` and the step's message, "" or
+  ///                                why the run stopped, as `error`
   ///   state                        stateOf
   ///   ping                         nothing: answered after every earlier request
   /// Throws an Error for a request no engine takes.
@@ -65,10 +85,10 @@
       case 'advance': {
         const n = request.n;
         if (!Number.isInteger(n) || n < 0) throw new Error(`advance: n = ${n}: must be an integer >= 0`);
-        const error = n > 0 ? engine.step(n) : '';
+        const { error, advanced } = stepFor(engine, n, request.budgetMs);
         value = frameOf(engine, request.measure === true);
         value.error = error;
-        value.advanced = n;
+        value.advanced = advanced;
         break;
       }
       case 'state':

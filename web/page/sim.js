@@ -87,7 +87,8 @@
   /// The engine of the page: the parameters of `params` (a Choice of the module, on this thread)
   /// and the run of a service on `port`. Parameters are read and set synchronously, as on an
   /// Engine; the run is asynchronous:
-  ///   advance(n, measure) -> Promise of a frame (engine_service.js frameOf) after n more steps
+  ///   advance(n, measure, budgetMs) -> Promise of a frame (engine_service.js frameOf) after n
+  ///     more steps, or as many as budgetMs allows
   ///   step(n) -> Promise of "" or why the run stopped;  stateHash(), state() -> Promises
   ///   settled() -> Promise resolved once every earlier request is answered
   ///   time(), steps() -> those of the latest frame
@@ -127,9 +128,9 @@
       return '';
     }
 
-    advance(n, measure = false) {
+    advance(n, measure = false, budgetMs = 0) {
       const epoch = this.epoch;
-      return this.request('advance', { n, measure }).then((f) => {
+      return this.request('advance', { n, measure, budgetMs }).then((f) => {
         f.stale = epoch !== this.epoch;
         if (!f.stale) {
           this.latest = f;

@@ -69,6 +69,24 @@ test('advance steps n times and its frame holds copies of the state, exact', () 
   twin.delete();
 });
 
+test('with a time budget a batch stops after the step that passes it, and keeps the bits', () => {
+  const engine = new mod.Engine();
+  const twin = new mod.Engine();
+  const t0 = performance.now();
+  const f = service.answer(engine, { op: 'advance', n: 1000000, budgetMs: 25 }).value;
+  const ms = performance.now() - t0;
+  assert.ok(f.advanced >= 1 && f.advanced < 1000000, `advanced ${f.advanced}`);
+  assert.ok(ms < 1000, `${ms} ms`);  // 10^6 steps would take minutes
+  assert.deepEqual([f.error, f.steps], ['', f.advanced]);
+  twin.step(f.advanced);
+  assert.equal(engine.stateHash(), twin.stateHash());
+  // Within the budget, every step asked for; at least one step however small the budget.
+  assert.equal(service.answer(engine, { op: 'advance', n: 3, budgetMs: 10000 }).value.advanced, 3);
+  assert.equal(service.answer(engine, { op: 'advance', n: 3, budgetMs: 1e-9 }).value.advanced, 1);
+  engine.delete();
+  twin.delete();
+});
+
 test('a run that turned non-finite says why in every later frame', () => {
   const engine = new mod.Engine();
   assert.equal(engine.setParam('dt', 0.5), '');  // far past the stable step of the springs

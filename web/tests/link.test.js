@@ -99,3 +99,18 @@ test('a bad link is refused with a message naming the key, and the defaults run'
     await page.context().close();
   }
 });
+
+test('a link that also sets the page\'s own names (steps per frame, drawing) keeps its keys', async () => {
+  // The steps per frame were once set, and the address rewritten from the defaults, before the
+  // link's keys were read: its n_boids and d_align were lost.
+  const page = await open('paused=1&steps=7&boids=points&n_boids=200&d_align=0.5');
+  const got = await page.evaluate(() => [window.boidloop.engine.nBoids(),
+    window.boidloop.engine.getRunning('d_align'), window.boidloop.stepsPerFrame,
+    document.getElementById('boid-style').value]);
+  assert.deepEqual(got, [200, 0.5, 7, 'points']);
+  const kept = Object.fromEntries(new URLSearchParams(await page.evaluate(() => window.location.search)));
+  // (A pause is not part of the run: the page's link leaves it out.)
+  assert.deepEqual(kept, { steps: '7', boids: 'points', n_boids: '200', d_align: '0.5' });
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});

@@ -1,7 +1,8 @@
 // The run in a Web Worker (page/sim.js): while a batch of steps that takes over a second runs, the
 // page goes on drawing display frames and answering its controls; with the run on the page's
 // thread (?worker=0) the same batch stops the display for its whole length, which is what the
-// worker is for. Both give the native golden hash.
+// worker is for. The play loop's batches keep to a time budget, so a reset reaches a slow run at
+// once. Both threads give the native golden hash.
 'use strict';
 
 const { test, before, after } = require('node:test');
@@ -71,6 +72,36 @@ test('with the run on the page\'s thread the same batch stops the display', asyn
   assert.ok(r.timerMs > 0.5 * r.ms, JSON.stringify(r));
   // The link keeps the choice.
   assert.match(await page.evaluate(() => window.location.search), /worker=0/);
+  await page.context().close();
+});
+
+test('a reset reaches the run at once, however many steps per frame are asked for', async () => {
+  // 3000 boids in R = 1 take milliseconds a step: 1000 steps per frame would be batches of
+  // seconds, each holding the run's thread, without the play loop's time budget.
+  const page = await web.openPage(session.browser, `${session.baseUrl}?paused=1&n_boids=3000&steps=1000`);
+  const r = await page.evaluate(async () => {
+    const app = window.boidloop, e = app.engine;
+    await e.step(100);  // compiled in full
+    let t = performance.now();
+    await e.step(50);
+    const oneStep = (performance.now() - t) / 50;
+    document.getElementById('play').click();
+    await new Promise((done) => setTimeout(done, 500));  // batches in flight
+    const playing = e.steps() > 150;
+    t = performance.now();
+    document.getElementById('seed').value = '2';
+    document.getElementById('reset').click();
+    await new Promise((done) => {
+      const before = e.onFrame;
+      e.onFrame = (f) => { before(f); if (f.steps === 0) { e.onFrame = before; done(); } };
+    });
+    return { oneStep, playing, resetMs: performance.now() - t, spf: app.stepsPerFrame };
+  });
+  assert.deepEqual([r.spf, r.playing], [1000, true]);
+  // Two batches of at most 30 ms and one step each, where a batch of 1000 steps would hold the
+  // reset for up to two of them.
+  assert.ok(r.resetMs < 250 * r.oneStep, JSON.stringify(r));
+  assert.deepEqual(page.errors, []);
   await page.context().close();
 });
 
