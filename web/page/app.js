@@ -399,7 +399,10 @@
     const query = new URLSearchParams(search);
     app.engine = await boidloopSim.connect(mod, { worker: query.get('worker') !== '0' });
     app.engine.onFrame = onFrame;
-    app.engine.onRefused = (name, err) => showError(`The run refused ${name}: ${err}`);
+    // The twin took a value the run could not (a run too large for the worker's memory): the
+    // controls now show values the run does not have, until a reset the run takes.
+    app.engine.onRefused = (name, err) => showError(`The run refused ${name}: ${err}. ` +
+      'The controls show values the run does not have: reset with values it can take.');
     showThread(app.engine);
     app.recorder = boidloopRecord.recorder($('view'));
     app.controls = boidloopControls.build(mod, app.engine, $('params'), (name) => {
