@@ -144,13 +144,8 @@ class Choice {
   // Starts the run of `p`, which becomes the chosen and the running parameters; its error
   // message, else "".
   std::string start(const Params& p) {
-    if (auto err = validate(p)) return *err;
     LoopProfile loop;
-    try {
-      loop = io::loop_profile(p);
-    } catch (const io::ConfigError& e) {
-      return e.what();
-    }
+    if (std::string err = checked(p, loop); !err.empty()) return err;
     if (std::string err = start_run(p, std::move(loop)); !err.empty()) return err;
     params_ = p;
     running_ = p;
@@ -164,16 +159,22 @@ class Choice {
     Params live = p;
     for (const KeySpec& spec : key_specs())
       if (spec.needs_reset) spec.set(live, spec.get(running_));
-    if (auto err = validate(live)) return *err;
     LoopProfile loop;
-    try {
-      loop = io::loop_profile(live);
-    } catch (const io::ConfigError& e) {
-      return e.what();
-    }
+    if (std::string err = checked(live, loop); !err.empty()) return err;
     change_run(live, std::move(loop));
     params_ = p;
     running_ = live;
+    return "";
+  }
+
+  // validate(p), then p's profiles evaluated on its loop into `loop`: "" or the first message.
+  static std::string checked(const Params& p, LoopProfile& loop) {
+    if (auto err = validate(p)) return *err;
+    try {
+      loop = io::loop_profile(p);
+    } catch (const io::ConfigError& e) {
+      return e.what();
+    }
     return "";
   }
 
