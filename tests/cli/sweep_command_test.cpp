@@ -39,18 +39,19 @@ const char* kSpec =
 
 // Four points times four replicas: sixteen runs, long enough a sweep to be killed in many places.
 const char* kKillSpec =
-    "[sweep]\nname = \"tiny\"\nreplicas = 4\nseed = 3\n"
+    "[sweep]\nname = \"tiny\"\nreplicas = 6\nseed = 3\n"
     "[base.model]\nn_boids = 20\nn_nodes = 60\n[base.run]\nt_max = 0.2\n"
     "[vary.alpha_bend]\nfirst = 1e-4\nfactor = 10\ncount = 4\n";
-constexpr int kKillRuns = 16;
+constexpr int kKillRuns = 24;
 
 // Refined along t_max: a window shorter than 5 t_R is unclassified, a longer one is not, so the
-// rounds bisect [1, 16] down to [4.76, 5.66]: 4, 8, 5.66, 4.76, one point (two runs) a round.
+// rounds bisect [1, 16] down to [4.97, 5.19]: 4, 8, 5.66, 4.76, 5.19, 4.97, one point (two runs)
+// a round.
 const char* kRefineSpec =
     "[sweep]\nname = \"refined\"\nseed = 3\nreplicas = 2\n"
-    "refine = { key = \"t_max\", until_factor = 1.25 }\n"
+    "refine = { key = \"t_max\", until_factor = 1.05 }\n"
     "[base.model]\nn_boids = 40\n[vary.t_max]\nvalues = [1, 16]\n";
-constexpr int kRefineRuns = 12;
+constexpr int kRefineRuns = 16;
 
 // The lines of a table without the wall_s column, the one value that differs between equal runs.
 std::vector<std::string> rows_without_wall(const std::string& csv) {
@@ -232,8 +233,10 @@ void SweepCommand::kill_and_resume(const char* text, int runs, int min_mid_sweep
   std::mt19937 rng(seed);
   // Eight tries, each killed at a random moment: the first while it starts (maybe inside its
   // first runs), six once it has finished one more run than the last try left, plus a random
-  // part of one run's time (inside a run's files, between a summary and its row, between runs),
-  // and the last once every run has its summary (while it writes the final tables, or after).
+  // part of one run's time (inside a run's files, between a summary and its row, between runs)
+  // but before the run after it ends, so that a try moves the sweep on by about one run whatever
+  // the machine's load does to the time of a run, and the last once every run has its summary
+  // (while it writes the final tables, or after).
   const double per_run = span / runs;  // two at once: about half a run's time
   std::uniform_real_distribution<double> extra(0.0, per_run);
   const auto wait_for = [&](std::size_t target) {
@@ -251,7 +254,11 @@ void SweepCommand::kill_and_resume(const char* text, int runs, int min_mid_sweep
                                : attempt == 7 ? all
                                               : std::min<std::size_t>(done + 1, all - 1);
     wait_for(target);
-    std::this_thread::sleep_for(std::chrono::duration<double>(extra(rng) / (attempt == 7 ? 4 : 1)));
+    const auto kill_at = std::chrono::steady_clock::now() +
+                         std::chrono::duration<double>(extra(rng) / (attempt == 7 ? 4 : 1));
+    while (std::chrono::steady_clock::now() < kill_at &&
+           (attempt == 7 || finished_runs(out("killed")).size() <= target))
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     ::kill(pid, SIGKILL);
     int status = 0;
     ASSERT_EQ(::waitpid(pid, &status, 0), pid);
@@ -300,7 +307,7 @@ TEST_F(SweepCommand, KilledAtRandomMomentsAndResumedLosesAndDoublesNothing) {
 }
 
 TEST_F(SweepCommand, ARefinedSweepKilledAndResumedLosesAndDoublesNothing) {
-  // Its runs end two at a time, a round after the other: five moments between the first and
+  // Its runs end two at a time, a round after the other: seven moments between the first and
   // the last.
   kill_and_resume(kRefineSpec, kRefineRuns, 3);
 }
