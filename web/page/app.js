@@ -135,6 +135,20 @@
       .finally(() => { --app.inFlight; });
   }
 
+  /// The measurements of the values just set, while paused: one request at a time, and one more
+  /// after it when values changed meanwhile (a dragged slider sets dozens a second, and each
+  /// frame copies the whole state).
+  let remeasure = { pending: false, again: false };
+  function measureWhilePaused() {
+    if (remeasure.pending) { remeasure.again = true; return; }
+    remeasure.pending = true;
+    request(0, true).finally(() => {
+      const again = remeasure.again;
+      remeasure.pending = remeasure.again = false;
+      if (again && !app.playing) measureWhilePaused();
+    });
+  }
+
   function setPlaying(on) {
     app.playing = on;
     $('play').textContent = on ? 'Pause' : 'Play';
@@ -408,7 +422,7 @@
     app.controls = boidloopControls.build(mod, app.engine, $('params'), (name) => {
       if (name === 'n_boids' && $('fixed-density').checked) resetAtFixedDensity();
       else updateLink();
-      if (!app.playing) request(0, true);  // the measurements of the new values
+      if (!app.playing) measureWhilePaused();
     });
     $('seed').value = app.engine.getText('seed');
     $('start').value = app.engine.getText('start');

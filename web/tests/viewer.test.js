@@ -78,6 +78,29 @@ test('a slider changes the parameter inside the running simulation', async () =>
   await page.context().close();
 });
 
+test('a slider dragged while paused asks the run for its measurements once at a time', async () => {
+  const page = await openPage(paused());
+  await web.drawn(page);
+  const r = await page.evaluate(async () => {
+    const e = window.boidloop.engine;
+    const advance = e.advance.bind(e);
+    let asked = 0;
+    e.advance = (...args) => { ++asked; return advance(...args); };
+    const range = document.querySelector('input[name="alpha_align-slider"]');
+    for (let v = 0; v <= 1000; v += 20) {  // 51 values, as a drag gives them
+      range.value = String(v);
+      range.dispatchEvent(new Event('input'));
+    }
+    await e.settled();
+    await e.settled();  // the one more request, sent when the first was answered
+    return { asked, running: await e.request('call', { name: 'getRunning', args: ['alpha_align'] }) };
+  });
+  assert.ok(r.asked >= 1 && r.asked <= 2, JSON.stringify(r));
+  assert.equal(r.running, 30, JSON.stringify(r));  // the last value (the slider's top) reached the run
+  assert.deepEqual(page.errors, []);
+  await page.context().close();
+});
+
 test('n_boids waits for a reset; a bad value gets core\'s message and changes nothing', async () => {
   const page = await openPage(paused());
   await page.fill('input[name="n_boids"]', '123');
