@@ -154,6 +154,15 @@ if(BOIDLOOP_APPS)
   pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
   target_link_libraries(boidloop_cli PUBLIC PkgConfig::HTTPLIB)
   target_compile_definitions(boidloop_cli PRIVATE BOIDLOOP_WEB_DIR="${BOIDLOOP_WEB_DIR}")
+  if(BOIDLOOP_WEB)
+    # `cmake --install` copies the page to share/boidloop/web, and `boidloop view` finds it there
+    # from the directory of the installed executable, wherever the prefix is.
+    include(GNUInstallDirs)
+    install(DIRECTORY ${BOIDLOOP_WEB_DIR}/ DESTINATION ${CMAKE_INSTALL_DATADIR}/boidloop/web)
+    file(RELATIVE_PATH _installed_web ${CMAKE_INSTALL_FULL_BINDIR}
+         ${CMAKE_INSTALL_FULL_DATADIR}/boidloop/web)
+    target_compile_definitions(boidloop_cli PRIVATE BOIDLOOP_INSTALLED_WEB="${_installed_web}")
+  endif()
 endif()
 
 if(BOIDLOOP_TESTS)

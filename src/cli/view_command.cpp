@@ -109,8 +109,9 @@ CLI::App* add_view_command(CLI::App& app, ViewOptions& o) {
                   "every interface) lets other machines open the viewer, with a warning")
       ->capture_default_str();
   cmd->add_option("--root", o.root,
-                  "directory of the built page (default: this build's web directory), read "
-                  "into memory at start (at most 64 MiB)");
+                  "directory of the built page (default: the installed page beside this "
+                  "executable, else this build's web directory), read into memory at start (at "
+                  "most 64 MiB)");
   cmd->footer("The page also works opened from disk: open " +
               (web_root().empty() ? std::string("<build>/web") : web_root()) +
               "/index.html in a browser.\n"
@@ -121,6 +122,16 @@ CLI::App* add_view_command(CLI::App& app, ViewOptions& o) {
 }
 
 std::string web_root() {
+#ifdef BOIDLOOP_INSTALLED_WEB
+  // An installed boidloop serves its own copy of the page, which outlives the build tree.
+  std::error_code ec;
+  const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (!ec) {
+    const std::filesystem::path installed =
+        (exe.parent_path() / BOIDLOOP_INSTALLED_WEB).lexically_normal();
+    if (has_index(installed.string())) return installed.string();
+  }
+#endif
 #ifdef BOIDLOOP_WEB_DIR
   return BOIDLOOP_WEB_DIR;
 #else

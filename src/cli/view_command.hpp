@@ -17,7 +17,9 @@ struct ViewOptions {
 
 CLI::App* add_view_command(CLI::App& app, ViewOptions& o);
 
-/// The web directory of this build (BOIDLOOP_WEB_DIR), or "" when the build has none.
+/// The page `boidloop view` serves by default: the one `cmake --install` put beside this
+/// executable (BOIDLOOP_INSTALLED_WEB, relative to its directory) when it is there, else this
+/// build's web directory (BOIDLOOP_WEB_DIR), else "" (a build without the viewer).
 std::string web_root();
 
 /// Checks the root, host and port, prints the address, serves until SIGINT or SIGTERM; 0, or 2
