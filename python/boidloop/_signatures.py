@@ -26,16 +26,26 @@ class _Default:
         return self.text
 
 
-def _split_top_level(text, sep=","):
-    """`text` split at each `sep` that is outside brackets, quotes and the <...> of a repr."""
-    parts, depth, quote, start = [], 0, None, 0
-    for i, ch in enumerate(text):
+def _unquoted(text, start=0):
+    """(index, character) of each character of `text` from `start` outside quotes, the quotes
+    themselves left out."""
+    quote = None
+    for i in range(start, len(text)):
+        ch = text[i]
         if quote:
             if ch == quote:
                 quote = None
         elif ch in "'\"":
             quote = ch
-        elif ch in "([{<":
+        else:
+            yield i, ch
+
+
+def _split_top_level(text, sep=","):
+    """`text` split at each `sep` that is outside brackets, quotes and the <...> of a repr."""
+    parts, depth, start = [], 0, 0
+    for i, ch in _unquoted(text):
+        if ch in "([{<":
             depth += 1
         elif ch in ")]}>":
             depth -= 1
@@ -47,15 +57,9 @@ def _split_top_level(text, sep=","):
 
 
 def _closing_paren(text, open_at):
-    depth, quote = 0, None
-    for i in range(open_at, len(text)):
-        ch = text[i]
-        if quote:
-            if ch == quote:
-                quote = None
-        elif ch in "'\"":
-            quote = ch
-        elif ch in "([{":
+    depth = 0
+    for i, ch in _unquoted(text, open_at):
+        if ch in "([{":
             depth += 1
         elif ch in ")]}":
             depth -= 1
